@@ -1,0 +1,21 @@
+add_library(poecal_calib
+  src/auxiliary_frames.cpp
+  src/builtin_robots.cpp
+  src/calibration.cpp
+  src/identification.cpp
+  src/least_squares.cpp
+  src/measurement_csv.cpp
+  src/minimal_model.cpp
+  src/model.cpp
+  src/model_file.cpp
+  src/residual_rows.cpp
+  src/statistical_floor.cpp
+  src/result_json.cpp
+  src/simulation.cpp
+  src/statistics.cpp
+)
+add_library(poecal::calib ALIAS poecal_calib)
+target_include_directories(poecal_calib PUBLIC include)
+target_link_libraries(poecal_calib
+  PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE nlohmann_json::nlohmann_json poecal_warnings)

@@ -1,0 +1,46 @@
+// One calibration run: identification on the calibration set, and the errors
+// before and after on the calibration and verification sets.
+#pragma once
+
+#include "poecal/calib/identification.hpp"
+#include "poecal/calib/measurement.hpp"
+#include "poecal/calib/minimal_model.hpp"
+#include "poecal/calib/model.hpp"
+#include "poecal/calib/statistics.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace poecal {
+
+/// Errors of one measurement set with the nominal (before) and the calibrated
+/// (after) model.
+struct SetReport {
+  std::string file;
+  MeasurementKind kind = MeasurementKind::pose;
+  std::size_t poses = 0;
+  PoseErrors before, after;
+  SetStatistics before_stats, after_stats;
+};
+
+struct CalibrationResult {
+  Model nominal;
+  Model calibrated;
+  std::vector<std::string> parameter_names;  // "joint 1 a", ..., "tool t_z"
+  IdentificationResult identification;
+  SetReport calibration;
+  std::optional<SetReport> verification;
+};
+
+/// Identifies eta from `calibration` and evaluates both sets. The verification
+/// set may be of any kind.
+CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration,
+                            const MeasurementSet* verification, const IdentificationOptions& options);
+
+SetReport evaluate_set(const Model& nominal, const Model& calibrated, const MeasurementSet& data);
+
+/// result.json (DESIGN.md, result.json; schema poecal.result/1).
+std::string result_to_json(const CalibrationResult& result);
+
+}  // namespace poecal

@@ -1,0 +1,92 @@
+// Identification of eta from measurements (METHOD.md, Identification): the
+// paper's traditional (TIM) and modified (MIM) methods and maximum likelihood
+// (ML, the default).
+#pragma once
+
+#include "poecal/calib/measurement.hpp"
+#include "poecal/calib/minimal_model.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace poecal {
+
+enum class Method { ml, mim, tim };
+
+std::string_view method_name(Method method);
+std::optional<Method> parse_method(std::string_view name);
+
+/// Standard deviations of the measurement noise: per position coordinate (m)
+/// and per rotation axis (rad).
+struct NoiseSigma {
+  double position = 0;
+  double orientation = 0;
+};
+
+struct IdentificationOptions {
+  Method method = Method::ml;
+  int max_iterations = 20;
+  double step_tolerance = 1e-12;  // |delta eta|_inf
+  double rms_tolerance = 1e-9;    // relative change of both RMS errors
+  /// Singular values below this fraction of the largest count as zero.
+  double rank_tolerance = 1e-10;
+  /// ML with these weights instead of weights estimated from the residuals.
+  std::optional<NoiseSigma> sigma;
+};
+
+/// RMS errors of the calibration set at one iterate (index 0 = nominal).
+struct IterationRecord {
+  int index = 0;
+  double position_rms = 0;
+  std::optional<double> orientation_rms;
+};
+
+enum class StopReason { step_below_tolerance, rms_settled, max_iterations };
+std::string_view stop_reason_name(StopReason reason);
+
+/// A direction in parameter space that the data does not determine: the
+/// parameters (indices into eta) with their weights in the unit null vector.
+struct UnidentifiableCombination {
+  double singular_value = 0;
+  std::vector<std::pair<int, double>> terms;
+};
+
+/// Of the stacked identification Jacobian at the solution, rows scaled by the
+/// noise sigmas (ML's, estimated from the final residuals for TIM and MIM too),
+/// columns of the identified parameters.
+struct Identifiability {
+  int rank = 0;
+  double condition_number = 0;  // largest / smallest singular value; inf if singular
+  Eigen::VectorXd singular_values;
+  std::vector<UnidentifiableCombination> unidentifiable;
+};
+
+struct IdentificationResult {
+  Method method = Method::ml;
+  Eigen::VectorXd eta;          // all 4r + 2p + 6 entries
+  std::vector<int> identified;  // entries of eta the data can move (point data: not phi)
+  bool converged = false;
+  StopReason stop_reason = StopReason::max_iterations;
+  std::vector<IterationRecord> iterations;
+  Identifiability identifiability;
+  /// Noise sigmas, estimated from the final residuals or as given; no
+  /// orientation sigma where the residual has no rotation rows (smr3, point).
+  double sigma_position = 0;
+  std::optional<double> sigma_orientation;
+  bool sigma_estimated = true;
+};
+
+/// Iterates from eta = 0 until converged or options.max_iterations. Throws
+/// NotIdentifiableError with fewer equations than parameters, or when the
+/// iteration leaves the model's domain (diverged).
+IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
+                              const IdentificationOptions& options);
+
+/// The SMR points in {T} (METHOD.md, ML): c_1 = 0, c_3 on x, c_2 in the x-y
+/// plane, from the mean distances between the points over all poses.
+std::array<Vec3, 3> smr_layout(const MeasurementSet& data);
+
+}  // namespace poecal

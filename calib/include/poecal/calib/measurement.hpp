@@ -1,0 +1,59 @@
+// Measurement sets and their CSV files (DESIGN.md, Measurement files).
+#pragma once
+
+#include "poecal/calib/lie.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poecal {
+
+struct Model;
+
+/// pose: x,y,z,qw,qx,qy,qz of {T} in {S}; smr3: three SMR points per pose;
+/// point: the tool point only.
+enum class MeasurementKind { pose, smr3, point };
+
+std::string_view kind_name(MeasurementKind kind);
+
+using SmrPoints = std::array<Vec3, 3>;
+
+/// The measured data of one file, one column of `joints` per pose.
+/// `poses` holds the measured frames (pose data, and the frames built from the
+/// SMR points for smr3 data); for point data only `poses[k].p` is meaningful.
+struct MeasurementSet {
+  std::string source;  // file name, for messages
+  MeasurementKind kind = MeasurementKind::pose;
+  Eigen::MatrixXd joints;        // dof x m
+  std::vector<SE3> poses;        // m
+  std::vector<SmrPoints> smr;    // m for smr3 data, empty otherwise
+  std::vector<std::size_t> lines;  // source line of each pose
+
+  std::size_t size() const { return poses.size(); }
+  int dof() const { return static_cast<int>(joints.rows()); }
+  bool has_orientation() const { return kind != MeasurementKind::point; }
+};
+
+/// The tool frame of three SMR points (METHOD.md, Measurements): origin T1,
+/// x along T1T3, z normal to the plane T1T2T3, y = z x x. Throws InputError at
+/// `source:line` when the points are coincident or nearly collinear.
+SE3 smr_frame(const SmrPoints& t, std::string_view source, std::size_t line);
+
+/// Reads a measurement file; the kind is recognised from the header. Every
+/// defect is an InputError naming the file, line and column.
+MeasurementSet read_measurements(const std::string& path);
+MeasurementSet parse_measurements(std::istream& in, const std::string& source);
+
+/// Writes the file `read_measurements` reads back, with round-trip precision.
+void write_measurements(std::ostream& out, const MeasurementSet& set);
+
+/// InputError unless the set has one joint column per joint of `model`.
+void check_joint_count(const MeasurementSet& set, const Model& model);
+
+}  // namespace poecal

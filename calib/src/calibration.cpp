@@ -1,0 +1,32 @@
+#include "poecal/calib/calibration.hpp"
+
+namespace poecal {
+
+SetReport evaluate_set(const Model& nominal, const Model& calibrated, const MeasurementSet& data) {
+  SetReport r;
+  r.file = data.source;
+  r.kind = data.kind;
+  r.poses = data.size();
+  r.before = pose_errors(nominal, data);
+  r.after = pose_errors(calibrated, data);
+  r.before_stats = summarize(r.before);
+  r.after_stats = summarize(r.after);
+  return r;
+}
+
+CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration,
+                            const MeasurementSet* verification, const IdentificationOptions& options) {
+  check_joint_count(calibration, nominal);
+  if (verification) check_joint_count(*verification, nominal);
+  const MinimalModel model(nominal);
+  CalibrationResult r;
+  r.nominal = nominal;
+  r.identification = identify(model, calibration, options);
+  r.calibrated = model.actual_model(r.identification.eta, nominal.name + "-calibrated");
+  for (int k = 0; k < model.parameter_count(); ++k) r.parameter_names.push_back(model.parameter_label(k));
+  r.calibration = evaluate_set(nominal, r.calibrated, calibration);
+  if (verification) r.verification = evaluate_set(nominal, r.calibrated, *verification);
+  return r;
+}
+
+}  // namespace poecal

@@ -1,0 +1,309 @@
+#include "poecal/calib/identification.hpp"
+
+#include "poecal/calib/error.hpp"
+#include "poecal/calib/least_squares.hpp"
+
+#include "residual_rows.hpp"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poecal {
+
+std::string_view method_name(Method method) {
+  switch (method) {
+    case Method::ml: return "ml";
+    case Method::mim: return "mim";
+    case Method::tim: return "tim";
+  }
+  return "?";
+}
+
+std::optional<Method> parse_method(std::string_view name) {
+  for (Method m : {Method::ml, Method::mim, Method::tim})
+    if (method_name(m) == name) return m;
+  return std::nullopt;
+}
+
+std::string_view stop_reason_name(StopReason reason) {
+  switch (reason) {
+    case StopReason::step_below_tolerance: return "step below tolerance";
+    case StopReason::rms_settled: return "rms settled";
+    case StopReason::max_iterations: return "maximum iterations";
+  }
+  return "?";
+}
+
+std::array<Vec3, 3> smr_layout(const MeasurementSet& data) {
+  double d12 = 0, d13 = 0, d23 = 0;
+  for (const SmrPoints& t : data.smr) {
+    d12 += (t[1] - t[0]).norm();
+    d13 += (t[2] - t[0]).norm();
+    d23 += (t[2] - t[1]).norm();
+  }
+  const auto n = static_cast<double>(std::max<std::size_t>(data.smr.size(), 1));
+  d12 /= n, d13 /= n, d23 /= n;
+  const double x = (d12 * d12 + d13 * d13 - d23 * d23) / (2 * d13);
+  return {Vec3::Zero(), Vec3(x, std::sqrt(std::max(0.0, d12 * d12 - x * x)), 0), Vec3(d13, 0, 0)};
+}
+
+namespace {
+
+using detail::Accumulator;
+using detail::ErrorSums;
+using detail::Rows;
+
+/// Sigmas never fall below this: on noise-free data the residuals vanish and
+/// the weights must stay finite.
+constexpr double kSigmaFloor = 1e-13;
+
+/// A weighted solve of one or two row groups (position, rotation), with what
+/// variance-component estimation needs: each group's post-fit residual sum of
+/// squares and its redundancy n_g - tr(H_g).
+struct GroupSolve {
+  Eigen::VectorXd x;
+  int rank = 0;
+  std::vector<double> post_rss, redundancy;
+};
+
+GroupSolve solve_groups(const std::vector<const StackedQr*>& groups, const std::vector<double>& sigma,
+                        double rank_tolerance) {
+  const int n = groups.front()->cols();
+  const auto G = static_cast<int>(groups.size());
+  Eigen::MatrixXd A(G * n, n);
+  Eigen::VectorXd b(G * n);
+  for (int g = 0; g < G; ++g) {
+    A.middleRows(g * n, n) = groups[static_cast<std::size_t>(g)]->R() / sigma[static_cast<std::size_t>(g)];
+    b.segment(g * n, n) = groups[static_cast<std::size_t>(g)]->z() / sigma[static_cast<std::size_t>(g)];
+  }
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A.rows(), A.cols());
+  cod.setThreshold(rank_tolerance);
+  cod.compute(A);
+  GroupSolve s;
+  s.x = cod.solve(b);
+  s.rank = static_cast<int>(cod.rank());
+  // tr(H_g): the group's block of A A^+ (the full problem's hat matrix has the same traces).
+  const Eigen::MatrixXd H = A * cod.pseudoInverse();
+  for (int g = 0; g < G; ++g) {
+    const StackedQr& q = *groups[static_cast<std::size_t>(g)];
+    s.post_rss.push_back((q.z() - q.R() * s.x).squaredNorm() + std::max(0.0, q.sum_of_squares() - q.z().squaredNorm()));
+    s.redundancy.push_back(static_cast<double>(q.rows()) - H.diagonal().segment(g * n, n).sum());
+  }
+  return s;
+}
+
+/// ML's weights: each group's sigma re-estimated from its own post-fit
+/// residuals (variance components, corrected for the degrees of freedom) until
+/// they settle; for Gaussian noise this is the maximum-likelihood estimate.
+GroupSolve solve_variance_components(const std::vector<const StackedQr*>& groups, std::vector<double>& sigma,
+                                     double rank_tolerance) {
+  constexpr int kMaxRounds = 20;
+  constexpr double kSettled = 1e-6;
+  GroupSolve s;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    s = solve_groups(groups, sigma, rank_tolerance);
+    double change = 0;
+    for (std::size_t g = 0; g < sigma.size(); ++g) {
+      if (s.redundancy[g] < 0.5) continue;  // nothing left to estimate this group from
+      const double next = std::max(kSigmaFloor, std::sqrt(s.post_rss[g] / s.redundancy[g]));
+      change = std::max(change, std::abs(next - sigma[g]) / sigma[g]);
+      sigma[g] = next;
+    }
+    if (change < kSettled) break;
+  }
+  return s;
+}
+
+class Identifier {
+ public:
+  Identifier(const MinimalModel& model, const MeasurementSet& data, const IdentificationOptions& options)
+      : model_(model),
+        data_(data),
+        options_(options),
+        eta_(Eigen::VectorXd::Zero(model.parameter_count())),
+        rows_(model, data),
+        active_(rows_.active()) {}
+
+  IdentificationResult run();
+
+ private:
+  Rows rows_of(Method method) const;
+  void check_equation_count() const;
+  Eigen::VectorXd step(Method method, std::vector<Accumulator>& acc);
+  void apply(const Eigen::VectorXd& x, const std::vector<int>& columns);
+  IterationRecord record(const ErrorSums& e, int index) const;
+  Identifiability identifiability();
+
+  const MinimalModel& model_;
+  const MeasurementSet& data_;
+  const IdentificationOptions& options_;
+  Eigen::VectorXd eta_;
+  detail::RowPass rows_;
+  const std::vector<int>& active_;
+  std::vector<double> sigma_{1.0, 1.0};  // position, rotation: an unweighted first pass
+};
+
+Rows Identifier::rows_of(Method method) const {
+  if (data_.kind == MeasurementKind::point) return Rows::position;
+  switch (method) {
+    case Method::tim: return Rows::twist;
+    case Method::mim: return Rows::rotation;
+    case Method::ml: return detail::ml_rows(data_.kind);
+  }
+  return Rows::none;
+}
+
+void Identifier::check_equation_count() const {
+  const Rows rows = rows_of(options_.method);
+  // MIM solves its two halves separately, each from three rows per pose.
+  const int per_pose = rows == Rows::rotation ? 6 : detail::rows_per_pose(rows);
+  const auto equations = static_cast<std::size_t>(per_pose) * data_.size();
+  const auto n = active_.size();
+  if (equations > n) return;
+  throw NotIdentifiableError(fmt::format(
+      "{}: {} poses give {} equations for {} parameters; at least {} {} poses are needed", data_.source,
+      data_.size(), equations, n, n / static_cast<std::size_t>(per_pose) + 1, kind_name(data_.kind)));
+}
+
+IterationRecord Identifier::record(const ErrorSums& e, int index) const {
+  IterationRecord r;
+  r.index = index;
+  const auto n = static_cast<double>(std::max<std::size_t>(e.poses, 1));
+  r.position_rms = std::sqrt(e.position / n);
+  if (data_.has_orientation()) r.orientation_rms = std::sqrt(e.orientation / n);
+  return r;
+}
+
+void Identifier::apply(const Eigen::VectorXd& x, const std::vector<int>& columns) {
+  for (std::size_t j = 0; j < columns.size(); ++j) eta_[columns[j]] += x[static_cast<Eigen::Index>(j)];
+  if (!model_.valid(eta_))
+    throw NotIdentifiableError(fmt::format("{}: the identification diverged (a joint direction left the unit disc)",
+                                           data_.source));
+}
+
+/// One update of eta; returns its largest entry. `acc` holds the method's rows at the current eta.
+Eigen::VectorXd Identifier::step(Method method, std::vector<Accumulator>& acc) {
+  const double tol = options_.rank_tolerance;
+  const Rows rows = rows_of(method);
+  if (rows == Rows::split) {
+    std::vector<double> sigma = sigma_;
+    const GroupSolve s = options_.sigma ? solve_groups({&acc[0].qr(), &acc[1].qr()}, sigma, tol)
+                                        : solve_variance_components({&acc[0].qr(), &acc[1].qr()}, sigma, tol);
+    sigma_ = sigma;
+    apply(s.x, acc[0].columns());
+    return s.x;
+  }
+  if (rows == Rows::rotation) {  // MIM: orientation first, then position at the updated eta
+    const Eigen::VectorXd xw = solve_groups({&acc[0].qr()}, {1.0}, tol).x;
+    apply(xw, acc[0].columns());
+    rows_.run(eta_, Rows::position, &acc[1], nullptr);
+    const Eigen::VectorXd xp = solve_groups({&acc[1].qr()}, {1.0}, tol).x;
+    apply(xp, acc[1].columns());
+    Eigen::VectorXd both(xw.size() + xp.size());
+    both << xw, xp;
+    return both;
+  }
+  const Eigen::VectorXd x = solve_groups({&acc[0].qr()}, {1.0}, tol).x;
+  apply(x, acc[0].columns());
+  return x;
+}
+
+Identifiability Identifier::identifiability() {
+  // The ML rows of the data at the solution, weighted by their estimated sigmas.
+  const Rows rows = rows_of(Method::ml);
+  std::vector<Accumulator> acc(rows == Rows::split ? 2 : 1, Accumulator(active_));
+  rows_.run(eta_, rows, &acc[0], rows == Rows::split ? &acc[1] : nullptr);
+  std::vector<const StackedQr*> groups{&acc[0].qr()};
+  if (rows == Rows::split) groups.push_back(&acc[1].qr());
+  std::vector<double> sigma(groups.size(), 1.0);
+  if (options_.sigma && rows == Rows::split) sigma = {options_.sigma->position, options_.sigma->orientation};
+  else if (options_.sigma) sigma = {options_.sigma->position};
+  else solve_variance_components(groups, sigma, options_.rank_tolerance);
+  sigma_ = sigma;
+
+  const int n = groups.front()->cols();
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(groups.size()) * n, n);
+  for (std::size_t g = 0; g < groups.size(); ++g) A.middleRows(static_cast<Eigen::Index>(g) * n, n) = groups[g]->R() / sigma[g];
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+  Identifiability id;
+  id.singular_values = svd.singularValues();
+  const double smax = id.singular_values.size() ? id.singular_values[0] : 0.0;
+  const double smin = id.singular_values.size() ? id.singular_values[id.singular_values.size() - 1] : 0.0;
+  id.rank = static_cast<int>((id.singular_values.array() > options_.rank_tolerance * smax).count());
+  id.condition_number = smin > 0 ? smax / smin : std::numeric_limits<double>::infinity();
+  // Parameters that carry at least this share of a null vector are named in it.
+  constexpr double kNamedWeight = 0.1;
+  for (int c = id.rank; c < n; ++c) {
+    UnidentifiableCombination u;
+    u.singular_value = id.singular_values[c];
+    const Eigen::VectorXd v = svd.matrixV().col(c);
+    for (int j = 0; j < n; ++j)
+      if (std::abs(v[j]) >= kNamedWeight) u.terms.emplace_back(acc[0].columns()[static_cast<std::size_t>(j)], v[j]);
+    std::sort(u.terms.begin(), u.terms.end(), [](auto& a, auto& b) { return std::abs(a.second) > std::abs(b.second); });
+    id.unidentifiable.push_back(std::move(u));
+  }
+  return id;
+}
+
+IdentificationResult Identifier::run() {
+  check_equation_count();
+  if (options_.sigma) sigma_ = {options_.sigma->position, options_.sigma->orientation};
+  const Method method = options_.method;
+  const Rows rows = rows_of(method);
+  std::vector<Accumulator> acc;
+  if (rows == Rows::rotation) acc = {Accumulator(rows_.orientation()), Accumulator(rows_.position())};
+  else acc.assign(rows == Rows::split ? 2 : 1, Accumulator(active_));
+
+  IdentificationResult result;
+  result.method = method;
+  bool step_small = false;
+  for (int it = 0;; ++it) {
+    const ErrorSums e = rows_.run(eta_, rows, &acc[0], rows == Rows::split ? &acc[1] : nullptr);
+    result.iterations.push_back(record(e, it));
+    if (step_small) {
+      result.converged = true;
+      result.stop_reason = StopReason::step_below_tolerance;
+      break;
+    }
+    if (it > 0) {
+      const IterationRecord& a = result.iterations[result.iterations.size() - 2];
+      const IterationRecord& b = result.iterations.back();
+      const double tol = options_.rms_tolerance;
+      const bool settled = std::abs(b.position_rms - a.position_rms) <= tol * a.position_rms &&
+                           (!b.orientation_rms || std::abs(*b.orientation_rms - *a.orientation_rms) <= tol * *a.orientation_rms);
+      if (settled) {
+        result.converged = true;
+        result.stop_reason = StopReason::rms_settled;
+        break;
+      }
+    }
+    if (it == options_.max_iterations) {
+      result.stop_reason = StopReason::max_iterations;
+      break;
+    }
+    step_small = step(method, acc).lpNorm<Eigen::Infinity>() < options_.step_tolerance;
+  }
+
+  result.identifiability = identifiability();
+  result.eta = eta_;
+  result.identified = active_;
+  result.sigma_position = sigma_[0];
+  if (rows_of(Method::ml) == Rows::split) result.sigma_orientation = sigma_[1];
+  result.sigma_estimated = !options_.sigma.has_value();
+  return result;
+}
+
+}  // namespace
+
+IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
+                              const IdentificationOptions& options) {
+  return Identifier(model, data, options).run();
+}
+
+}  // namespace poecal

@@ -1,0 +1,90 @@
+#include "residual_rows.hpp"
+
+#include "poecal/calib/identification.hpp"
+
+#include <cmath>
+
+namespace poecal::detail {
+
+Rows ml_rows(MeasurementKind kind) {
+  switch (kind) {
+    case MeasurementKind::pose: return Rows::split;
+    case MeasurementKind::smr3: return Rows::smr_points;
+    case MeasurementKind::point: return Rows::position;
+  }
+  return Rows::none;
+}
+
+int rows_per_pose(Rows rows) {
+  switch (rows) {
+    case Rows::none: return 0;
+    case Rows::rotation:
+    case Rows::position: return 3;
+    case Rows::twist:
+    case Rows::split: return 6;
+    case Rows::smr_points: return 9;
+  }
+  return 0;
+}
+
+Accumulator::Accumulator(std::vector<int> columns)
+    : columns_(std::move(columns)), qr_(static_cast<int>(columns_.size())), row_(columns_.size()) {}
+
+RowPass::RowPass(const MinimalModel& model, const MeasurementSet& data)
+    : model_(model), data_(data), J_(6, model.parameter_count()), Jp_(3, model.parameter_count()) {
+  if (data.kind == MeasurementKind::smr3) layout_ = smr_layout(data);
+  for (int k = 0; k < model.parameter_count(); ++k) {
+    const Parameter& p = model.parameters()[static_cast<std::size_t>(k)];
+    const bool is_phi = p.joint == model.dof() && p.orientation;
+    if (data.kind == MeasurementKind::point && is_phi) continue;  // unobservable from points
+    active_.push_back(k);
+    (p.orientation ? orientation_ : position_).push_back(k);
+  }
+}
+
+void RowPass::add_point_rows(Accumulator& acc, const Vec3& model_point, const Vec3& measured) {
+  // d(f c) = dv + dw x (f c): rows J_v - hat(x) J_w.
+  Jp_.noalias() = J_.bottomRows<3>() - hat(model_point) * J_.topRows<3>();
+  const Vec3 y = measured - model_point;
+  for (int r = 0; r < 3; ++r) acc.add(Jp_.row(r), y[r]);
+}
+
+ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first, Accumulator* second) {
+  if (first) first->reset();
+  if (second) second->reset();
+  ErrorSums e;
+  for (std::size_t k = 0; k < data_.size(); ++k) {
+    const auto q = data_.joints.col(static_cast<Eigen::Index>(k));
+    const SE3 f = rows == Rows::none ? model_.forward_kinematics(q, eta) : model_.identification_jacobian(q, eta, J_);
+    const SE3& meas = data_.poses[k];
+    e.position += (meas.p - f.p).squaredNorm();
+    if (data_.has_orientation()) e.orientation += std::pow(rotation_angle_between(f.R, meas.R), 2);
+    ++e.poses;
+    switch (rows) {
+      case Rows::none: break;
+      case Rows::twist: {
+        const Vec6 y = log_se3(meas * f.inverse());
+        for (int r = 0; r < 6; ++r) first->add(J_.row(r), y[r]);
+        break;
+      }
+      case Rows::split:
+        add_point_rows(*first, f.p, meas.p);
+        [[fallthrough]];
+      case Rows::rotation: {
+        Accumulator& rot = rows == Rows::split ? *second : *first;
+        const Vec3 y = log_so3(meas.R * f.R.transpose());
+        for (int r = 0; r < 3; ++r) rot.add(J_.row(r), y[r]);
+        break;
+      }
+      case Rows::position: add_point_rows(*first, f.p, meas.p); break;
+      case Rows::smr_points:
+        for (std::size_t i = 0; i < 3; ++i) add_point_rows(*first, f * layout_[i], data_.smr[k][i]);
+        break;
+    }
+  }
+  if (first) first->finish();
+  if (second) second->finish();
+  return e;
+}
+
+}  // namespace poecal::detail

@@ -1,0 +1,92 @@
+#include "poecal/calib/calibration.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace poecal {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json summary_json(const ErrorSummary& s) { return {{"mean", s.mean}, {"max", s.max}, {"rms", s.rms}}; }
+
+Json stats_json(const SetStatistics& s) {
+  Json j{{"position_m", summary_json(s.position)}};
+  if (s.orientation) j["orientation_rad"] = summary_json(*s.orientation);
+  return j;
+}
+
+Json per_pose_json(const PoseErrors& e) {
+  Json j{{"position_m", e.position}};
+  if (!e.orientation.empty()) j["orientation_rad"] = e.orientation;
+  return j;
+}
+
+Json set_json(const SetReport& r) {
+  return {{"file", r.file},
+          {"kind", kind_name(r.kind)},
+          {"poses", r.poses},
+          {"before", stats_json(r.before_stats)},
+          {"after", stats_json(r.after_stats)},
+          {"per_pose", {{"before", per_pose_json(r.before)}, {"after", per_pose_json(r.after)}}}};
+}
+
+/// JSON has no infinity: a singular Jacobian's condition number is null.
+Json finite_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+Json identifiability_json(const Identifiability& id, const std::vector<std::string>& names) {
+  Json unidentifiable = Json::array();
+  for (const UnidentifiableCombination& u : id.unidentifiable) {
+    Json terms = Json::array();
+    for (const auto& [k, w] : u.terms) terms.push_back({{"parameter", names[static_cast<std::size_t>(k)]}, {"weight", w}});
+    unidentifiable.push_back({{"singular_value", u.singular_value}, {"terms", terms}});
+  }
+  return {{"rank", id.rank},
+          {"condition_number", finite_or_null(id.condition_number)},
+          {"singular_values", std::vector<double>(id.singular_values.begin(), id.singular_values.end())},
+          {"unidentifiable", unidentifiable}};
+}
+
+Json iterations_json(const std::vector<IterationRecord>& iterations) {
+  Json a = Json::array();
+  for (const IterationRecord& r : iterations) {
+    Json j{{"index", r.index}, {"position_rms_m", r.position_rms}};
+    if (r.orientation_rms) j["orientation_rms_rad"] = *r.orientation_rms;
+    a.push_back(j);
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string result_to_json(const CalibrationResult& r) {
+  const IdentificationResult& id = r.identification;
+  std::vector<bool> identified(static_cast<std::size_t>(id.eta.size()), false);
+  for (int k : id.identified) identified[static_cast<std::size_t>(k)] = true;
+  Json noise{{"estimated", id.sigma_estimated}, {"position_m", id.sigma_position}};
+  if (id.sigma_orientation) noise["orientation_rad"] = *id.sigma_orientation;
+
+  Json j;
+  j["schema"] = "poecal.result/1";
+  j["robot"] = {{"name", r.nominal.name},
+                {"dof", r.nominal.dof()},
+                {"revolute", r.nominal.revolute_count()},
+                {"prismatic", r.nominal.prismatic_count()}};
+  j["method"] = method_name(id.method);
+  j["parameter_count"] = id.identified.size();
+  j["converged"] = id.converged;
+  j["stop_reason"] = stop_reason_name(id.stop_reason);
+  j["iterations"] = iterations_json(id.iterations);
+  j["calibration"] = set_json(r.calibration);
+  if (r.verification) j["verification"] = set_json(*r.verification);
+  j["identifiability"] = identifiability_json(id.identifiability, r.parameter_names);
+  j["noise"] = noise;
+  j["parameters"] = {{"eta", std::vector<double>(id.eta.begin(), id.eta.end())},
+                     {"names", r.parameter_names},
+                     {"identified", identified}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace poecal

@@ -1,0 +1,171 @@
+#include "poecal/calib/simulation.hpp"
+
+#include "poecal/calib/error.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace poecal {
+
+namespace {
+
+[[noreturn]] void bad_noise(std::string_view spec, std::string_view option) {
+  throw InputError(fmt::format("{}: invalid noise '{}': expected none, uniform:A,B, gauss:SP,SR or smr:S "
+                               "(metres and radians, non-negative)",
+                               option, spec));
+}
+
+std::vector<double> parse_values(std::string_view list, std::string_view spec, std::string_view option) {
+  std::vector<double> values;
+  while (true) {
+    const std::size_t comma = list.find(',');
+    const std::string_view field = list.substr(0, comma);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+    if (field.empty() || ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v) || v < 0)
+      bad_noise(spec, option);
+    values.push_back(v);
+    if (comma == std::string_view::npos) return values;
+    list.remove_prefix(comma + 1);
+  }
+}
+
+Vec3 normal3(Random& rng, double sigma) { return {rng.normal(sigma), rng.normal(sigma), rng.normal(sigma)}; }
+
+Vec3 uniform3(Random& rng, double half_width) {
+  return {rng.uniform(-half_width, half_width), rng.uniform(-half_width, half_width),
+          rng.uniform(-half_width, half_width)};
+}
+
+Vec3 position_noise(const NoiseModel& noise, Random& rng) {
+  switch (noise.type) {
+    case NoiseModel::Type::none: return Vec3::Zero();
+    case NoiseModel::Type::uniform: return uniform3(rng, noise.position);
+    case NoiseModel::Type::gauss:
+    case NoiseModel::Type::smr: return normal3(rng, noise.position);
+  }
+  return Vec3::Zero();
+}
+
+Vec3 orientation_noise(const NoiseModel& noise, Random& rng) {
+  switch (noise.type) {
+    case NoiseModel::Type::uniform: return uniform3(rng, noise.orientation);
+    case NoiseModel::Type::gauss: return normal3(rng, noise.orientation);
+    default: return Vec3::Zero();
+  }
+}
+
+/// A random rigid transform with rotation and translation errors of the given sizes.
+SE3 random_error(Random& rng, const KinematicErrors& e) {
+  Vec6 xi;
+  xi << normal3(rng, e.angle), normal3(rng, e.length);
+  return exp_se3(xi);
+}
+
+Model perturbed_dh(const Model& nominal, Random& rng, const KinematicErrors& e) {
+  DhTable t = *nominal.dh;
+  for (DhJoint& j : t.joints) {
+    j.a += rng.normal(e.length);
+    j.alpha += rng.normal(e.angle);
+    j.d += rng.normal(e.length);
+    j.offset += rng.normal(e.angle);
+  }
+  t.base = random_error(rng, e) * t.base;
+  t.tool = t.tool * random_error(rng, e);
+  return model_from_dh(nominal.name + "-actual", t);
+}
+
+Model perturbed_poe(const Model& nominal, Random& rng, const KinematicErrors& e) {
+  Model m = nominal;
+  m.name = nominal.name + "-actual";
+  const SE3 base = random_error(rng, e);
+  for (Joint& j : m.joints) {
+    const bool revolute = j.type == JointType::revolute;
+    const Vec3 w = revolute ? Vec3(j.twist.head<3>()) : Vec3(j.twist.tail<3>());
+    const Mat3 frame = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), w).toRotationMatrix();
+    const Vec3 u1 = frame.col(0), u2 = frame.col(1);  // perpendicular to the axis
+    const Vec3 turned = exp_so3(rng.normal(e.angle) * u1 + rng.normal(e.angle) * u2) * w;
+    if (revolute) {
+      const Vec3 moved = joint_axis_point(j) + rng.normal(e.length) * u1 + rng.normal(e.length) * u2;
+      j = revolute_joint(base.R * turned, base * moved, j.limits);
+    } else {
+      j = prismatic_joint(base.R * turned, j.limits);
+    }
+  }
+  m.home = base * nominal.home * random_error(rng, e);
+  return m;
+}
+
+}  // namespace
+
+NoiseModel parse_noise(std::string_view spec, std::string_view option) {
+  if (spec == "none") return {};
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string_view::npos) bad_noise(spec, option);
+  const std::string_view type = spec.substr(0, colon);
+  const std::vector<double> v = parse_values(spec.substr(colon + 1), spec, option);
+  if (type == "uniform" && v.size() == 2) return {NoiseModel::Type::uniform, v[0], v[1]};
+  if (type == "gauss" && v.size() == 2) return {NoiseModel::Type::gauss, v[0], v[1]};
+  if (type == "smr" && v.size() == 1) return {NoiseModel::Type::smr, v[0], 0.0};
+  bad_noise(spec, option);
+}
+
+Model perturbed_robot(const Model& nominal, std::uint64_t seed, const KinematicErrors& errors) {
+  Random rng(seed);
+  return nominal.dh ? perturbed_dh(nominal, rng, errors) : perturbed_poe(nominal, rng, errors);
+}
+
+Eigen::MatrixXd random_joints(const Model& model, int poses, Random& rng) {
+  Eigen::MatrixXd q(model.dof(), poses);
+  for (int k = 0; k < poses; ++k)
+    for (int i = 0; i < model.dof(); ++i) {
+      const JointLimits& l = model.joints[static_cast<std::size_t>(i)].limits;
+      q(i, k) = rng.uniform(l.lower, l.upper);
+    }
+  return q;
+}
+
+const std::array<Vec3, 3>& simulated_smr_layout() {
+  static const std::array<Vec3, 3> layout{Vec3::Zero(), Vec3(0.05, 0.05 * std::sqrt(3.0), 0), Vec3(0.1, 0, 0)};
+  return layout;
+}
+
+MeasurementSet simulate_measurements(const Model& actual, const Eigen::MatrixXd& joints, MeasurementKind kind,
+                                     const NoiseModel& noise, Random& rng, std::string source) {
+  MeasurementSet set;
+  set.source = std::move(source);
+  set.kind = kind;
+  set.joints = joints;
+  const auto& layout = simulated_smr_layout();
+  for (Eigen::Index k = 0; k < joints.cols(); ++k) {
+    const SE3 f = forward_kinematics(actual, joints.col(k));
+    const std::size_t line = static_cast<std::size_t>(k) + 2;  // as written below a header row
+    SmrPoints smr;
+    const bool from_smr = kind == MeasurementKind::smr3 || (kind == MeasurementKind::pose && noise.type == NoiseModel::Type::smr);
+    if (from_smr)
+      for (std::size_t i = 0; i < 3; ++i) smr[i] = f * layout[i] + position_noise(noise, rng);
+    switch (kind) {
+      case MeasurementKind::pose:
+        if (from_smr) {
+          set.poses.push_back(smr_frame(smr, set.source, line));
+        } else {
+          const Vec3 dp = position_noise(noise, rng);
+          set.poses.push_back({exp_so3(orientation_noise(noise, rng)) * f.R, f.p + dp});
+        }
+        break;
+      case MeasurementKind::smr3:
+        set.smr.push_back(smr);
+        set.poses.push_back(smr_frame(smr, set.source, line));
+        break;
+      case MeasurementKind::point:
+        set.poses.push_back({Mat3::Identity(), f.p + position_noise(noise, rng)});
+        break;
+    }
+    set.lines.push_back(line);
+  }
+  return set;
+}
+
+}  // namespace poecal

@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# poecal_add_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, its
+# cases registered with ctest one by one.
+function(poecal_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main poecal_warnings)
+  target_compile_definitions(${name} PRIVATE
+    POECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    POECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(calib)
+if(POECAL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,47 @@
+// Shared helpers of the calib tests: seeded random inputs and named tolerances.
+#pragma once
+
+#include "poecal/calib/lie.hpp"
+#include "poecal/calib/model.hpp"
+#include "poecal/calib/random.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace poecal::test {
+
+inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+/// Central differences with step h err by h^2 (truncation) + eps/h (rounding):
+/// h = eps^(1/3) balances them at about eps^(2/3) = 4e-11 per unit of scale.
+inline const double kDiffStep = std::cbrt(kEps);
+inline const double kDiffTolerance = 1e3 * std::pow(kEps, 2.0 / 3.0);
+
+inline Vec3 random_vec3(Random& rng, double scale) {
+  return {rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale)};
+}
+
+inline Vec6 random_twist(Random& rng, double angle, double length) {
+  Vec6 x;
+  x << random_vec3(rng, angle), random_vec3(rng, length);
+  return x;
+}
+
+inline SE3 random_pose(Random& rng) { return exp_se3(random_twist(rng, 2.0, 1.0)); }
+
+inline Eigen::VectorXd random_joint_vector(const Model& m, Random& rng) {
+  Eigen::VectorXd q(m.dof());
+  for (int i = 0; i < m.dof(); ++i) {
+    const JointLimits& l = m.joints[static_cast<std::size_t>(i)].limits;
+    q[i] = rng.uniform(l.lower, l.upper);
+  }
+  return q;
+}
+
+inline Model builtin(std::string_view name) { return *builtin_robot(name); }
+
+/// |a b^-1| as a 6-vector norm: zero when the poses are equal.
+inline double pose_distance(const SE3& a, const SE3& b) { return log_se3(a * b.inverse()).norm(); }
+
+}  // namespace poecal::test
