@@ -1,0 +1,17 @@
+# The demo data is compiled in, so `poecal demo` runs from any folder.
+set(POECAL_DEMO_DIR ${PROJECT_SOURCE_DIR}/assets/demo)
+file(READ ${POECAL_DEMO_DIR}/ur5_calibration.csv POECAL_DEMO_CALIBRATION)
+file(READ ${POECAL_DEMO_DIR}/ur5_verification.csv POECAL_DEMO_VERIFICATION)
+configure_file(demo_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${POECAL_DEMO_DIR}/ur5_calibration.csv ${POECAL_DEMO_DIR}/ur5_verification.csv)
+
+add_executable(poecal
+  main.cpp
+  calibrate_command.cpp
+  demo_command.cpp
+  simulate_command.cpp
+  output.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp)
+target_include_directories(poecal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(poecal PRIVATE poecal::calib CLI11::CLI11 poecal_warnings)

@@ -1,0 +1,47 @@
+// The subcommands of `poecal`: each parses nothing itself (main.cpp does) and
+// returns the process exit code.
+#pragma once
+
+#include "poecal/calib/identification.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace poecal::app {
+
+struct CalibrateOptions {
+  std::string robot;
+  std::string calibration;
+  std::string verification;  // empty: none
+  std::string method = "ml";
+  std::string sigma;         // "SP,SR" or empty
+  int max_iterations = 20;
+  std::string out = "poecal-out";
+};
+
+struct SimulateOptions {
+  std::string robot;
+  std::string kind = "pose";
+  int poses = 50;
+  std::string noise = "none";
+  std::uint64_t seed = 1;
+  std::uint64_t actual_seed = 1;
+  std::string out;
+  std::string write_actual;  // empty: not written
+};
+
+struct DemoOptions {
+  std::string out = "poecal-demo";
+};
+
+void add_calibrate_command(CLI::App& app, CalibrateOptions& options);
+void add_simulate_command(CLI::App& app, SimulateOptions& options);
+void add_demo_command(CLI::App& app, DemoOptions& options);
+
+int run_calibrate(const CalibrateOptions& options);
+int run_simulate(const SimulateOptions& options);
+int run_demo(const DemoOptions& options);
+
+}  // namespace poecal::app

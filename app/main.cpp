@@ -1,0 +1,54 @@
+// poecal: robot kinematic calibration with the POE minimal-parameter model.
+// main parses the command line and maps failures to exit codes (DESIGN.md):
+// 0 ok, 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
+#include "commands.hpp"
+
+#include "poecal/calib/error.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+constexpr int kUsage = 2;
+constexpr int kBadInput = 3;
+constexpr int kNotIdentifiable = 4;
+constexpr int kInternal = 1;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace poecal::app;
+  CLI::App app{"poecal: kinematic calibration of serial robots (product of exponentials, minimal parameters)"};
+  app.require_subcommand(1);
+  CalibrateOptions calibrate;
+  SimulateOptions simulate;
+  DemoOptions demo;
+  add_calibrate_command(app, calibrate);
+  add_simulate_command(app, simulate);
+  add_demo_command(app, demo);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kUsage;
+  }
+  try {
+    if (app.got_subcommand("calibrate")) return run_calibrate(calibrate);
+    if (app.got_subcommand("simulate")) return run_simulate(simulate);
+    if (app.got_subcommand("demo")) return run_demo(demo);
+  } catch (const poecal::InputError& e) {
+    fmt::print(stderr, "poecal: error: {}\n", e.what());
+    return kBadInput;
+  } catch (const poecal::NotIdentifiableError& e) {
+    fmt::print(stderr, "poecal: error: {}\n", e.what());
+    return kNotIdentifiable;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "poecal: internal error: {}\n", e.what());
+    return kInternal;
+  }
+  return kInternal;
+}

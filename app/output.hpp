@@ -1,0 +1,44 @@
+// What the app writes: output folders that appear complete or not at all, and
+// the before/after table it prints.
+#pragma once
+
+#include "poecal/calib/calibration.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poecal::app {
+
+/// Files are written into a staging folder beside the target and moved in by
+/// commit(), so a failed run leaves no half-written output and never replaces
+/// a good file with a broken one. An uncommitted staging folder is removed.
+class OutputDir {
+ public:
+  explicit OutputDir(std::filesystem::path target);
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  void write(const std::string& name, std::string_view content);
+  void commit();
+  const std::filesystem::path& target() const { return target_; }
+
+ private:
+  std::filesystem::path target_, staging_;
+  std::vector<std::string> files_;
+  bool committed_ = false;
+};
+
+/// Writes one file through a temporary name beside it and a rename.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+/// The before/after table of a calibration, in mm and mrad.
+void print_calibration_summary(std::FILE* out, const CalibrationResult& result);
+
+/// A warning for each parameter combination the data does not determine.
+void print_identifiability_warnings(std::FILE* out, const CalibrationResult& result);
+
+}  // namespace poecal::app

@@ -1,0 +1,55 @@
+#include "commands.hpp"
+#include "output.hpp"
+
+#include "poecal/calib/model_file.hpp"
+#include "poecal/calib/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+namespace poecal::app {
+
+void add_simulate_command(CLI::App& app, SimulateOptions& o) {
+  CLI::App* c = app.add_subcommand("simulate", "Write synthetic measurements of a robot with random kinematic errors");
+  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara) or model file (JSON)")->required();
+  c->add_option("--kind", o.kind, "pose, smr3 or point")->check(CLI::IsMember({"pose", "smr3", "point"}))->capture_default_str();
+  c->add_option("--poses", o.poses, "Number of poses")->check(CLI::Range(1, 100000000))->capture_default_str();
+  c->add_option("--noise", o.noise,
+                "none, uniform:A,B (+-A m, +-B rad per axis), gauss:SP,SR (sigmas) or smr:S (per SMR coordinate)")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            try {
+              parse_noise(s);
+              return std::string();
+            } catch (const std::exception& e) {
+              return std::string(e.what());
+            }
+          },
+          "SPEC"))
+      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the joint values and the noise")->capture_default_str();
+  c->add_option("--actual-seed", o.actual_seed, "Seed of the actual robot's kinematic errors")->capture_default_str();
+  c->add_option("--out", o.out, "Measurement CSV to write")->required();
+  c->add_option("--write-actual", o.write_actual, "Also write the simulated actual robot as a model file (JSON)");
+}
+
+int run_simulate(const SimulateOptions& o) {
+  const Model nominal = load_robot(o.robot);
+  const MeasurementKind kind = o.kind == "pose" ? MeasurementKind::pose
+                               : o.kind == "smr3" ? MeasurementKind::smr3
+                                                  : MeasurementKind::point;
+  const Model actual = perturbed_robot(nominal, o.actual_seed);
+  Random rng(o.seed);
+  const Eigen::MatrixXd joints = random_joints(nominal, o.poses, rng);
+  const MeasurementSet set = simulate_measurements(actual, joints, kind, parse_noise(o.noise), rng, o.out);
+  std::ostringstream csv;
+  write_measurements(csv, set);
+  write_file_atomically(o.out, csv.str());
+  if (!o.write_actual.empty()) write_file_atomically(o.write_actual, model_to_json(actual));
+  fmt::print("wrote {} {} poses of {} (actual seed {}, seed {}, noise {}) to {}\n", set.size(), o.kind, actual.name,
+             o.actual_seed, o.seed, o.noise, o.out);
+  return 0;
+}
+
+}  // namespace poecal::app
