@@ -68,7 +68,6 @@ constexpr double kSigmaFloor = 1e-13;
 /// squares and its redundancy n_g - tr(H_g).
 struct GroupSolve {
   Eigen::VectorXd x;
-  int rank = 0;
   std::vector<double> post_rss, redundancy;
 };
 
@@ -87,7 +86,6 @@ GroupSolve solve_groups(const std::vector<const StackedQr*>& groups, const std::
   cod.compute(A);
   GroupSolve s;
   s.x = cod.solve(b);
-  s.rank = static_cast<int>(cod.rank());
   // tr(H_g): the group's block of A A^+ (the full problem's hat matrix has the same traces).
   const Eigen::MatrixXd H = A * cod.pseudoInverse();
   for (int g = 0; g < G; ++g) {

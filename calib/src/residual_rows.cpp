@@ -44,7 +44,8 @@ RowPass::RowPass(const MinimalModel& model, const MeasurementSet& data)
 
 void RowPass::add_point_rows(Accumulator& acc, const Vec3& model_point, const Vec3& measured) {
   // d(f c) = dv + dw x (f c): rows J_v - hat(x) J_w.
-  Jp_.noalias() = J_.bottomRows<3>() - hat(model_point) * J_.topRows<3>();
+  Jp_ = J_.bottomRows<3>();
+  Jp_.noalias() -= hat(model_point) * J_.topRows<3>();  // in place: no temporary per pose
   const Vec3 y = measured - model_point;
   for (int r = 0; r < 3; ++r) acc.add(Jp_.row(r), y[r]);
 }

@@ -59,6 +59,41 @@ Json iterations_json(const std::vector<IterationRecord>& iterations) {
   return a;
 }
 
+Json vec3_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+Vec3 axis_direction(const Joint& j) {
+  return j.type == JointType::revolute ? Vec3(j.twist.head<3>()) : Vec3(j.twist.tail<3>());
+}
+
+Json axis_json(const Joint& j) {
+  Json a{{"direction", vec3_json(axis_direction(j))}};
+  if (j.type == JointType::revolute) a["point"] = vec3_json(joint_axis_point(j));
+  return a;
+}
+
+/// Each joint axis of both models in {S}, with the angle between their
+/// directions and, for revolute joints, the distance from the nominal axis
+/// point to the calibrated axis.
+Json axes_json(const Model& nominal, const Model& calibrated) {
+  Json axes = Json::array();
+  for (std::size_t i = 0; i < nominal.joints.size(); ++i) {
+    const Joint& n = nominal.joints[i];
+    const Joint& c = calibrated.joints[i];
+    const Vec3 wn = axis_direction(n), wc = axis_direction(c);
+    Json a{{"joint", i + 1},
+           {"type", n.type == JointType::revolute ? "revolute" : "prismatic"},
+           {"nominal", axis_json(n)},
+           {"calibrated", axis_json(c)},
+           {"angle_rad", std::atan2(wn.cross(wc).norm(), wn.dot(wc))}};
+    if (n.type == JointType::revolute) {
+      const Vec3 d = joint_axis_point(n) - joint_axis_point(c);
+      a["distance_m"] = (d - d.dot(wc) * wc).norm();
+    }
+    axes.push_back(a);
+  }
+  return axes;
+}
+
 }  // namespace
 
 std::string result_to_json(const CalibrationResult& r) {
@@ -86,6 +121,7 @@ std::string result_to_json(const CalibrationResult& r) {
   j["parameters"] = {{"eta", std::vector<double>(id.eta.begin(), id.eta.end())},
                      {"names", r.parameter_names},
                      {"identified", identified}};
+  j["axes"] = axes_json(r.nominal, r.calibrated);
   return j.dump(2) + "\n";
 }
 
