@@ -45,14 +45,19 @@ OutputDir::~OutputDir() {
 }
 
 void OutputDir::write(const std::string& name, std::string_view content) {
-  write_file(staging_ / name, content);
+  const fs::path path = staging_ / name;
+  fs::create_directories(path.parent_path());
+  write_file(path, content);
   files_.push_back(name);
 }
 
 void OutputDir::commit() {
-  fs::create_directories(target_);
-  for (const std::string& name : files_) fs::rename(staging_ / name, target_ / name);
-  fs::remove(staging_);
+  for (const std::string& name : files_) {
+    const fs::path destination = target_ / name;
+    fs::create_directories(destination.parent_path());
+    fs::rename(staging_ / name, destination);
+  }
+  fs::remove_all(staging_);
   committed_ = true;
 }
 

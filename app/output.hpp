@@ -22,6 +22,7 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
+  /// `name` may have folders ("figures/convergence.png").
   void write(const std::string& name, std::string_view content);
   void commit();
   const std::filesystem::path& target() const { return target_; }
