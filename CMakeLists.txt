@@ -26,6 +26,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(calib)
+add_subdirectory(render)
+add_subdirectory(reports)
 add_subdirectory(app)
 
 if(POECAL_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #include "calibrate_command.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "report_output.hpp"
 
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/model_file.hpp"
@@ -47,6 +48,7 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   c->add_option("--max-iterations", o.max_iterations, "Most updates of the parameters")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
 }
 
@@ -59,15 +61,18 @@ IdentificationOptions identification_options(const CalibrateOptions& o) {
 }
 
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
-                        const IdentificationOptions& options, const std::string& out) {
+                        const IdentificationOptions& options, const std::string& out, bool report) {
   const CalibrationResult result = calibrate(nominal, calibration, verification, options);
   OutputDir dir(out);
-  dir.write("result.json", result_to_json(result));
+  const std::string result_json = result_to_json(result);
+  dir.write("result.json", result_json);
   dir.write("calibrated.json", model_to_json(result.calibrated));
+  if (report) write_report(dir, result_json, {});
   dir.commit();
-  print_identifiability_warnings(stderr, result);
+  print_warnings(stderr, result);
   print_calibration_summary(stdout, result);
   fmt::print("wrote {}/result.json and {}/calibrated.json\n", dir.target().string(), dir.target().string());
+  if (report) fmt::print("wrote {}/report.pdf and {}/figures/\n", dir.target().string(), dir.target().string());
   return 0;
 }
 
@@ -77,7 +82,7 @@ int run_calibrate(const CalibrateOptions& o) {
   std::optional<MeasurementSet> verification;
   if (!o.verification.empty()) verification = read_measurements(o.verification);
   return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr,
-                             identification_options(o), o.out);
+                             identification_options(o), o.out, !o.no_report);
 }
 
 }  // namespace poecal::app

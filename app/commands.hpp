@@ -18,6 +18,7 @@ struct CalibrateOptions {
   std::string method = "ml";
   std::string sigma;         // "SP,SR" or empty
   int max_iterations = 20;
+  bool no_report = false;
   std::string out = "poecal-out";
 };
 
@@ -34,14 +35,24 @@ struct SimulateOptions {
 
 struct DemoOptions {
   std::string out = "poecal-demo";
+  bool no_report = false;
+};
+
+struct ReportCommandOptions {
+  std::string result;  // path of a result.json
+  std::string out;
+  int dpi = 150;
+  bool svg = false;
 };
 
 void add_calibrate_command(CLI::App& app, CalibrateOptions& options);
 void add_simulate_command(CLI::App& app, SimulateOptions& options);
 void add_demo_command(CLI::App& app, DemoOptions& options);
+void add_report_command(CLI::App& app, ReportCommandOptions& options);
 
 int run_calibrate(const CalibrateOptions& options);
 int run_simulate(const SimulateOptions& options);
 int run_demo(const DemoOptions& options);
+int run_report(const ReportCommandOptions& options);
 
 }  // namespace poecal::app

@@ -15,6 +15,7 @@ namespace poecal::app {
 void add_demo_command(CLI::App& app, DemoOptions& o) {
   CLI::App* c = app.add_subcommand("demo", "Calibrate the bundled UR5 data set (assets/demo) and write the results");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
+  c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
 }
 
 namespace {
@@ -31,7 +32,7 @@ int run_demo(const DemoOptions& o) {
              kDemoVerificationName);
   const MeasurementSet calibration = parse_embedded(demo_calibration_csv(), kDemoCalibrationName);
   const MeasurementSet verification = parse_embedded(demo_verification_csv(), kDemoVerificationName);
-  return calibrate_and_write(*builtin_robot("ur5"), calibration, &verification, IdentificationOptions{}, o.out);
+  return calibrate_and_write(*builtin_robot("ur5"), calibration, &verification, IdentificationOptions{}, o.out, !o.no_report);
 }
 
 }  // namespace poecal::app

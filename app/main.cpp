@@ -2,6 +2,7 @@
 // main parses the command line and maps failures to exit codes (DESIGN.md):
 // 0 ok, 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
 #include "commands.hpp"
+#include "render_command.hpp"
 
 #include "poecal/calib/error.hpp"
 
@@ -27,9 +28,13 @@ int main(int argc, char** argv) {
   CalibrateOptions calibrate;
   SimulateOptions simulate;
   DemoOptions demo;
+  ReportCommandOptions report;
   add_calibrate_command(app, calibrate);
   add_simulate_command(app, simulate);
   add_demo_command(app, demo);
+  RenderCommandOptions render;
+  add_render_command(app, render);
+  add_report_command(app, report);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +45,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("calibrate")) return run_calibrate(calibrate);
     if (app.got_subcommand("simulate")) return run_simulate(simulate);
     if (app.got_subcommand("demo")) return run_demo(demo);
+    if (app.got_subcommand("render")) return run_render(render);
+    if (app.got_subcommand("report")) return run_report(report);
   } catch (const poecal::InputError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kBadInput;

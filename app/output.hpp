@@ -39,7 +39,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// The before/after table of a calibration, in mm and mrad.
 void print_calibration_summary(std::FILE* out, const CalibrationResult& result);
 
-/// A warning for each parameter combination the data does not determine.
-void print_identifiability_warnings(std::FILE* out, const CalibrationResult& result);
+/// Warnings: not converged, and each parameter combination the data does not determine.
+void print_warnings(std::FILE* out, const CalibrationResult& result);
 
 }  // namespace poecal::app

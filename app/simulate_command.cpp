@@ -20,7 +20,7 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o) {
       ->check(CLI::Validator(
           [](std::string& s) {
             try {
-              parse_noise(s);
+              parse_noise(s, "");
               return std::string();
             } catch (const std::exception& e) {
               return std::string(e.what());
@@ -47,7 +47,7 @@ int run_simulate(const SimulateOptions& o) {
   write_measurements(csv, set);
   write_file_atomically(o.out, csv.str());
   if (!o.write_actual.empty()) write_file_atomically(o.write_actual, model_to_json(actual));
-  fmt::print("wrote {} {} poses of {} (actual seed {}, seed {}, noise {}) to {}\n", set.size(), o.kind, actual.name,
+  fmt::print("wrote {} poses of {} data of {} (actual seed {}, seed {}, noise {}) to {}\n", set.size(), o.kind, actual.name,
              o.actual_seed, o.seed, o.noise, o.out);
   return 0;
 }

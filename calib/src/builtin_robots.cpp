@@ -1,8 +1,11 @@
 // The built-in robots, with exactly the nominal values of DESIGN.md (Robots).
 #include "poecal/calib/model.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace poecal {
 
@@ -15,11 +18,30 @@ struct DhRow {
   double a, alpha, d, offset, sign;
 };
 
+/// The meshes in assets/meshes/<robot>/ are authored in DH frame i of their
+/// link (assets/meshes/README.md), so each is placed at that frame at q = 0.
+std::vector<LinkVisual> dh_link_visuals(const std::string& name, const DhTable& table) {
+  std::vector<LinkVisual> visuals;
+  DhTable prefix = table;
+  prefix.tool = SE3::identity();
+  for (std::size_t i = 0; i <= table.joints.size(); ++i) {
+    prefix.joints.assign(table.joints.begin(), table.joints.begin() + static_cast<std::ptrdiff_t>(i));
+    LinkVisual v;
+    v.link = static_cast<int>(i);
+    v.mesh = fmt::format("{}meshes/{}/link{}.obj", kAssetsScheme, name, i);
+    v.origin = dh_forward_kinematics(prefix, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(i)));
+    visuals.push_back(std::move(v));
+  }
+  return visuals;
+}
+
 Model make_dh_robot(std::string name, std::initializer_list<DhRow> rows) {
   DhTable table;
   for (const DhRow& r : rows)
     table.joints.push_back({r.type, r.a, r.alpha, r.d, r.offset, r.sign, default_limits(r.type)});
-  return model_from_dh(std::move(name), table);
+  Model model = model_from_dh(name, table);
+  model.visuals = dh_link_visuals(name, table);
+  return model;
 }
 
 constexpr JointType R = JointType::revolute;

@@ -159,14 +159,15 @@ Rows Identifier::rows_of(Method method) const {
 
 void Identifier::check_equation_count() const {
   const Rows rows = rows_of(options_.method);
-  // MIM solves its two halves separately, each from three rows per pose.
-  const int per_pose = rows == Rows::rotation ? 6 : detail::rows_per_pose(rows);
+  // MIM solves its two halves separately, each from three rows per pose; the
+  // nine coordinates of three points on one rigid body carry six independent equations.
+  const int per_pose = rows == Rows::rotation || rows == Rows::smr_points ? 6 : detail::rows_per_pose(rows);
   const auto equations = static_cast<std::size_t>(per_pose) * data_.size();
   const auto n = active_.size();
   if (equations > n) return;
   throw NotIdentifiableError(fmt::format(
-      "{}: {} poses give {} equations for {} parameters; at least {} {} poses are needed", data_.source,
-      data_.size(), equations, n, n / static_cast<std::size_t>(per_pose) + 1, kind_name(data_.kind)));
+      "{}: {} poses of {} data give {} independent equations for {} parameters; at least {} poses are needed",
+      data_.source, data_.size(), kind_name(data_.kind), equations, n, n / static_cast<std::size_t>(per_pose) + 1));
 }
 
 IterationRecord Identifier::record(const ErrorSums& e, int index) const {
@@ -250,6 +251,7 @@ Identifiability Identifier::identifiability() {
 }
 
 IdentificationResult Identifier::run() {
+  check_joint_count(data_, model_.nominal());
   check_equation_count();
   if (options_.sigma) sigma_ = {options_.sigma->position, options_.sigma->orientation};
   const Method method = options_.method;

@@ -411,6 +411,7 @@ MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
   MeasurementSet set;
   set.source = source;
   set.kind = layout.kind;
+  set.header_line = header_line;
   std::vector<double> joints;  // pose-major, so it maps onto the dof x m matrix
   while (reader.next_content(line)) {
     split_fields(line, fields);
@@ -450,7 +451,7 @@ void write_measurements(std::ostream& out, const MeasurementSet& set) {
 
 void check_joint_count(const MeasurementSet& set, const Model& model) {
   if (set.dof() == model.dof()) return;
-  throw_input_error(set.source, 0, "", "expected {} joint columns q1..q{} for robot '{}', found {}",
+  throw_input_error(set.source, set.header_line, "", "header: expected {} joint columns q1..q{} for robot '{}', found {}",
                     model.dof(), model.dof(), model.name, set.dof());
 }
 

@@ -286,6 +286,58 @@ double read_optional_number(const Node& parent, std::string_view key) {
 }
 
 // ---------------------------------------------------------------------------
+// Link visuals
+
+/// Meshes beside a model file move with it; "assets://" paths and absolute
+/// ones are kept as written.
+std::string resolve_mesh_path(const std::string& mesh, const std::string& source) {
+  if (mesh.starts_with(kAssetsScheme) || std::filesystem::path(mesh).is_absolute()) return mesh;
+  return (std::filesystem::path(source).parent_path() / mesh).lexically_normal().string();
+}
+
+int read_link_index(const Node& node, int dof) {
+  const double link = read_number(node);
+  if (link != std::floor(link) || link < 0 || link > dof)
+    node.fail("expected a link index from 0 (the base) to {} (the last joint), found {}", dof, link);
+  return static_cast<int>(link);
+}
+
+LinkVisual read_visual(const Node& node, int dof, const std::string& source) {
+  node.expect_object();
+  node.expect_only_keys({"link", "mesh", "origin", "scale", "color"});
+  LinkVisual v;
+  v.link = read_link_index(node.at("link"), dof);
+  const Node mesh = node.at("mesh");
+  v.mesh = read_string(mesh);
+  if (v.mesh.empty()) mesh.fail("expected a mesh file path, found an empty string");
+  v.mesh = resolve_mesh_path(v.mesh, source);
+  v.origin = read_optional_pose(node, "origin");
+  if (const auto scale = node.find("scale")) {
+    v.scale = read_vec3(*scale);
+    if ((v.scale.array() <= 0).any())
+      scale->fail("expected three positive scale factors, found [{}, {}, {}]", v.scale.x(), v.scale.y(),
+                  v.scale.z());
+  }
+  if (const auto color = node.find("color")) {
+    const auto c = read_numbers<4>(*color);
+    const Vec4 rgba(c[0], c[1], c[2], c[3]);
+    if ((rgba.array() < 0).any() || (rgba.array() > 1).any())
+      color->fail("expected RGBA values in [0, 1], found [{}, {}, {}, {}]", c[0], c[1], c[2], c[3]);
+    v.color = rgba;
+  }
+  return v;
+}
+
+std::vector<LinkVisual> read_visuals(const Node& root, int dof, const std::string& source) {
+  const auto node = root.find("visuals");
+  if (!node) return {};
+  if (!node->value().is_array()) node->fail_expected("an array of link visuals");
+  std::vector<LinkVisual> visuals;
+  for (std::size_t i = 0; i < node->value().size(); ++i) visuals.push_back(read_visual(node->element(i), dof, source));
+  return visuals;
+}
+
+// ---------------------------------------------------------------------------
 // Model parts
 
 std::vector<Node> read_joint_nodes(const Node& root) {
@@ -328,7 +380,7 @@ Joint read_poe_joint(const Node& node) {
 }
 
 Model read_dh_model(const Node& root, DhConvention convention, std::string name) {
-  root.expect_only_keys({"schema", "name", "convention", "joints", "base", "tool"});
+  root.expect_only_keys({"schema", "name", "convention", "joints", "base", "tool", "visuals"});
   DhTable table;
   table.convention = convention;
   for (const Node& joint : read_joint_nodes(root)) table.joints.push_back(read_dh_joint(joint));
@@ -338,7 +390,7 @@ Model read_dh_model(const Node& root, DhConvention convention, std::string name)
 }
 
 Model read_poe_model(const Node& root, std::string name) {
-  root.expect_only_keys({"schema", "name", "convention", "joints", "home"});
+  root.expect_only_keys({"schema", "name", "convention", "joints", "home", "visuals"});
   Model model;
   model.name = std::move(name);
   for (const Node& joint : read_joint_nodes(root)) model.joints.push_back(read_poe_joint(joint));
@@ -362,10 +414,13 @@ Model read_model(const Node& root, const std::string& source) {
   check_schema(root);
   std::string name = read_name(root, source);
   const Node convention = root.at("convention");
-  if (convention.value() == "dh") return read_dh_model(root, DhConvention::standard, std::move(name));
-  if (convention.value() == "mdh") return read_dh_model(root, DhConvention::modified, std::move(name));
-  if (convention.value() == "poe") return read_poe_model(root, std::move(name));
-  convention.fail_expected("\"dh\", \"mdh\" or \"poe\"");
+  Model model;
+  if (convention.value() == "dh") model = read_dh_model(root, DhConvention::standard, std::move(name));
+  else if (convention.value() == "mdh") model = read_dh_model(root, DhConvention::modified, std::move(name));
+  else if (convention.value() == "poe") model = read_poe_model(root, std::move(name));
+  else convention.fail_expected("\"dh\", \"mdh\" or \"poe\"");
+  model.visuals = read_visuals(root, model.dof(), source);
+  return model;
 }
 
 // ---------------------------------------------------------------------------
@@ -423,6 +478,17 @@ ordered_json poe_model_json(const Model& model) {
   out["joints"] = ordered_json::array();
   for (const Joint& j : model.joints) out["joints"].push_back(poe_joint_json(j));
   out["home"] = pose_json(model.home);
+  return out;
+}
+
+ordered_json visuals_json(const std::vector<LinkVisual>& visuals) {
+  ordered_json out = ordered_json::array();
+  for (const LinkVisual& v : visuals) {
+    ordered_json item = {{"link", v.link}, {"mesh", v.mesh}, {"origin", pose_json(v.origin)},
+                         {"scale", vec_json(v.scale)}};
+    if (v.color) item["color"] = vec_json(*v.color);
+    out.push_back(std::move(item));
+  }
   return out;
 }
 
@@ -492,7 +558,8 @@ std::string model_to_json(const Model& model) {
     throw std::invalid_argument(
         fmt::format("model_to_json: model '{}' has a non-finite twist, home pose or limit", model.name));
   const bool write_dh = model.dh && dh_table_describes(model, *model.dh);
-  const ordered_json out = write_dh ? dh_model_json(model, *model.dh) : poe_model_json(model);
+  ordered_json out = write_dh ? dh_model_json(model, *model.dh) : poe_model_json(model);
+  if (!model.visuals.empty()) out["visuals"] = visuals_json(model.visuals);
   return out.dump(2) + "\n";
 }
 

@@ -12,9 +12,9 @@ namespace poecal {
 namespace {
 
 [[noreturn]] void bad_noise(std::string_view spec, std::string_view option) {
-  throw InputError(fmt::format("{}: invalid noise '{}': expected none, uniform:A,B, gauss:SP,SR or smr:S "
+  throw InputError(fmt::format("{}invalid noise '{}': expected none, uniform:A,B, gauss:SP,SR or smr:S "
                                "(metres and radians, non-negative)",
-                               option, spec));
+                               option.empty() ? "" : fmt::format("{}: ", option), spec));
 }
 
 std::vector<double> parse_values(std::string_view list, std::string_view spec, std::string_view option) {
@@ -74,7 +74,9 @@ Model perturbed_dh(const Model& nominal, Random& rng, const KinematicErrors& e) 
   }
   t.base = random_error(rng, e) * t.base;
   t.tool = t.tool * random_error(rng, e);
-  return model_from_dh(nominal.name + "-actual", t);
+  Model m = model_from_dh(nominal.name + "-actual", t);
+  m.visuals = nominal.visuals;  // drawn with the nominal's meshes
+  return m;
 }
 
 Model perturbed_poe(const Model& nominal, Random& rng, const KinematicErrors& e) {

@@ -3,5 +3,10 @@
 # tests/bench/process_bench.sh times the real `poecal calibrate` process.
 find_package(benchmark REQUIRED)
 
+# The heap counters replace malloc in the bench binary, which valgrind cannot
+# run: turn them off for a callgrind build.
+option(POECAL_BENCH_COUNT_HEAP "Count heap use in poecal_bench (replaces malloc; off for valgrind)" ON)
+
 add_executable(poecal_bench bench_calib.cpp)
 target_link_libraries(poecal_bench PRIVATE poecal::calib benchmark::benchmark poecal_warnings)
+target_compile_definitions(poecal_bench PRIVATE POECAL_BENCH_COUNT_HEAP=$<BOOL:${POECAL_BENCH_COUNT_HEAP}>)

@@ -92,7 +92,7 @@ TEST(Identification, TooFewPosesIsNotIdentifiable) {
     identify(MinimalModel(nominal), s.calibration, {});
     FAIL() << "expected NotIdentifiableError";
   } catch (const NotIdentifiableError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("5 poses give 30 equations for 30 parameters; at least 6 pose poses are needed"));
+    EXPECT_THAT(e.what(), HasSubstr("cal.csv: 5 poses of pose data give 30 independent equations for 30 parameters; at least 6 poses are needed"));
   }
 }
 

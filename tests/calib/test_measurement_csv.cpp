@@ -500,7 +500,7 @@ TEST(MeasurementErrors, JointCountNotMatchingTheRobot) {
   model.joints.resize(6);
   MeasurementSet set = parse("q1,q2,q3,q4,q5,x,y,z\n1,2,3,4,5,6,7,8\n");
   EXPECT_EQ(input_error_message([&] { check_joint_count(set, model); }),
-            "cal.csv: expected 6 joint columns q1..q6 for robot 'ur5', found 5");
+            "cal.csv:1: header: expected 6 joint columns q1..q6 for robot 'ur5', found 5");
   model.joints.resize(5);
   EXPECT_NO_THROW(check_joint_count(set, model));
 }

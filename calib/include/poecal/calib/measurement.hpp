@@ -34,6 +34,7 @@ struct MeasurementSet {
   std::vector<SE3> poses;        // m
   std::vector<SmrPoints> smr;    // m for smr3 data, empty otherwise
   std::vector<std::size_t> lines;  // source line of each pose
+  std::size_t header_line = 1;
 
   std::size_t size() const { return poses.size(); }
   int dof() const { return static_cast<int>(joints.rows()); }

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace poecal {
@@ -61,6 +62,21 @@ struct DhTable {
 /// POE conversion).
 SE3 dh_forward_kinematics(const DhTable& table, const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// A mesh drawn with one link of a robot. Link i's mesh is placed at
+/// exp(hat(xi_1) q_1) ... exp(hat(xi_i) q_i) origin, so a calibrated or actual
+/// model moves the same meshes with its own twists. Paths starting with
+/// "assets://" name files in poecal's assets folder (the built-in robots);
+/// model files resolve other relative paths against their own folder.
+inline constexpr std::string_view kAssetsScheme = "assets://";
+
+struct LinkVisual {
+  int link = 0;  // 0: the base; i: moves with joint i
+  std::string mesh;
+  SE3 origin;    // pose of the mesh in {S} at q = 0
+  Vec3 scale = Vec3::Ones();
+  std::optional<Vec4> color;  // RGBA in [0, 1], instead of the mesh's own colours
+};
+
 /// A nominal POE model: f(q) = exp(hat(xi_1) q_1) ... exp(hat(xi_n) q_n) f(0).
 /// `dh` keeps the table a model was made from, so simulations can perturb the
 /// geometry the user knows.
@@ -69,6 +85,7 @@ struct Model {
   std::vector<Joint> joints;
   SE3 home;
   std::optional<DhTable> dh;
+  std::vector<LinkVisual> visuals;
 
   int dof() const { return static_cast<int>(joints.size()); }
   int revolute_count() const;

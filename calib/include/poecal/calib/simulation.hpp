@@ -26,7 +26,7 @@ struct NoiseModel {
   double orientation = 0;
 };
 
-/// Parses a --noise value; InputError naming `option` on a bad spec.
+/// Parses a --noise value; InputError naming `option` (if not empty) on a bad spec.
 NoiseModel parse_noise(std::string_view spec, std::string_view option = "--noise");
 
 /// Standard deviations of the kinematic errors of a simulated actual robot.

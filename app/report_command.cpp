@@ -1,0 +1,57 @@
+// `poecal report`: re-draws the report of an earlier run from its result.json.
+#include "commands.hpp"
+#include "output.hpp"
+#include "report_output.hpp"
+
+#include "poecal/calib/error.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace poecal::app {
+
+std::size_t write_report(OutputDir& dir, std::string_view result_json, const std::vector<reports::ReportImage>& images,
+                         const reports::ReportOptions& options, std::string_view source) {
+  const reports::ResultData result = reports::parse_result(result_json, source);
+  const std::vector<reports::ReportFile> files = reports::make_report(result, images, options);
+  for (const reports::ReportFile& f : files) dir.write(f.name, f.content);
+  return files.size();
+}
+
+void add_report_command(CLI::App& app, ReportCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("report", "Draw report.pdf and figures/*.png from a result.json");
+  c->add_option("--result", o.result, "result.json written by calibrate or demo")->required()->check(CLI::ExistingFile);
+  c->add_option("--out", o.out, "Output folder")->required();
+  c->add_option("--dpi", o.dpi, "Resolution of the PNG figures")->check(CLI::IsMember({150, 300}))->capture_default_str();
+  c->add_flag("--svg", o.svg, "Also write each figure as SVG");
+}
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(fmt::format("cannot read '{}'", path));
+  return text.str();
+}
+
+}  // namespace
+
+int run_report(const ReportCommandOptions& o) {
+  const std::string json = read_text(o.result);
+  OutputDir dir(o.out);
+  std::size_t count = 0;
+  try {
+    count = write_report(dir, json, {}, {.dpi = o.dpi, .png = true, .svg = o.svg}, o.result);
+  } catch (const reports::ResultFormatError& e) {
+    throw InputError(e.what());  // a bad result.json is bad input (exit code 3)
+  }
+  dir.commit();
+  fmt::print("wrote {}/report.pdf and {} figure files\n", dir.target().string(), count - 1);
+  return 0;
+}
+
+}  // namespace poecal::app

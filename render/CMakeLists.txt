@@ -1,0 +1,29 @@
+find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_library(poecal_render
+  src/assets.cpp
+  src/camera.cpp
+  src/draw_list.cpp
+  src/figures.cpp
+  src/gpu_mesh.cpp
+  src/magnify.cpp
+  src/mesh_loader.cpp
+  src/osmesa_context.cpp
+  src/png.cpp
+  src/primitives.cpp
+  src/renderer.cpp
+  src/scene.cpp
+  src/shaders.cpp
+)
+add_library(poecal::render ALIAS poecal_render)
+target_include_directories(poecal_render PUBLIC include PRIVATE src)
+# Built-in robots name their meshes "assets://..."; POECAL_ASSETS_DIR overrides this.
+target_compile_definitions(poecal_render PRIVATE POECAL_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Only libOSMesa: it exports the GL entry points itself (src/gl.hpp); libGL
+# would route them through GLX.
+target_link_libraries(poecal_render
+  PUBLIC poecal::calib
+  PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::CAIRO fmt::fmt poecal_warnings)

@@ -1,0 +1,58 @@
+// The offscreen renderer: an OSMesa OpenGL 3.3 core context (llvmpipe, no
+// window system) with its shaders and loaded meshes, owned by one object.
+#pragma once
+
+#include "poecal/render/camera.hpp"
+#include "poecal/render/image.hpp"
+#include "poecal/render/scene.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace poecal::render {
+
+enum class Background { white, transparent };
+
+/// overlay: every robot in one view (see-through where opacity < 1, with
+/// correct depth between robots); side_by_side: one panel per robot, all with
+/// the same camera.
+enum class Layout { overlay, side_by_side };
+
+struct RenderOptions {
+  int width = 1280, height = 960;
+  View view = View::iso;
+  Background background = Background::white;
+  Layout layout = Layout::overlay;
+};
+
+/// Renders scenes. Creating one makes the GL context (a RenderError when
+/// OSMesa cannot give an OpenGL 3.3 core profile); meshes are loaded once per
+/// Renderer. Use it from one thread at a time.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// The same scene and options give the same pixels. Meshes that are missing
+  /// or unreadable are an InputError naming the file.
+  Image render(const Scene& scene, const RenderOptions& options);
+
+  /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The GL context or a GL resource could not be made (exit code 1: the
+/// system, not the user's input).
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace poecal::render

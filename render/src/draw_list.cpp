@@ -1,0 +1,132 @@
+#include "draw_list.hpp"
+
+#include "poecal/calib/error.hpp"
+#include "poecal/render/assets.hpp"
+#include "primitives.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+
+namespace poecal::render {
+
+namespace {
+
+constexpr double kTriadFraction = 0.10;   // of the robots' bounding-box diagonal
+constexpr double kMarkerFraction = 0.012;
+constexpr double kTriadOriginRadius = 0.07;  // of the triad length
+constexpr double kToolRegion = 1.25;         // tool close-up: this many triad lengths around each tool
+const Eigen::Vector4f kDefaultMeshColor(0.70f, 0.70f, 0.70f, 1.0f);
+
+Eigen::Vector4f rgba(const Rgb& c) {
+  return {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f};
+}
+
+Eigen::Matrix4d scaled(const SE3& pose, const Vec3& scale) {
+  Eigen::Matrix4d m = pose.matrix();
+  m.topLeftCorner<3, 3>() *= scale.asDiagonal();
+  return m;
+}
+
+void add_points(std::vector<Vec3>& points, const GpuMesh& mesh, const Eigen::Matrix4d& model) {
+  for (const Eigen::Vector3f& p : mesh.positions)
+    points.push_back(model.topLeftCorner<3, 3>() * p.cast<double>() + model.topRightCorner<3, 1>());
+}
+
+/// Rotations taking the arrow's +z onto x, y and z.
+const std::array<Mat3, 3>& axis_rotations() {
+  static const std::array<Mat3, 3> r{Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()).toRotationMatrix(),
+                                     Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()).toRotationMatrix(),
+                                     Mat3::Identity()};
+  return r;
+}
+
+void add_triad(DrawList& list, MeshCache& meshes, const SE3& pose, double length,
+               const Eigen::Vector4f& origin_color) {
+  static const std::array<Rgb, 3> colors{kAxisXColor, kAxisYColor, kAxisZColor};
+  auto& layer = list.layers.back();
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Matrix4d model = scaled(pose * SE3{axis_rotations()[static_cast<std::size_t>(a)], Vec3::Zero()},
+                                         Vec3::Constant(length));
+    layer.push_back({&meshes.arrow(), model, rgba(colors[static_cast<std::size_t>(a)]), 1.0f});
+    add_points(list.points, meshes.arrow(), model);
+  }
+  layer.push_back({&meshes.sphere(), scaled(pose, Vec3::Constant(kTriadOriginRadius * length)), origin_color, 1.0f});
+  for (int a = 0; a < 3; ++a)
+    for (const double s : {-kToolRegion, kToolRegion}) list.tool_points.push_back(pose.p + s * length * Vec3::Unit(a));
+}
+
+double diagonal(const std::vector<Vec3>& points) {
+  if (points.empty()) return 1;
+  Vec3 lo = points.front(), hi = points.front();
+  for (const Vec3& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return std::max((hi - lo).norm(), 1e-3);
+}
+
+}  // namespace
+
+const GpuMesh& MeshCache::file(const std::string& path) {
+  auto& slot = files_[path];
+  if (!slot) slot = std::make_unique<GpuMesh>(load_mesh(path));
+  return *slot;
+}
+
+const GpuMesh& MeshCache::arrow() {
+  if (!arrow_) arrow_ = std::make_unique<GpuMesh>(arrow_mesh());
+  return *arrow_;
+}
+
+const GpuMesh& MeshCache::sphere() {
+  if (!sphere_) sphere_ = std::make_unique<GpuMesh>(sphere_mesh());
+  return *sphere_;
+}
+
+DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
+  DrawList list;
+  for (const RobotInstance& robot : scene.robots) {
+    if (robot.joints.size() != robot.model.dof())
+      throw InputError(fmt::format("robot '{}' has {} joints, but {} joint values were given", robot.model.name,
+                                   robot.model.dof(), robot.joints.size()));
+    const std::vector<SE3> motions = link_motions(robot.model, robot.joints);
+    auto& layer = list.layers.emplace_back();
+    for (const LinkVisual& v : robot.model.visuals) {
+      if (v.link < 0 || v.link > robot.model.dof())
+        throw InputError(fmt::format("robot '{}': a visual of link {} (expected 0 to {})", robot.model.name, v.link,
+                                     robot.model.dof()));
+      const GpuMesh& mesh = meshes.file(resolve_asset_path(v.mesh).string());
+      DrawItem item{&mesh, scaled(motions[static_cast<std::size_t>(v.link)] * v.origin, v.scale), kDefaultMeshColor,
+                    static_cast<float>(robot.opacity)};
+      if (robot.color) item.tint = rgba(*robot.color);
+      else if (v.color) item.tint = v.color->cast<float>();
+      else if (mesh.has_colors) item.tint = Eigen::Vector4f::Constant(-1);
+      layer.push_back(item);
+      add_points(list.points, mesh, item.model);
+    }
+  }
+  const double size = diagonal(list.points);
+  const double triad = scene.triad_length > 0 ? scene.triad_length : kTriadFraction * size;
+  const double marker = scene.marker_radius > 0 ? scene.marker_radius : kMarkerFraction * size;
+  list.triad_length = triad;
+  list.marker_radius = marker;
+  list.layers.emplace_back();
+  for (const RobotInstance& robot : scene.robots)
+    if (robot.tool_frame)
+      add_triad(list, meshes, forward_kinematics(robot.model, robot.joints), triad,
+                robot.color ? rgba(*robot.color) : kDefaultMeshColor);
+  for (const Marker& m : scene.markers) {
+    const Eigen::Matrix4d model = scaled(SE3{Mat3::Identity(), m.position}, Vec3::Constant(marker));
+    list.layers.back().push_back({&meshes.sphere(), model, rgba(m.color), 1.0f});
+    add_points(list.points, meshes.sphere(), model);
+    if (m.orientation) add_triad(list, meshes, SE3{*m.orientation, m.position}, 0.8 * triad, rgba(m.color));
+    for (int a = 0; a < 3; ++a)
+      for (const double s : {-kToolRegion, kToolRegion}) list.tool_points.push_back(m.position + s * triad * Vec3::Unit(a));
+  }
+  if (list.layers.back().empty()) list.layers.pop_back();
+  return list;
+}
+
+}  // namespace poecal::render

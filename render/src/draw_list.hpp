@@ -1,0 +1,43 @@
+// A scene turned into what GL draws: per layer, meshes with their model
+// matrices and colours; and the points the camera must show.
+#pragma once
+
+#include "gpu_mesh.hpp"
+#include "poecal/render/scene.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace poecal::render {
+
+/// Meshes loaded once per renderer, by resolved path.
+class MeshCache {
+ public:
+  const GpuMesh& file(const std::string& path);
+  const GpuMesh& arrow();
+  const GpuMesh& sphere();
+
+ private:
+  std::map<std::string, std::unique_ptr<GpuMesh>> files_;
+  std::unique_ptr<GpuMesh> arrow_, sphere_;
+};
+
+struct DrawItem {
+  const GpuMesh* mesh = nullptr;
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  Eigen::Vector4f tint{-1, -1, -1, -1};  // alpha < 0: the mesh's own colours
+  float opacity = 1;
+};
+
+struct DrawList {
+  std::vector<std::vector<DrawItem>> layers;  // one per robot, then one for triads and markers
+  std::vector<Vec3> points;                   // everything drawn
+  std::vector<Vec3> tool_points;              // the region of the tool close-up
+  double triad_length = 0, marker_radius = 0;  // as drawn
+};
+
+DrawList build_draw_list(const Scene& scene, MeshCache& meshes);
+
+}  // namespace poecal::render

@@ -1,0 +1,106 @@
+// The content of result.json (schema poecal.result/1, DESIGN.md) as the report
+// reads it. Values stay in the file's units (metres, radians); the pages
+// convert them for display through format.hpp only.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace poecal::reports {
+
+/// result.json is not valid JSON or lacks a key the report needs.
+class ResultFormatError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ErrorSummary {
+  double mean = 0, max = 0, rms = 0;
+};
+
+struct SetStatistics {
+  ErrorSummary position_m;
+  std::optional<ErrorSummary> orientation_rad;  // absent for point data
+};
+
+struct PoseErrors {
+  std::vector<double> position_m;
+  std::vector<double> orientation_rad;  // empty for point data
+};
+
+struct SetResult {
+  std::string file, kind;
+  int poses = 0;
+  SetStatistics before, after;
+  PoseErrors per_pose_before, per_pose_after;
+  bool has_orientation() const { return before.orientation_rad.has_value(); }
+};
+
+struct IterationRecord {
+  int index = 0;
+  double position_rms_m = 0;
+  std::optional<double> orientation_rms_rad;
+};
+
+struct UnidentifiableCombination {
+  double singular_value = 0;
+  std::vector<std::pair<std::string, double>> terms;  // parameter name, weight
+};
+
+struct Identifiability {
+  int rank = 0;
+  std::optional<double> condition_number;  // null in the file when singular
+  std::vector<double> singular_values;
+  std::vector<UnidentifiableCombination> unidentifiable;
+};
+
+struct Parameters {
+  std::vector<double> eta;
+  std::vector<std::string> names;
+  std::vector<bool> identified;
+};
+
+struct JointAxisPair {
+  int joint = 0;
+  std::string type;  // "revolute" or "prismatic"
+  std::array<double, 3> nominal_direction{}, calibrated_direction{};
+  std::optional<std::array<double, 3>> nominal_point, calibrated_point;  // revolute only
+  double angle_rad = 0;
+  std::optional<double> distance_m;  // revolute only
+};
+
+struct Noise {
+  bool estimated = false;
+  std::optional<double> position_m, orientation_rad;
+};
+
+struct RobotInfo {
+  std::string name;
+  int dof = 0, revolute = 0, prismatic = 0;
+};
+
+struct ResultData {
+  RobotInfo robot;
+  std::string method;
+  int parameter_count = 0;
+  bool converged = false;
+  std::string stop_reason;
+  std::vector<IterationRecord> iterations;  // index 0: the nominal model
+  SetResult calibration;
+  std::optional<SetResult> verification;
+  Identifiability identifiability;
+  Noise noise;
+  Parameters parameters;
+  std::vector<JointAxisPair> axes;
+};
+
+/// Parses result.json text; throws ResultFormatError naming the missing or
+/// malformed key. `source` names the file in messages.
+ResultData parse_result(std::string_view json_text, std::string_view source = "result.json");
+
+}  // namespace poecal::reports

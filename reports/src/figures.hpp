@@ -1,0 +1,50 @@
+// The report's figures, one per page: what each shows is in its page_*.cpp.
+// A figure draws in points into [0, theme::kFigureWidth] x [0, height]; the
+// PDF places it on an A4 page under a title, a PNG or SVG holds it alone.
+#pragma once
+
+#include "canvas.hpp"
+#include "scale.hpp"
+#include "surfaces.hpp"
+
+#include "poecal/reports/report.hpp"
+#include "poecal/reports/result_data.hpp"
+
+#include <string>
+#include <vector>
+
+namespace poecal::reports {
+
+struct Figure {
+  std::string name;     // file stem in figures/
+  std::string title;    // page heading
+  std::string caption;  // below the figure on the page (pango markup)
+  double height = 0;
+  DrawFunction draw;
+  bool write_file = true;  // false: only on the page (no data, or the renders themselves)
+};
+
+Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& images);
+Figure convergence_figure(const ResultData& r);
+Figure per_pose_figure(const ResultData& r, bool verification);
+Figure distributions_figure(const ResultData& r);
+Figure parameters_figure(const ResultData& r);
+Figure identifiability_figure(const ResultData& r);
+Figure renders_figure(const std::vector<ReportImage>& images);
+
+/// The eight pages in order.
+std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportImage>& images);
+
+// Shared by the pages.
+
+inline constexpr double kToMilli = 1e3;  // m -> mm, rad -> mrad
+
+std::vector<double> scaled(const std::vector<double>& values, double factor);
+/// A panel `height` tall at `top`, as wide as the figure.
+Rect panel_rect(double top, double height);
+/// "(a) Position error" above a panel's plot.
+void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& text);
+/// Integer ticks for iteration numbers or indices first..last, thinned to ~10.
+std::vector<Tick> integer_ticks(int first, int last, int offset_label = 0);
+
+}  // namespace poecal::reports

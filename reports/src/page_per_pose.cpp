@@ -1,0 +1,75 @@
+// Pages 3 and 4: the error of every pose before and after calibration, for
+// the calibration and the verification set (the paper's Figs. 7, 9, 10, 13).
+#include "figures.hpp"
+#include "plots.hpp"
+#include "theme.hpp"
+
+#include <fmt/format.h>
+
+namespace poecal::reports {
+
+namespace {
+
+constexpr double kPanelHeight = 270;
+
+struct PerPosePanel {
+  std::string title, axis_title;
+  std::vector<double> before, after;  // display units
+  double rms_before, rms_after;
+};
+
+void draw_per_pose_panel(Canvas& canvas, const Rect& panel, const PerPosePanel& p) {
+  draw_panel_title(canvas, panel, p.title);
+  const Rect plot = plot_area(panel);
+  const int n = static_cast<int>(p.before.size());
+  const TextStyle tick{.size = theme::kTickFont};
+  const double label_width = canvas.measure(fmt::format("{}", n), tick).w + 6;
+  std::vector<double> all = p.before;
+  all.insert(all.end(), p.after.begin(), p.after.end());
+  const Axes axes(plot, {Scale::linear(-0.5, n - 0.5), "pose", category_ticks(n, plot.w, label_width), false},
+                  {Scale::for_values(all), p.axis_title, std::nullopt, true});
+  axes.draw_grid(canvas);
+  draw_grouped_bars(canvas, axes, {{"before", theme::kBefore, p.before}, {"after", theme::kAfter, p.after}});
+  const LineStyle rms_before{theme::kBefore, 0.9, {4, 2}}, rms_after{theme::kAfter, 0.9, {4, 2}};
+  draw_hline(canvas, axes, p.rms_before, rms_before);
+  draw_hline(canvas, axes, p.rms_after, rms_after);
+  axes.draw_frame(canvas);
+  draw_legend(canvas, plot, Corner::above,
+              {{"before calibration", {theme::kBefore, 1, {}}, Marker::none, true},
+               {"after calibration", {theme::kAfter, 1, {}}, Marker::none, true},
+               {"RMS before", rms_before},
+               {"RMS after", rms_after}});
+}
+
+}  // namespace
+
+Figure per_pose_figure(const ResultData& r, bool verification) {
+  const SetResult* set = verification ? (r.verification ? &*r.verification : nullptr) : &r.calibration;
+  const std::string which = verification ? "verification" : "calibration";
+  Figure f{"per_pose_" + which, "Per-pose errors, " + which + " set", "", 2 * kPanelHeight + 10, {}, set != nullptr};
+  f.caption = fmt::format("Error of each pose of the {} set before (nominal model) and after calibration; dashed "
+                          "lines: the RMS over the set.{}",
+                          which, verification ? " These poses were not used to identify the parameters." : "");
+  f.draw = [set, which](Canvas& canvas) {
+    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    if (set == nullptr) {
+      draw_note(canvas, plot_area(top), "No verification set was given (calibrate --verification CSV).");
+      return;
+    }
+    draw_per_pose_panel(canvas, top,
+                        {"(a) Position", "position error (mm)", scaled(set->per_pose_before.position_m, kToMilli),
+                         scaled(set->per_pose_after.position_m, kToMilli), set->before.position_m.rms * kToMilli,
+                         set->after.position_m.rms * kToMilli});
+    if (set->has_orientation() && !set->per_pose_before.orientation_rad.empty())
+      draw_per_pose_panel(
+          canvas, bottom,
+          {"(b) Orientation", "orientation error (mrad)", scaled(set->per_pose_before.orientation_rad, kToMilli),
+           scaled(set->per_pose_after.orientation_rad, kToMilli), set->before.orientation_rad->rms * kToMilli,
+           set->after.orientation_rad->rms * kToMilli});
+    else
+      draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
+  };
+  return f;
+}
+
+}  // namespace poecal::reports

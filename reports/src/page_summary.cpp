@@ -1,0 +1,128 @@
+// Page 1: what was calibrated, how, and the before/after error table; the
+// overlay render when the render step supplied one.
+#include "figures.hpp"
+#include "plots.hpp"
+#include "table.hpp"
+#include "theme.hpp"
+
+#include "poecal/reports/format.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <utility>
+
+namespace poecal::reports {
+
+namespace {
+
+constexpr double kHeight = 640;
+
+std::string method_description(const std::string& method) {
+  if (method == "ml") return "ml (maximum likelihood)";
+  if (method == "mim") return "mim (modified identification method)";
+  if (method == "tim") return "tim (traditional identification method)";
+  return method;
+}
+
+std::string data_description(const SetResult& s) {
+  return fmt::format("{} ({}, {} poses)", s.file.empty() ? "(unnamed)" : s.file, s.kind, s.poses);
+}
+
+std::string noise_description(const Noise& n) {
+  if (!n.position_m) return "not recorded";
+  std::string s = fmt::format("position {} mm", format_mm(*n.position_m));
+  if (n.orientation_rad) s += fmt::format(", orientation {} mrad", format_mrad(*n.orientation_rad));
+  return s + (n.estimated ? " (estimated from the residuals)" : " (given with --sigma)");
+}
+
+std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) {
+  const auto identified = std::count(r.parameters.identified.begin(), r.parameters.identified.end(), true);
+  const std::size_t updates = r.iterations.empty() ? 0 : r.iterations.size() - 1;
+  const Identifiability& id = r.identifiability;
+  return {
+      {"Robot", fmt::format("{}: {} joints ({} revolute, {} prismatic)", r.robot.name, r.robot.dof, r.robot.revolute,
+                            r.robot.prismatic)},
+      {"Calibration data", data_description(r.calibration)},
+      {"Verification data", r.verification ? data_description(*r.verification) : "none"},
+      {"Method", method_description(r.method)},
+      {"Parameters", fmt::format("{} in the minimal model, {} identified", r.parameter_count, identified)},
+      {"Solver", fmt::format("{} after {} iterations{}", r.converged ? "converged" : "NOT converged", updates,
+                             r.stop_reason.empty() ? "" : fmt::format(" ({})", r.stop_reason))},
+      {"Noise sigma", noise_description(r.noise)},
+      {"Identifiability", fmt::format("rank {}, condition number {}", id.rank,
+                                      id.condition_number ? format_general(*id.condition_number) : "infinite")},
+  };
+}
+
+double draw_info(Canvas& canvas, const ResultData& r) {
+  const TextStyle key{.size = theme::kBodyFont, .color = theme::kMuted};
+  const TextStyle value{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth - 110};
+  double y = 0;
+  for (const auto& [k, v] : info_rows(r)) {
+    canvas.text({0, y}, k, key);
+    y += std::max(canvas.text({110, y}, v, value).h, 11.0) + 3;
+  }
+  return y;
+}
+
+void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
+  const auto row = [&](const std::string& label, const std::string& poses, const char* when, const SetStatistics& st) {
+    std::vector<std::string> cells{label, poses, when, format_mm(st.position_m.mean), format_mm(st.position_m.max),
+                                   format_mm(st.position_m.rms)};
+    for (const double ErrorSummary::*m : {&ErrorSummary::mean, &ErrorSummary::max, &ErrorSummary::rms})
+      cells.push_back(st.orientation_rad ? format_mrad((*st.orientation_rad).*m) : "\u2013");
+    t.rows.push_back(std::move(cells));
+  };
+  row(name, fmt::format("{}", s.poses), "before", s.before);
+  row("", "", "after", s.after);
+}
+
+Table error_table(const ResultData& r) {
+  Table t;
+  t.columns = {{"Set", 78, Align::start}, {"Poses", 40}, {"", 50, Align::start}, {"mean", 52}, {"max", 52},
+               {"rms", 52},           {"mean", 52},   {"max", 52},                {"rms", 52}};
+  t.spans = {{3, 3, "position (mm)"}, {6, 3, "orientation (mrad)"}};
+  add_set_rows(t, "calibration", r.calibration);
+  if (r.verification) add_set_rows(t, "verification", *r.verification);
+  t.rules_after = {1};
+  return t;
+}
+
+void draw_section(Canvas& canvas, double y, const std::string& text) {
+  canvas.text({0, y}, text, {.size = theme::kPanelTitleFont + 0.5, .bold = true, .color = theme::kText});
+}
+
+void draw_overlay(Canvas& canvas, const std::vector<ReportImage>& images, double top) {
+  const Rect box{0, top, theme::kFigureWidth, kHeight - top - 24};
+  if (images.empty()) {
+    draw_note(canvas, box, "No render: the renders of the nominal, actual and calibrated robot appear here "
+                           "when the render step supplies them.");
+    return;
+  }
+  const Rect used = canvas.image(box, images.front().png);
+  const TextStyle caption{.size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center,
+                          .wrap_width = theme::kFigureWidth};
+  canvas.text({theme::kFigureWidth / 2, used.bottom() + 4}, images.front().title + ". " + images.front().caption,
+              caption);
+}
+
+}  // namespace
+
+Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& images) {
+  Figure f{"summary", "Summary", "", kHeight, {}, true};
+  f.caption = "Errors are the distances between measured and modelled tool positions (mm) and the angles between "
+              "measured and modelled tool orientations (mrad), before calibration (nominal model) and after it.";
+  f.draw = [&r, &images](Canvas& canvas) {
+    double y = draw_info(canvas, r) + 14;
+    draw_section(canvas, y, "Pose errors before and after calibration");
+    y += 18;
+    const Table table = error_table(r);
+    y += draw_table(canvas, {0, y}, table) + 18;
+    draw_section(canvas, y, "Nominal, actual and calibrated robot");
+    draw_overlay(canvas, images, y + 18);
+  };
+  return f;
+}
+
+}  // namespace poecal::reports

@@ -1,0 +1,995 @@
+// End-to-end tests of the `poecal` executable (DESIGN.md: Command line,
+// result.json, exit codes). Every case runs the binary with fork/exec in its own
+// fresh temporary folder and checks the exit code, stdout, stderr and the files
+// it wrote (or did not write).
+#include "poecal/calib/lie.hpp"
+#include "poecal/calib/measurement.hpp"
+#include "poecal/calib/model.hpp"
+#include "poecal/calib/model_file.hpp"
+#include "poecal/calib/random.hpp"
+#include "poecal/calib/simulation.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace poecal::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// Noise-free data is fitted to rounding: the residuals of a kr500/ur5 fit are
+// ~1e-15 m, so 1e-9 m leaves six orders of margin and still catches any real
+// modelling error (the kinematic errors simulated are ~1e-3 m).
+constexpr double kExactFit = 1e-9;
+// mean <= rms <= max holds exactly in real numbers; a relative 1e-12 allows for
+// the rounding of sums over a few dozen poses.
+constexpr double kSummaryRounding = 1e-12;
+// Noise-free simulated data against the model that made it: only the CSV's
+// round-trip digits and the quaternion's normalisation separate them (~1e-16).
+constexpr double kSameModel = 1e-12;
+
+// ---------------------------------------------------------------------------
+// Running the executable
+
+struct ProcessResult {
+  std::string command;  // for messages
+  int exit_code = -1;   // the exit status, or 128 + signal number
+  std::string out, err;
+};
+
+void drain(int& fd, std::string& into) {
+  char buffer[4096];
+  const ssize_t n = ::read(fd, buffer, sizeof buffer);
+  if (n > 0) {
+    into.append(buffer, static_cast<std::size_t>(n));
+  } else if (n == 0 || errno != EINTR) {
+    ::close(fd);
+    fd = -1;
+  }
+}
+
+/// Runs POECAL_EXE with `args` in `cwd`; stdout and stderr are captured through
+/// pipes (polled together, so neither can fill up and block the child).
+ProcessResult run_poecal(const fs::path& cwd, const std::vector<std::string>& args) {
+  std::vector<std::string> storage{POECAL_EXE};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  const std::string dir = cwd.string();
+
+  int out_pipe[2], err_pipe[2];
+  if (::pipe(out_pipe) != 0 || ::pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {  // child: only async-signal-safe calls until exec
+    ::dup2(out_pipe[1], STDOUT_FILENO);
+    ::dup2(err_pipe[1], STDERR_FILENO);
+    ::close(out_pipe[0]);
+    ::close(out_pipe[1]);
+    ::close(err_pipe[0]);
+    ::close(err_pipe[1]);
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(out_pipe[1]);
+  ::close(err_pipe[1]);
+  ProcessResult run;
+  for (const std::string& a : args) run.command += (run.command.empty() ? "poecal " : " ") + a;
+  int fds[2] = {out_pipe[0], err_pipe[0]};
+  while (fds[0] >= 0 || fds[1] >= 0) {
+    pollfd p[2];
+    nfds_t count = 0;
+    for (int fd : fds)
+      if (fd >= 0) p[count++] = {fd, POLLIN, 0};
+    if (::poll(p, count, -1) < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("poll failed");
+    }
+    for (nfds_t i = 0; i < count; ++i) {
+      if ((p[i].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+      const bool is_out = p[i].fd == fds[0];
+      drain(is_out ? fds[0] : fds[1], is_out ? run.out : run.err);
+    }
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("waitpid failed");
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return run;
+}
+
+/// Whether this poecal has --no-report (reports take a few hundred ms a run;
+/// these tests are about calibration and files, so they skip them). CLI11
+/// option names are string literals, so the executable's bytes tell without
+/// another run of it.
+bool has_no_report_flag() {
+  static const bool has = [] {
+    std::ifstream in(POECAL_EXE, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return bytes.find("--no-report") != std::string::npos;
+  }();
+  return has;
+}
+
+/// `args` with --no-report added to calibrate and demo runs when supported.
+std::vector<std::string> without_report(std::vector<std::string> args) {
+  if (!args.empty() && (args[0] == "calibrate" || args[0] == "demo") && has_no_report_flag())
+    args.push_back("--no-report");
+  return args;
+}
+
+std::string describe(const ProcessResult& r) {
+  return fmt::format("{}\nexit code {}\n--- stdout ---\n{}--- stderr ---\n{}", r.command, r.exit_code, r.out, r.err);
+}
+
+// ---------------------------------------------------------------------------
+// Files
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+Json read_json(const fs::path& path) { return Json::parse(read_text(path)); }
+
+using Snapshot = std::map<std::string, std::string>;
+
+/// Every file and folder under `root` (hidden ones included), relative path ->
+/// content ("<dir>" for folders): two equal snapshots mean nothing changed.
+Snapshot snapshot(const fs::path& root) {
+  Snapshot files;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
+    const std::string name = fs::relative(e.path(), root).string();
+    files[name] = e.is_directory() ? std::string("<dir>") : read_text(e.path());
+  }
+  return files;
+}
+
+/// The entries added, removed or changed between two snapshots ("+name",
+/// "-name", "~name"); empty when nothing changed.
+std::vector<std::string> changes(const Snapshot& before, const Snapshot& after) {
+  std::vector<std::string> found;
+  for (const auto& [name, content] : before) {
+    const auto it = after.find(name);
+    if (it == after.end()) found.push_back("-" + name);
+    else if (it->second != content) found.push_back("~" + name);
+  }
+  for (const auto& [name, content] : after)
+    if (!before.contains(name)) found.push_back("+" + name);
+  return found;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+/// Nothing under `dir` changed since `before`.
+#define EXPECT_UNCHANGED(dir, before, context)                                             \
+  do {                                                                                     \
+    const std::vector<std::string> changed_ = changes((before), snapshot(dir));            \
+    EXPECT_TRUE(changed_.empty()) << "changed: " << joined(changed_) << "\n" << (context); \
+  } while (false)
+
+/// Entries of `dir` that look like OutputDir's staging folders.
+std::vector<std::string> staging_leftovers(const fs::path& dir) {
+  std::vector<std::string> found;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with('.') && name.find("poecal-staging") != std::string::npos) found.push_back(name);
+  }
+  return found;
+}
+
+/// Replaces field `column` (0-based) of line `line` (1-based) of a CSV text.
+std::string replace_field(const std::string& csv, std::size_t line, std::size_t column, const std::string& value) {
+  std::istringstream in(csv);
+  std::string result, row;
+  for (std::size_t n = 1; std::getline(in, row); ++n) {
+    if (n == line) {
+      std::vector<std::string> fields;
+      std::stringstream s(row);
+      for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+      fields.at(column) = value;
+      row.clear();
+      for (std::size_t i = 0; i < fields.size(); ++i) row += (i ? "," : "") + fields[i];
+    }
+    result += row + "\n";
+  }
+  return result;
+}
+
+// ---------------------------------------------------------------------------
+// The fixture: one fresh folder per test, removed at the end.
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = fmt::format("poecal-cli-{}-{}.{}", ::getpid(), info->test_suite_name(), info->name());
+    for (char& c : name)
+      if (c == '/') c = '_';  // parameterised names
+    ASSERT_TRUE(fs::is_regular_file(POECAL_EXE)) << POECAL_EXE << " is missing";
+    dir_ = fs::temp_directory_path() / name;
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+
+  /// Runs poecal in the test's folder, without report (see without_report).
+  ProcessResult poecal(const std::vector<std::string>& args) const { return run_poecal(dir_, without_report(args)); }
+  /// Runs poecal in the test's folder exactly as given.
+  ProcessResult poecal_as_given(const std::vector<std::string>& args) const { return run_poecal(dir_, args); }
+
+  /// Runs and expects exit 0.
+  ProcessResult poecal_ok(const std::vector<std::string>& args) const {
+    ProcessResult r = poecal(args);
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    return r;
+  }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  /// Noise-free simulated data of a built-in robot.
+  void simulate(const std::string& robot, const std::string& kind, int poses, int seed, int actual_seed,
+                const std::string& out, const std::string& write_actual = "") const {
+    std::vector<std::string> args{"simulate", "--robot", robot, "--kind", kind,
+                                  "--poses", std::to_string(poses), "--noise", "none",
+                                  "--seed", std::to_string(seed), "--actual-seed", std::to_string(actual_seed),
+                                  "--out", out};
+    if (!write_actual.empty()) args.insert(args.end(), {"--write-actual", write_actual});
+    const ProcessResult r = poecal(args);
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    ASSERT_TRUE(fs::is_regular_file(path(out)));
+  }
+
+  /// What `poecal simulate --robot ROBOT --kind KIND --poses POSES --noise none
+  /// --seed SEED --actual-seed ACTUAL_SEED --out OUT` writes, made with the
+  /// library (SimulateMatchesTheLibrary checks that it is the same file): one
+  /// run of the executable less where the data is not what a test is about.
+  void write_data(const std::string& robot, const std::string& kind, int poses, int seed, int actual_seed,
+                  const std::string& out) const {
+    const Model nominal = *builtin_robot(robot);
+    const Model actual = perturbed_robot(nominal, static_cast<std::uint64_t>(actual_seed));
+    Random rng(static_cast<std::uint64_t>(seed));
+    const Eigen::MatrixXd joints = random_joints(nominal, poses, rng);
+    const MeasurementKind k = kind == "pose" ? MeasurementKind::pose
+                              : kind == "smr3" ? MeasurementKind::smr3
+                                               : MeasurementKind::point;
+    const MeasurementSet set = simulate_measurements(actual, joints, k, NoiseModel{}, rng, out);
+    std::ostringstream csv;
+    write_measurements(csv, set);
+    write_text(path(out), csv.str());
+  }
+
+  fs::path dir_;
+};
+
+void expect_summary(const Json& s, const std::string& where) {
+  SCOPED_TRACE(where);
+  for (const char* k : {"mean", "max", "rms"}) {
+    ASSERT_TRUE(s.contains(k)) << k;
+    EXPECT_TRUE(s[k].is_number()) << k;
+    EXPECT_GE(s[k].get<double>(), 0.0) << k;
+  }
+  EXPECT_LE(s["mean"].get<double>(), s["rms"].get<double>() * (1 + kSummaryRounding));
+  EXPECT_LE(s["rms"].get<double>(), s["max"].get<double>() * (1 + kSummaryRounding));
+}
+
+void expect_stats(const Json& stats, bool orientation, const std::string& where) {
+  ASSERT_TRUE(stats.contains("position_m")) << where;
+  expect_summary(stats["position_m"], where + ".position_m");
+  EXPECT_EQ(stats.contains("orientation_rad"), orientation) << where;
+  if (orientation) expect_summary(stats["orientation_rad"], where + ".orientation_rad");
+}
+
+void expect_set(const Json& set, std::size_t poses, bool orientation, const std::string& where) {
+  ASSERT_TRUE(set.is_object()) << where;
+  EXPECT_EQ(set["poses"].get<std::size_t>(), poses) << where;
+  ASSERT_TRUE(set.contains("before")) << where;
+  ASSERT_TRUE(set.contains("after")) << where;
+  expect_stats(set["before"], orientation, where + ".before");
+  expect_stats(set["after"], orientation, where + ".after");
+}
+
+double rms(const Json& result, const char* set, const char* when) {
+  return result.at(set).at(when).at("position_m").at("rms").get<double>();
+}
+double max_error(const Json& result, const char* set, const char* when) {
+  return result.at(set).at(when).at("position_m").at("max").get<double>();
+}
+
+// ---------------------------------------------------------------------------
+// 1. demo
+
+TEST_F(Cli, DemoWritesResultWithTheDesignKeys) {
+  const ProcessResult r = poecal_ok({"demo", "--out", "D"});
+  ASSERT_TRUE(fs::is_regular_file(path("D/result.json"))) << describe(r);
+  ASSERT_TRUE(fs::is_regular_file(path("D/calibrated.json")));
+  const Json j = read_json(path("D/result.json"));
+
+  EXPECT_EQ(j["schema"], "poecal.result/1");
+  EXPECT_EQ(j["robot"]["name"], "ur5");
+  EXPECT_EQ(j["robot"]["dof"], 6);
+  EXPECT_EQ(j["robot"]["revolute"], 6);
+  EXPECT_EQ(j["robot"]["prismatic"], 0);
+  EXPECT_EQ(j["method"], "ml");
+  EXPECT_EQ(j["parameter_count"], 30);  // 4r + 2p + 6
+  EXPECT_EQ(j["converged"], true);
+
+  ASSERT_TRUE(j["iterations"].is_array());
+  ASSERT_GE(j["iterations"].size(), 2u);
+  for (std::size_t i = 0; i < j["iterations"].size(); ++i) {
+    const Json& it = j["iterations"][i];
+    EXPECT_EQ(it["index"].get<std::size_t>(), i);
+    EXPECT_TRUE(it["position_rms_m"].is_number());
+    EXPECT_TRUE(it["orientation_rms_rad"].is_number());  // smr3 data has orientation
+  }
+  // Iteration 0 is the nominal model: its RMS is the calibration set's "before".
+  EXPECT_DOUBLE_EQ(j["iterations"][0]["position_rms_m"].get<double>(), rms(j, "calibration", "before"));
+
+  expect_set(j["calibration"], 30, true, "calibration");
+  expect_set(j["verification"], 20, true, "verification");
+
+  const Json& id = j["identifiability"];
+  EXPECT_EQ(id["rank"], 30);
+  ASSERT_TRUE(id["condition_number"].is_number());
+  EXPECT_GE(id["condition_number"].get<double>(), 1.0);
+  ASSERT_TRUE(id["singular_values"].is_array());
+  EXPECT_EQ(id["singular_values"].size(), 30u);
+  EXPECT_TRUE(id["unidentifiable"].empty());
+
+  ASSERT_TRUE(j["parameters"]["eta"].is_array());
+  EXPECT_EQ(j["parameters"]["eta"].size(), 30u);
+
+  // calibrated.json is a model file the library loads.
+  const Model calibrated = load_model_file(path("D/calibrated.json").string());
+  EXPECT_EQ(calibrated.dof(), 6);
+}
+
+TEST_F(Cli, DemoImprovesVerificationTenfold) {
+  poecal_ok({"demo", "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  const double before = rms(j, "verification", "before"), after = rms(j, "verification", "after");
+  EXPECT_GT(before, 0.0);
+  EXPECT_LT(10 * after, before) << "before " << before << " m, after " << after << " m";
+  EXPECT_LT(10 * rms(j, "calibration", "after"), rms(j, "calibration", "before"));
+}
+
+TEST_F(Cli, DemoPrintsTheBeforeAfterTable) {
+  const ProcessResult r = poecal_ok({"demo", "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  for (const char* s : {"position (mm)", "orientation (mrad)", "calibration", "verification", "before", "after",
+                        "converged", "D/result.json"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << describe(r);
+  // The table shows the numbers of result.json, in mm.
+  for (const char* set : {"calibration", "verification"})
+    for (const char* when : {"before", "after"}) {
+      const std::string mm = fmt::format("{:.4f}", rms(j, set, when) * 1e3);
+      EXPECT_NE(r.out.find(mm), std::string::npos) << set << " " << when << " rms " << mm << "\n" << r.out;
+    }
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(Cli, DemoIsDeterministic) {
+  // Once as users run it (with the report, where the app has one), once
+  // without: the report must not change the results either.
+  const ProcessResult full = poecal_as_given({"demo", "--out", "D1"});
+  ASSERT_EQ(full.exit_code, 0) << describe(full);
+  poecal_ok({"demo", "--out", "nested/deeper/D2"});  // parents are created
+  EXPECT_EQ(read_text(path("D1/result.json")), read_text(path("nested/deeper/D2/result.json")));
+  EXPECT_EQ(read_text(path("D1/calibrated.json")), read_text(path("nested/deeper/D2/calibrated.json")));
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+  EXPECT_TRUE(staging_leftovers(path("nested/deeper")).empty());
+}
+
+TEST_F(Cli, DemoRunsAgainIntoItsOwnOutput) {
+  poecal_ok({"demo", "--out", "D"});
+  const std::string first = read_text(path("D/result.json"));
+  const Snapshot after_first = snapshot(dir_);
+  EXPECT_TRUE(after_first.contains("D/result.json"));
+  EXPECT_TRUE(after_first.contains("D/calibrated.json"));
+  poecal_ok({"demo", "--out", "D/"});  // trailing slash names the same folder
+  EXPECT_EQ(read_text(path("D/result.json")), first);
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+  EXPECT_UNCHANGED(dir_, after_first, "");  // same files, same bytes, nothing beside D
+}
+
+// ---------------------------------------------------------------------------
+// 2. calibrated.json round trip
+
+TEST_F(Cli, CalibratedModelReproducesTheActualRobot) {
+  simulate("kr500", "pose", 40, 3, 4, "cal.csv", "actual.json");
+  simulate("kr500", "pose", 20, 9, 4, "ver.csv");
+  poecal_ok({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--verification", "ver.csv", "--out", "D"});
+
+  const Model calibrated = load_model_file(path("D/calibrated.json").string());
+  const Model actual = load_model_file(path("actual.json").string());
+  const MeasurementSet ver = read_measurements(path("ver.csv").string());
+  ASSERT_EQ(ver.size(), 20u);
+  for (Eigen::Index k = 0; k < ver.joints.cols(); ++k) {
+    const SE3 a = forward_kinematics(actual, ver.joints.col(k));
+    const SE3 c = forward_kinematics(calibrated, ver.joints.col(k));
+    EXPECT_LT((a.p - c.p).norm(), kExactFit) << "pose " << k;
+    EXPECT_LT(rotation_angle_between(a.R, c.R), kExactFit) << "pose " << k;
+    // and the measured poses are those of the actual robot
+    EXPECT_LT((a.p - ver.poses[static_cast<std::size_t>(k)].p).norm(), kExactFit) << "pose " << k;
+  }
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_LT(max_error(j, "verification", "after"), kExactFit);
+  EXPECT_GT(max_error(j, "verification", "before"), 1e-4);
+
+  // Calibrating the calibrated robot: it already fits.
+  poecal_ok({"calibrate", "--robot", "D/calibrated.json", "--calibration", "ver.csv", "--out", "E"});
+  const Json e = read_json(path("E/result.json"));
+  EXPECT_EQ(e["converged"], true);
+  EXPECT_LT(max_error(e, "calibration", "before"), kExactFit);
+  EXPECT_LT(max_error(e, "calibration", "after"), kExactFit);
+  EXPECT_LT(e["calibration"]["after"]["orientation_rad"]["max"].get<double>(), kExactFit);
+}
+
+// ---------------------------------------------------------------------------
+// 3. every method on smr3 and point data
+
+struct MethodCase {
+  std::string method, kind;
+};
+
+void PrintTo(const MethodCase& c, std::ostream* os) { *os << c.method << " on " << c.kind; }
+
+class CliMethod : public Cli, public ::testing::WithParamInterface<MethodCase> {};
+
+TEST_P(CliMethod, ConvergesOnNoiseFreeData) {
+  const MethodCase& c = GetParam();
+  simulate("ur5", c.kind, 30, 5, 6, "cal.csv");
+  write_data("ur5", c.kind, 15, 8, 6, "ver.csv");
+  const ProcessResult r = poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "ver.csv",
+                           "--method", c.method, "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_EQ(j["method"], c.method);
+  EXPECT_EQ(j["converged"], true) << describe(r);
+  EXPECT_EQ(j["calibration"]["kind"], c.kind);
+  const bool point = c.kind == "point";
+  // Point data cannot see the tool's rotation phi: 4r + 2p + 3 parameters.
+  EXPECT_EQ(j["parameter_count"], point ? 27 : 30);
+  EXPECT_EQ(j["identifiability"]["rank"], point ? 27 : 30);
+  expect_set(j["calibration"], 30, !point, "calibration");
+  expect_set(j["verification"], 15, !point, "verification");
+  EXPECT_LT(max_error(j, "calibration", "after"), kExactFit);
+  EXPECT_LT(max_error(j, "verification", "after"), kExactFit);
+  for (const Json& it : j["iterations"]) EXPECT_EQ(it.contains("orientation_rms_rad"), !point);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, CliMethod,
+                         ::testing::Values(MethodCase{"ml", "smr3"}, MethodCase{"mim", "smr3"},
+                                           MethodCase{"tim", "smr3"}, MethodCase{"ml", "point"},
+                                           MethodCase{"mim", "point"}, MethodCase{"tim", "point"}),
+                         [](const ::testing::TestParamInfo<MethodCase>& info) {
+                           return info.param.method + "_" + info.param.kind;
+                         });
+
+// ---------------------------------------------------------------------------
+// 4. exit codes, messages, and output that failed runs leave alone
+
+/// A failing calibrate run: the expected exit code and every `expected`
+/// substring of stderr; nothing in the test folder may change.
+void expect_failure(const fs::path& dir, const std::vector<std::string>& args, int code,
+                    const std::vector<std::string>& expected) {
+  const auto before = snapshot(dir);
+  const ProcessResult r = run_poecal(dir, without_report(args));
+  EXPECT_EQ(r.exit_code, code) << describe(r);
+  for (const std::string& s : expected) EXPECT_NE(r.err.find(s), std::string::npos) << "'" << s << "'\n" << describe(r);
+  EXPECT_UNCHANGED(dir, before, describe(r));
+  EXPECT_FALSE(fs::exists(dir / "X")) << "a failing run created its output folder";
+  EXPECT_TRUE(staging_leftovers(dir).empty());
+}
+
+TEST_F(Cli, MissingCalibrationFileIsBadInput) {
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "nofile.csv", "--out", "X"}, 3,
+                 {"nofile.csv", "cannot open", "No such file"});
+}
+
+TEST_F(Cli, MissingVerificationFileIsBadInput) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  expect_failure(dir_,
+                 {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "nover.csv", "--out", "X"},
+                 3, {"nover.csv", "cannot open"});
+}
+
+TEST_F(Cli, HeaderMatchingNoKindIsBadInput) {
+  write_text(path("nk.csv"), "q1,q2,q3,q4,q5,q6,a,b,c\n1,2,3,4,5,6,7,8,9\n");
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "nk.csv", "--out", "X"}, 3,
+                 {"nk.csv:1", "header", "'a,b,c'", "x,y,z,qw,qx,qy,qz"});
+}
+
+TEST_F(Cli, NonNumericJointValueNamesLineAndColumn) {
+  write_data("ur5", "pose", 10, 1, 2, "sim.csv");
+  write_text(path("cal.csv"), replace_field(read_text(path("sim.csv")), 4, 1, "abc"));
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"cal.csv:4", "column 'q2'", "'abc'"});
+}
+
+TEST_F(Cli, NonNumericMeasurementValueNamesLineAndColumn) {
+  write_data("ur5", "pose", 10, 1, 2, "sim.csv");
+  write_text(path("cal.csv"), replace_field(read_text(path("sim.csv")), 7, 9, "0.5x"));
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"cal.csv:7", "column 'qw'", "0.5x"});
+}
+
+TEST_F(Cli, NonFiniteValueNamesLineAndColumn) {
+  write_data("ur5", "point", 10, 1, 2, "sim.csv");
+  write_text(path("cal.csv"), replace_field(read_text(path("sim.csv")), 3, 7, "nan"));
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"cal.csv:3", "column 'y'", "finite", "'nan'"});
+}
+
+TEST_F(Cli, WrongFieldCountNamesTheLine) {
+  write_data("ur5", "point", 10, 1, 2, "sim.csv");
+  std::string csv = read_text(path("sim.csv"));
+  const std::size_t line5 = [&] {
+    std::size_t pos = 0;
+    for (int i = 0; i < 4; ++i) pos = csv.find('\n', pos) + 1;
+    return pos;
+  }();
+  csv.insert(csv.find('\n', line5), ",1.0");  // line 5 gets an extra field
+  write_text(path("cal.csv"), csv);
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"cal.csv:5", "expected 9 fields", "got 10"});
+}
+
+TEST_F(Cli, NonUnitQuaternionNamesTheLine) {
+  write_data("ur5", "pose", 10, 1, 2, "sim.csv");
+  write_text(path("cal.csv"), replace_field(read_text(path("sim.csv")), 6, 9, "3.0"));
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"cal.csv:6", "column 'qw'", "unit quaternion"});
+}
+
+TEST_F(Cli, JointCountNotMatchingTheRobotIsBadInput) {
+  write_data("ur5", "pose", 10, 1, 2, "sim.csv");
+  // Drop column q6: a 5-joint pose file.
+  std::istringstream in(read_text(path("sim.csv")));
+  std::string csv;
+  for (std::string row; std::getline(in, row);) {
+    std::vector<std::string> fields;
+    std::stringstream s(row);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    fields.erase(fields.begin() + 5);
+    for (std::size_t i = 0; i < fields.size(); ++i) csv += (i ? "," : "") + fields[i];
+    csv += "\n";
+  }
+  ASSERT_EQ(csv.substr(0, csv.find('\n')), "q1,q2,q3,q4,q5,x,y,z,qw,qx,qy,qz");
+  write_text(path("j5.csv"), csv);
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "j5.csv", "--out", "X"}, 3,
+                 {"j5.csv", "6 joint columns", "found 5", "ur5"});
+}
+
+TEST_F(Cli, UnknownRobotIsBadInput) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  expect_failure(dir_, {"calibrate", "--robot", "ur6", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"unknown robot 'ur6'", "ur5, kr500, scara"});
+  expect_failure(dir_, {"simulate", "--robot", "ur6", "--out", "X"}, 3, {"unknown robot 'ur6'"});
+}
+
+TEST_F(Cli, ModelFileWithAMissingKeyIsBadInput) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  Json model = Json::parse(model_to_json(*builtin_robot("ur5")));
+  ASSERT_TRUE(model["joints"][2].contains("alpha"));
+  model["joints"][2].erase("alpha");
+  write_text(path("mk.json"), model.dump(2));
+  expect_failure(dir_, {"calibrate", "--robot", "mk.json", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"mk.json", "joints[2]", "alpha"});
+}
+
+TEST_F(Cli, ModelFileWithASyntaxErrorNamesLineAndColumn) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  write_text(path("bad.json"), "{\n  \"schema\": \"poecal.model/1\",\n  \"name\": ur5\n}\n");
+  expect_failure(dir_, {"calibrate", "--robot", "bad.json", "--calibration", "cal.csv", "--out", "X"}, 3,
+                 {"bad.json:3: column 11", "invalid JSON"});
+}
+
+TEST_F(Cli, TooFewPosesIsNotIdentifiable) {
+  write_data("ur5", "pose", 5, 1, 2, "cal.csv");
+  // 5 poses give 30 equations for 30 parameters: no redundancy, not enough.
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 4,
+                 {"cal.csv", "5 poses", "at least 6", "needed"});
+}
+
+// Three points on one rigid body carry six independent equations per pose,
+// not nine: every method needs the same number of smr3 poses.
+TEST_F(Cli, TooFewSmr3PosesIsNotIdentifiableWithEveryMethod) {
+  write_data("ur5", "smr3", 4, 1, 2, "cal.csv");
+  for (const char* method : {"tim", "mim", "ml"}) {
+    SCOPED_TRACE(method);
+    expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--method", method, "--out", "X"},
+                   4, {"cal.csv", "4 poses of smr3 data", "at least 6 poses are needed"});
+  }
+}
+
+TEST_F(Cli, TooFewPointPosesIsNotIdentifiable) {
+  write_data("ur5", "point", 9, 1, 2, "cal.csv");  // 27 equations for 27 parameters
+  expect_failure(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"}, 4,
+                 {"cal.csv", "9 poses of point data", "27 parameters", "at least 10 poses"});
+}
+
+TEST_F(Cli, OutPathThatIsAFileIsBadInput) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  write_text(path("X"), "not a folder");
+  const auto before = snapshot(dir_);
+  const ProcessResult r = poecal({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"});
+  EXPECT_EQ(r.exit_code, 3) << describe(r);
+  EXPECT_NE(r.err.find("'X'"), std::string::npos) << describe(r);
+  EXPECT_UNCHANGED(dir_, before, "");
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+}
+
+// An --out path under a file, or an empty one, is bad input, not an internal error.
+TEST_F(Cli, OutPathUnderAFileIsBadInput) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  const auto before = snapshot(dir_);
+  const ProcessResult r = poecal({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "cal.csv/out"});
+  EXPECT_EQ(r.exit_code, 3) << describe(r);
+  EXPECT_NE(r.err.find("cal.csv"), std::string::npos) << describe(r);
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << describe(r);
+  EXPECT_UNCHANGED(dir_, before, "");
+
+  const ProcessResult s = poecal({"simulate", "--robot", "ur5", "--out", "cal.csv/x.csv"});
+  EXPECT_EQ(s.exit_code, 3) << describe(s);
+  EXPECT_EQ(s.err.find("internal error"), std::string::npos) << describe(s);
+  EXPECT_UNCHANGED(dir_, before, "");
+
+  const ProcessResult e = poecal({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", ""});
+  EXPECT_TRUE(e.exit_code == 2 || e.exit_code == 3) << describe(e);
+  EXPECT_EQ(e.err.find("internal error"), std::string::npos) << describe(e);
+  EXPECT_UNCHANGED(dir_, before, "");
+}
+
+// A failing commit leaves a good output folder as it was. The failure is
+// forced by an obstacle a rename cannot replace: a non-empty folder where
+// calibrated.json goes (as root, permissions cannot be used).
+TEST_F(Cli, FailedCommitLeavesTheOutputFolderUnchanged) {
+  write_data("ur5", "pose", 20, 1, 2, "cal.csv");
+  write_data("ur5", "pose", 20, 7, 2, "cal2.csv");
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "out"});
+  fs::remove(path("out/calibrated.json"));
+  fs::create_directories(path("out/calibrated.json"));
+  write_text(path("out/calibrated.json/keep"), "obstacle");
+  const auto before = snapshot(dir_);
+  const ProcessResult r = poecal({"calibrate", "--robot", "ur5", "--calibration", "cal2.csv", "--out", "out"});
+  EXPECT_NE(r.exit_code, 0) << describe(r);
+  EXPECT_UNCHANGED(dir_, before, describe(r));
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+}
+
+TEST_F(Cli, ScaraWithAPrismaticJointCalibrates) {
+  write_data("scara", "pose", 20, 1, 2, "cal.csv");
+  poecal_ok({"calibrate", "--robot", "scara", "--calibration", "cal.csv", "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_EQ(j["robot"]["dof"], 4);
+  EXPECT_EQ(j["robot"]["revolute"], 3);
+  EXPECT_EQ(j["robot"]["prismatic"], 1);
+  EXPECT_EQ(j["parameter_count"], 20);  // 4r + 2p + 6
+  EXPECT_EQ(j["identifiability"]["rank"], 20);
+  EXPECT_EQ(j["converged"], true);
+  EXPECT_LT(max_error(j, "calibration", "after"), kExactFit);
+  const Model calibrated = load_model_file(path("D/calibrated.json").string());
+  EXPECT_EQ(calibrated.prismatic_count(), 1);
+}
+
+TEST_F(Cli, SigmaFixesTheWeights) {
+  poecal_ok({"simulate", "--robot", "kr500", "--poses", "30", "--noise", "gauss:0.0005,0.005", "--seed", "1",
+             "--actual-seed", "2", "--out", "cal.csv"});
+  poecal_ok({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--sigma", "0.0005,0.005", "--out", "D"});
+  poecal_ok({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--out", "E"});
+  const Json d = read_json(path("D/result.json")), e = read_json(path("E/result.json"));
+  EXPECT_EQ(d["noise"]["estimated"], false);
+  EXPECT_DOUBLE_EQ(d["noise"]["position_m"].get<double>(), 0.0005);
+  EXPECT_DOUBLE_EQ(d["noise"]["orientation_rad"].get<double>(), 0.005);
+  EXPECT_EQ(e["noise"]["estimated"], true);
+  // Estimated sigmas are of the size of the simulated noise.
+  EXPECT_GT(e["noise"]["position_m"].get<double>(), 0.0002);
+  EXPECT_LT(e["noise"]["position_m"].get<double>(), 0.001);
+}
+
+TEST_F(Cli, IterationLimitIsReportedAsNotConverged) {
+  poecal_ok({"simulate", "--robot", "kr500", "--poses", "30", "--noise", "gauss:0.0005,0.005", "--seed", "1",
+             "--actual-seed", "2", "--out", "cal.csv"});
+  const ProcessResult r =
+      poecal_ok({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--max-iterations", "1", "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_EQ(j["converged"], false);
+  EXPECT_EQ(j["stop_reason"], "maximum iterations");
+  EXPECT_EQ(j["iterations"].size(), 2u);  // nominal and one update
+  EXPECT_NE(r.out.find("NOT converged"), std::string::npos) << describe(r);
+}
+
+TEST_F(Cli, VerificationMayBeOfAnotherKind) {
+  write_data("ur5", "smr3", 30, 1, 2, "cal.csv");
+  write_data("ur5", "point", 10, 3, 2, "ver.csv");
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "ver.csv", "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_EQ(j["verification"]["kind"], "point");
+  expect_set(j["verification"], 10, false, "verification");
+  EXPECT_LT(max_error(j, "verification", "after"), kExactFit);
+}
+
+TEST_F(Cli, VerificationJointCountIsChecked) {
+  write_data("ur5", "pose", 10, 1, 2, "cal.csv");
+  write_data("scara", "pose", 10, 1, 2, "ver.csv");
+  expect_failure(dir_,
+                 {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "ver.csv", "--out", "X"},
+                 3, {"ver.csv", "6 joint columns", "found 4"});
+}
+
+TEST_F(Cli, WindowsLineEndingsAreRead) {
+  write_data("ur5", "pose", 10, 1, 2, "sim.csv");
+  std::string crlf;
+  for (char c : read_text(path("sim.csv"))) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  write_text(path("cal.csv"), crlf);
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "D"});
+  EXPECT_LT(max_error(read_json(path("D/result.json")), "calibration", "after"), kExactFit);
+}
+
+struct UsageCase {
+  std::string name;
+  std::vector<std::string> args;
+  std::string message;  // a substring of stderr
+};
+
+void PrintTo(const UsageCase& c, std::ostream* os) {
+  *os << "poecal";
+  for (const std::string& a : c.args) *os << " " << a;
+}
+
+class CliUsage : public Cli, public ::testing::WithParamInterface<UsageCase> {};
+
+TEST_P(CliUsage, ExitsWithTwo) {
+  // Usage is checked before any file is read; the file only has to exist.
+  write_text(path("cal.csv"), "q1,q2,q3,q4,q5,q6,x,y,z\n0,0,0,0,0,0,0,0,0\n");
+  const UsageCase& c = GetParam();
+  const auto before = snapshot(dir_);
+  const ProcessResult r = poecal(c.args);
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_NE(r.err.find(c.message), std::string::npos) << "'" << c.message << "'\n" << describe(r);
+  EXPECT_UNCHANGED(dir_, before, "");
+}
+
+const std::vector<std::string> kCal{"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "X"};
+
+std::vector<std::string> cal_with(std::vector<std::string> extra) {
+  std::vector<std::string> a = kCal;
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Errors, CliUsage,
+    ::testing::Values(
+        UsageCase{"NoSubcommand", {}, "subcommand"},
+        UsageCase{"UnknownSubcommand", {"calibrat"}, "subcommand"},
+        UsageCase{"UnknownOption", cal_with({"--bogus"}), "--bogus"},
+        UsageCase{"MissingRobot", {"calibrate", "--calibration", "cal.csv", "--out", "X"}, "--robot"},
+        UsageCase{"MissingCalibration", {"calibrate", "--robot", "ur5", "--out", "X"}, "--calibration"},
+        UsageCase{"SimulateMissingRobot", {"simulate", "--out", "X.csv"}, "--robot"},
+        UsageCase{"SimulateMissingOut", {"simulate", "--robot", "ur5"}, "--out"},
+        UsageCase{"BadMethod", cal_with({"--method", "lsq"}), "--method"},
+        UsageCase{"BadNoiseSpec", {"simulate", "--robot", "ur5", "--noise", "gauss:1", "--out", "X.csv"}, "--noise"},
+        UsageCase{"UnknownNoiseType", {"simulate", "--robot", "ur5", "--noise", "white:1", "--out", "X.csv"},
+                  "--noise"},
+        UsageCase{"NegativeNoise", {"simulate", "--robot", "ur5", "--noise", "smr:-1", "--out", "X.csv"}, "--noise"},
+        UsageCase{"BadKind", {"simulate", "--robot", "ur5", "--kind", "poses", "--out", "X.csv"}, "--kind"},
+        UsageCase{"ZeroPoses", {"simulate", "--robot", "ur5", "--poses", "0", "--out", "X.csv"}, "--poses"},
+        UsageCase{"SigmaOneNumber", cal_with({"--sigma", "0.001"}), "--sigma"},
+        UsageCase{"SigmaNegative", cal_with({"--sigma", "-1e-3,1e-3"}), "--sigma"},
+        UsageCase{"SigmaZero", cal_with({"--sigma", "1e-3,0"}), "--sigma"},
+        UsageCase{"SigmaNotANumber", cal_with({"--sigma", "a,b"}), "--sigma"},
+        UsageCase{"SigmaInfinite", cal_with({"--sigma", "inf,1e-3"}), "--sigma"},
+        UsageCase{"SigmaTrailingText", cal_with({"--sigma", "1e-3,1e-3mm"}), "--sigma"},
+        UsageCase{"MaxIterationsZero", cal_with({"--max-iterations", "0"}), "--max-iterations"},
+        UsageCase{"DemoUnknownOption", {"demo", "--robot", "ur5"}, "--robot"}),
+    [](const ::testing::TestParamInfo<UsageCase>& info) { return info.param.name; });
+
+TEST_F(Cli, HelpOnEverySubcommandExitsZero) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"calibrate", "--help"}, {"simulate", "--help"}, {"demo", "--help"}, {"simulate", "-h"}}) {
+    const ProcessResult r = poecal_as_given(args);
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << describe(r);
+    EXPECT_NE(r.out.find("--out"), std::string::npos) << describe(r);
+  }
+  const ProcessResult top = poecal_as_given({"--help"});
+  EXPECT_EQ(top.exit_code, 0) << describe(top);
+  for (const char* sub : {"calibrate", "simulate", "demo"}) EXPECT_NE(top.out.find(sub), std::string::npos) << sub;
+  const ProcessResult cal = poecal_as_given({"calibrate", "--help"});
+  for (const char* opt : {"--robot", "--calibration", "--verification", "--method", "--sigma", "--max-iterations"})
+    EXPECT_NE(cal.out.find(opt), std::string::npos) << opt;
+  EXPECT_TRUE(fs::is_empty(dir_)) << "--help wrote files";
+}
+
+TEST_F(Cli, FailingRunLeavesAGoodOutputFolderUntouched) {
+  write_data("ur5", "pose", 20, 1, 2, "cal.csv");
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "out"});
+  ASSERT_TRUE(fs::is_regular_file(path("out/result.json")));
+  ASSERT_TRUE(fs::is_regular_file(path("out/calibrated.json")));
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+
+  write_data("ur5", "pose", 5, 1, 2, "few.csv");
+  write_text(path("bad.csv"), replace_field(read_text(path("cal.csv")), 3, 2, "oops"));
+  const std::vector<std::pair<std::vector<std::string>, int>> failing{
+      {{"calibrate", "--robot", "ur5", "--calibration", "bad.csv", "--out", "out"}, 3},
+      {{"calibrate", "--robot", "ur5", "--calibration", "missing.csv", "--out", "out"}, 3},
+      {{"calibrate", "--robot", "nosuchbot", "--calibration", "cal.csv", "--out", "out"}, 3},
+      {{"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "bad.csv", "--out", "out"}, 3},
+      {{"calibrate", "--robot", "ur5", "--calibration", "few.csv", "--out", "out"}, 4},
+      {{"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--method", "x", "--out", "out"}, 2},
+  };
+  for (std::size_t i = 0; i < failing.size(); ++i) {
+    const auto& [args, code] = failing[i];
+    const auto before = snapshot(dir_);
+    const ProcessResult r = poecal(args);
+    EXPECT_EQ(r.exit_code, code) << describe(r);
+    EXPECT_UNCHANGED(dir_, before, fmt::format("run {}\n{}", i, describe(r)));
+    EXPECT_TRUE(staging_leftovers(dir_).empty()) << "run " << i;
+  }
+  // Control: a successful run into the same folder does replace the result.
+  write_data("ur5", "pose", 20, 7, 2, "cal2.csv");
+  const std::string old = read_text(path("out/result.json"));
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal2.csv", "--out", "out/"});
+  EXPECT_NE(read_text(path("out/result.json")), old);
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+}
+
+// ---------------------------------------------------------------------------
+// 5. simulate is deterministic
+
+TEST_F(Cli, SimulateIsDeterministic) {
+  const std::vector<std::string> base{"simulate", "--robot", "kr500", "--kind", "smr3", "--poses", "25",
+                                      "--noise", "gauss:0.0005,0.005", "--actual-seed", "4"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  poecal_ok(with({"--seed", "3", "--out", "a.csv", "--write-actual", "a.json"}));
+  poecal_ok(with({"--seed", "3", "--out", "b.csv", "--write-actual", "b.json"}));
+  poecal_ok(with({"--seed", "11", "--out", "c.csv"}));
+  const std::string a = read_text(path("a.csv"));
+  EXPECT_EQ(a, read_text(path("b.csv")));
+  EXPECT_EQ(read_text(path("a.json")), read_text(path("b.json")));
+  EXPECT_NE(a, read_text(path("c.csv")));
+  EXPECT_EQ(a.substr(0, a.find('\n')), "q1,q2,q3,q4,q5,q6,t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z");
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 26);
+
+  // Another actual seed: another robot, same joints.
+  poecal_ok({"simulate", "--robot", "kr500", "--kind", "smr3", "--poses", "25", "--noise", "gauss:0.0005,0.005",
+             "--actual-seed", "5", "--seed", "3", "--out", "d.csv", "--write-actual", "d.json"});
+  EXPECT_NE(read_text(path("d.csv")), a);
+  EXPECT_NE(read_text(path("d.json")), read_text(path("a.json")));
+  const MeasurementSet sa = read_measurements(path("a.csv").string());
+  const MeasurementSet sd = read_measurements(path("d.csv").string());
+  EXPECT_EQ(sa.joints, sd.joints);
+  EXPECT_TRUE(staging_leftovers(dir_).empty());
+  for (const auto& [name, content] : snapshot(dir_)) EXPECT_FALSE(name.starts_with('.')) << name;
+}
+
+TEST_F(Cli, SimulateMatchesTheLibrary) {
+  for (const char* kind : {"pose", "smr3", "point"}) {
+    const std::string cli = fmt::format("cli-{}.csv", kind), lib = fmt::format("lib-{}.csv", kind);
+    simulate("ur5", kind, 7, 11, 12, cli);
+    write_data("ur5", kind, 7, 11, 12, lib);
+    EXPECT_EQ(read_text(path(cli)), read_text(path(lib))) << kind;
+  }
+}
+
+TEST_F(Cli, SimulateWritesAnActualModelTheLibraryLoads) {
+  simulate("kr500", "pose", 12, 3, 4, "cal.csv", "actual.json");
+  const Model actual = load_model_file(path("actual.json").string());
+  const Model nominal = *builtin_robot("kr500");
+  EXPECT_EQ(actual.dof(), 6);
+  ASSERT_TRUE(actual.dh.has_value());  // perturbed DH table of a DH robot
+  EXPECT_EQ(actual.dh->joints.size(), 6u);
+  // Noise-free data are exactly the actual robot's poses.
+  const MeasurementSet set = read_measurements(path("cal.csv").string());
+  ASSERT_EQ(set.size(), 12u);
+  double largest_error = 0;
+  for (Eigen::Index k = 0; k < set.joints.cols(); ++k) {
+    const SE3 f = forward_kinematics(actual, set.joints.col(k));
+    const SE3& m = set.poses[static_cast<std::size_t>(k)];
+    EXPECT_LT((f.p - m.p).norm(), kSameModel) << "pose " << k;
+    EXPECT_LT(rotation_angle_between(f.R, m.R), kSameModel) << "pose " << k;
+    largest_error = std::max(largest_error, (forward_kinematics(nominal, set.joints.col(k)).p - m.p).norm());
+  }
+  EXPECT_GT(largest_error, 1e-4);  // and the actual robot is not the nominal one
+
+  // The model file is also a --robot.
+  poecal_ok({"calibrate", "--robot", "actual.json", "--calibration", "cal.csv", "--out", "D"});
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_LT(max_error(j, "calibration", "before"), kExactFit);
+}
+
+// ---------------------------------------------------------------------------
+// 6. point data with the tool point on the last joint axis
+
+TEST_F(Cli, PointOnTheLastAxisIsReportedNotFatal) {
+  // The actual robot: joints 1-5 slightly changed, joint 6 and the tool
+  // nominal, so the tool point stays on joint 6's axis.
+  const Model nominal = *builtin_robot("ur5");
+  ASSERT_TRUE(nominal.dh.has_value());
+  DhTable table = *nominal.dh;
+  for (std::size_t i = 0; i < 5; ++i) {
+    table.joints[i].a += 1e-3 * static_cast<double>(i + 1);
+    table.joints[i].alpha += 1e-3 * (i % 2 == 0 ? 1.0 : -1.0);
+  }
+  const Model actual = model_from_dh("ur5-changed", table);
+  // The tool point is on joint 6's axis of the nominal and the actual robot.
+  for (const Model* m : {&nominal, &actual}) {
+    const Joint& j6 = m->joints[5];
+    const Vec3 w = j6.twist.head<3>();
+    const Vec3 off = m->home.p - joint_axis_point(j6);
+    EXPECT_LT((off - off.dot(w) * w).norm(), kSameModel) << m->name;  // DH to POE rounding
+  }
+  write_text(path("that.json"), model_to_json(actual));
+  ASSERT_NO_THROW(load_model_file(path("that.json").string()));
+
+  Random rng(17);
+  const Eigen::MatrixXd joints = random_joints(nominal, 30, rng);
+  const MeasurementSet set = simulate_measurements(actual, joints, MeasurementKind::point, NoiseModel{}, rng, "cal.csv");
+  std::ostringstream csv;
+  write_measurements(csv, set);
+  write_text(path("cal.csv"), csv.str());
+
+  const ProcessResult r = poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "D"});
+  EXPECT_NE(r.err.find("does not determine"), std::string::npos) << describe(r);
+  EXPECT_NE(r.err.find("joint 6"), std::string::npos) << describe(r);
+  const Json j = read_json(path("D/result.json"));
+  EXPECT_EQ(j["converged"], true);
+  const Json& un = j["identifiability"]["unidentifiable"];
+  ASSERT_EQ(un.size(), 2u) << un.dump(2);
+  for (const Json& u : un) {
+    bool names_joint6 = false;
+    for (const Json& t : u["terms"]) names_joint6 |= t["parameter"].get<std::string>().find("joint 6") == 0;
+    EXPECT_TRUE(names_joint6) << u.dump(2);
+  }
+  EXPECT_EQ(j["identifiability"]["rank"].get<int>(), j["parameter_count"].get<int>() - 2);
+  // The data are still fitted exactly (what is undetermined does not move the point).
+  EXPECT_LT(max_error(j, "calibration", "after"), kExactFit);
+  // One warning per combination.
+  std::size_t warnings = 0;
+  for (std::size_t pos = 0; (pos = r.err.find("poecal: warning:", pos)) != std::string::npos; ++pos) ++warnings;
+  EXPECT_EQ(warnings, 2u) << r.err;
+}
+
+}  // namespace
+}  // namespace poecal::test

@@ -1,0 +1,13 @@
+poecal_add_test(render_tests
+  SOURCES
+    render_test_support.cpp
+    test_mesh_loading.cpp
+    test_robot_scenes.cpp
+    test_images.cpp
+  LIBS poecal::render GTest::gmock)
+
+if(POECAL_BUILD_BENCHMARKS)
+  # Not a test: prints milliseconds per frame (README, Renders).
+  add_executable(render_bench bench_render.cpp)
+  target_link_libraries(render_bench PRIVATE poecal::render poecal_warnings)
+endif()

@@ -1,0 +1,47 @@
+// Shared helpers of the render tests: small scenes, one renderer for the
+// whole suite, and baseline comparison.
+#pragma once
+
+#include "poecal/calib/model.hpp"
+#include "poecal/render/image.hpp"
+#include "poecal/render/renderer.hpp"
+#include "poecal/render/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace poecal::render::test {
+
+inline const std::filesystem::path kDataDir = std::filesystem::path(POECAL_SOURCE_DIR) / "tests/render/data";
+inline const std::filesystem::path kBaselineDir = std::filesystem::path(POECAL_SOURCE_DIR) / "tests/render/baselines";
+
+// Small frames keep the suite fast; 4x MSAA still gives smooth edges.
+inline constexpr int kTestWidth = 320;
+inline constexpr int kTestHeight = 240;
+
+/// One context for all tests: creating it (and compiling the shaders) is
+/// most of a small frame's cost.
+Renderer& shared_renderer();
+
+/// A robot with no joints that shows one mesh at the origin.
+RobotInstance mesh_instance(const std::string& mesh_path);
+
+RenderOptions test_options(View view = View::iso);
+
+/// Per pixel, the largest difference of its four premultiplied ARGB channels
+/// in [0, 1]; the image's difference is the mean over its pixels. 0 is equal;
+/// a shape shifted by one pixel along its outline gives about 0.003 here.
+double image_difference(const Image& a, const Image& b);
+
+/// Image tests (as f3d's RenderTest): compare with baselines/<name>.png;
+/// above the threshold, or when the sizes differ, the actual image is written
+/// beside it as <name>.actual.png. POECAL_UPDATE_BASELINES=1 rewrites them.
+::testing::AssertionResult matches_baseline(const Image& image, const std::string& name);
+
+/// The mean difference below which two renders are the same picture:
+/// Mesa versions may round a few edge samples differently.
+inline constexpr double kBaselineThreshold = 0.004;
+
+}  // namespace poecal::render::test

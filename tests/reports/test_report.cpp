@@ -1,0 +1,142 @@
+// Whole reports: page count and printed numbers (pdftotext), figure files,
+// byte-identical output, and the cases without verification set, without
+// orientation, and with a thousand poses.
+#include "png_support.hpp"
+#include "result_fixture.hpp"
+
+#include "poecal/reports/format.hpp"
+#include "poecal/reports/report.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <unistd.h>
+
+namespace poecal::reports {
+namespace {
+
+namespace fs = std::filesystem;
+using test::DecodedPng;
+using test::FixtureOptions;
+
+constexpr ReportOptions kPdfOnly{.dpi = 150, .png = false, .svg = false};
+
+std::map<std::string, std::string> report_of(const FixtureOptions& o, const ReportOptions& options = {}) {
+  std::map<std::string, std::string> files;
+  for (ReportFile& f : make_report(parse_result(test::fixture(o).dump()), {}, options))
+    files[f.name] = std::move(f.content);
+  return files;
+}
+
+/// The PDF's text as pdftotext (poppler) extracts it; pages end in '\f'.
+std::string pdf_text(const std::string& pdf) {
+  const fs::path path = fs::temp_directory_path() / fmt::format("poecal-report-test-{}.pdf", ::getpid());
+  std::ofstream(path, std::ios::binary) << pdf;
+  std::string text;
+  if (std::FILE* p = ::popen(fmt::format("'{}' -q '{}' -", POECAL_PDFTOTEXT, path.string()).c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) text.append(buffer, n);
+    ::pclose(p);
+  }
+  fs::remove(path);
+  return text;
+}
+
+int page_count(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\f')); }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(Report, PdfHasEveryPageAndTheNumbersOfResultJson) {
+  const auto files = report_of({}, kPdfOnly);
+  const std::string text = pdf_text(files.at("report.pdf"));
+  EXPECT_EQ(page_count(text), kReportPageCount);
+  const ResultData r = parse_result(test::fixture().dump());
+  for (const SetResult* s : {&r.calibration, &*r.verification})
+    for (const SetStatistics* st : {&s->before, &s->after}) {
+      for (double v : {st->position_m.mean, st->position_m.max, st->position_m.rms})
+        EXPECT_TRUE(contains(text, format_mm(v))) << format_mm(v);
+      for (double v : {st->orientation_rad->mean, st->orientation_rad->max, st->orientation_rad->rms})
+        EXPECT_TRUE(contains(text, format_mrad(v))) << format_mrad(v);
+    }
+  // The printed format itself: 4.4 mm (1.1 x 4 mm) and 4.0e-5 m x 1.25 = 0.0500 mm.
+  EXPECT_TRUE(contains(text, "4.4000"));
+  EXPECT_TRUE(contains(text, "0.0500"));
+  EXPECT_TRUE(contains(text, "cal.csv (pose, 12 poses)"));
+  EXPECT_TRUE(contains(text, "condition number 275.6"));
+}
+
+TEST(Report, EachFigureIsAPngOfTheFigureSizeWithInk) {
+  for (int dpi : {150}) {  // 300 dpi scales the same way (Plots.PngSizeFollowsTheResolution)
+    const auto files = report_of({}, {.dpi = dpi});
+    int pngs = 0;
+    for (const auto& [name, content] : files) {
+      if (!name.ends_with(".png")) continue;
+      ++pngs;
+      const DecodedPng image(content);
+      EXPECT_EQ(image.width(), std::lround(481.89 * dpi / 72.0)) << name;  // A4 less 20 mm margins
+      EXPECT_GT(image.height(), image.width() / 2) << name;
+      EXPECT_GT(image.ink(), 0.02) << name << " looks blank";
+    }
+    EXPECT_EQ(pngs, 7);
+  }
+}
+
+TEST(Report, SvgOnRequest) {
+  const auto files = report_of({}, {.dpi = 150, .png = false, .svg = true});
+  EXPECT_EQ(files.count("figures/summary.png"), 0u);
+  ASSERT_EQ(files.count("figures/convergence.svg"), 1u);
+  EXPECT_TRUE(contains(files.at("figures/convergence.svg"), "<svg"));
+}
+
+TEST(Report, IdenticalInputsGiveIdenticalBytes) {
+  const auto first = report_of({}), second = report_of({});
+  ASSERT_EQ(first.size(), second.size());
+  for (const auto& [name, content] : first) EXPECT_TRUE(content == second.at(name)) << name << " differs";
+}
+
+TEST(Report, WithoutVerificationSetThePageShowsANote) {
+  const auto files = report_of({.verification_poses = 0});
+  const std::string text = pdf_text(files.at("report.pdf"));
+  EXPECT_EQ(page_count(text), kReportPageCount);
+  EXPECT_TRUE(contains(text, "No verification set was given"));
+  EXPECT_EQ(files.count("figures/per_pose_verification.png"), 0u);
+  EXPECT_EQ(files.count("figures/per_pose_calibration.png"), 1u);
+}
+
+TEST(Report, PointDataHasNoOrientation) {
+  const auto files = report_of({.orientation = false}, kPdfOnly);
+  const std::string text = pdf_text(files.at("report.pdf"));
+  EXPECT_EQ(page_count(text), kReportPageCount);
+  EXPECT_TRUE(contains(text, "Point data: the measurements carry no orientation."));
+  EXPECT_TRUE(contains(text, "cal.csv (point, 12 poses)"));
+  EXPECT_FALSE(contains(text, "nan"));
+}
+
+TEST(Report, AThousandPosesStillDraw) {
+  const auto files = report_of({.calibration_poses = 1000, .verification_poses = 1000});
+  const DecodedPng image(files.at("figures/per_pose_calibration.png"));
+  EXPECT_GT(image.ink(), 0.05);
+  const std::string text = pdf_text(files.at("report.pdf"));
+  EXPECT_TRUE(contains(text, "1000"));
+  EXPECT_FALSE(contains(text, "999"));  // thinned labels: 100, 200, ..., 1000
+}
+
+TEST(Report, RendersAppearOnTheirPage) {
+  // A render is any PNG: use one of the report's own figures.
+  const auto files = report_of({}, {.dpi = 72, .png = true, .svg = false});
+  const std::string& png = files.at("figures/convergence.png");
+  const std::vector<unsigned char> bytes(png.begin(), png.end());
+  const auto with = make_report(parse_result(test::fixture().dump()),
+                                {{"Overlay", "Deviations magnified 50x.", bytes}}, kPdfOnly);
+  const std::string text = pdf_text(with.front().content);
+  EXPECT_TRUE(contains(text, "Deviations magnified 50x."));
+  EXPECT_FALSE(contains(text, "No render"));
+}
+
+}  // namespace
+}  // namespace poecal::reports

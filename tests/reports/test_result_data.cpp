@@ -1,0 +1,68 @@
+// Reading result.json: the values as written, optional parts absent, and
+// clear messages for documents the report cannot use.
+#include "result_fixture.hpp"
+
+#include "poecal/reports/format.hpp"
+#include "poecal/reports/result_data.hpp"
+
+#include <gtest/gtest.h>
+
+namespace poecal::reports {
+namespace {
+
+std::string message_of(const std::string& json) {
+  try {
+    parse_result(json, "out/result.json");
+  } catch (const ResultFormatError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ResultData, ReadsTheValuesAsWritten) {
+  const ResultData r = parse_result(test::fixture().dump());
+  EXPECT_EQ(r.robot.name, "test-rp");
+  EXPECT_EQ(r.calibration.poses, 12);
+  EXPECT_EQ(r.calibration.per_pose_before.position_m.size(), 12u);
+  EXPECT_DOUBLE_EQ(r.calibration.before.position_m.rms, 1.25 * 4e-3);
+  ASSERT_TRUE(r.verification);
+  EXPECT_EQ(r.iterations.size(), 4u);
+  EXPECT_EQ(r.parameters.names[6], "tool phi_x");
+  EXPECT_FALSE(r.parameters.identified[11]);
+  ASSERT_EQ(r.axes.size(), 2u);
+  EXPECT_FALSE(r.axes[1].nominal_point);
+  EXPECT_FALSE(r.axes[1].distance_m);
+}
+
+TEST(ResultData, PointDataHasNoOrientation) {
+  const ResultData r = parse_result(test::fixture({.verification_poses = 0, .orientation = false}).dump());
+  EXPECT_FALSE(r.verification);
+  EXPECT_FALSE(r.calibration.has_orientation());
+  EXPECT_TRUE(r.calibration.per_pose_after.orientation_rad.empty());
+  EXPECT_FALSE(r.iterations[0].orientation_rms_rad);
+}
+
+TEST(ResultData, SingularJacobianHasNoConditionNumber) {
+  nlohmann::json j = test::fixture();
+  j["identifiability"]["condition_number"] = nullptr;
+  EXPECT_FALSE(parse_result(j.dump()).identifiability.condition_number);
+}
+
+TEST(ResultData, MessagesNameTheFileAndTheProblem) {
+  EXPECT_EQ(message_of("{\"schema\": \"other/2\"}"),
+            "out/result.json: expected schema \"poecal.result/1\", found \"other/2\"");
+  EXPECT_TRUE(message_of("{").starts_with("out/result.json: not valid JSON"));
+  nlohmann::json j = test::fixture();
+  j["calibration"].erase("per_pose");
+  EXPECT_NE(message_of(j.dump()).find("per_pose"), std::string::npos) << message_of(j.dump());
+}
+
+TEST(Format, MillimetresAndMilliradiansWithFourDecimals) {
+  EXPECT_EQ(format_mm(0.0044611), "4.4611");
+  EXPECT_EQ(format_mrad(5.678e-4), "0.5678");
+  EXPECT_EQ(format_mm(-1e-9), "0.0000");
+  EXPECT_EQ(format_deg(3.14159265358979 / 2), "90.0000");
+}
+
+}  // namespace
+}  // namespace poecal::reports
