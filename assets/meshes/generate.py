@@ -15,7 +15,7 @@ import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PI = math.pi
-SEGMENTS = 32  # around a cylinder: smooth enough at 1280x960 with smooth normals
+SEGMENTS = 28  # around a cylinder: smooth enough at 1280x960 with smooth normals
 
 
 # ---------------------------------------------------------------- small linear algebra
@@ -133,7 +133,7 @@ def capsule(mesh, a, b, radius, material="link"):
     length = norm(axis)
     axis = unit(axis)
     profile = []
-    steps = 8
+    steps = 5
     for k in range(steps + 1):  # the hemisphere at a
         t = -PI / 2 + (PI / 2) * k / steps
         profile.append((radius * math.sin(t), radius * math.cos(t)))
@@ -254,7 +254,7 @@ ROBOTS = {
         "dh": [("R", 0.325, 0, 0.4, 0), ("R", 0.275, PI, 0, 0), ("P", 0, 0, 0, 0), ("R", 0, 0, 0.1, 0)],
         "base_radius": 0.08, "base_height": 0.36, "housing1_height": 0.4,
         "housing": [(0.085, 0.1), (0.07, 0.09), (0.05, 0.16), (0, 0)],
-        "link_radius": [0.05, 0.042, 0.018, 0.018],
+        "link_radius": [0.05, 0.042, 0.018, 0.013],
         "link_start": [0.4, 0, 0, 0],
         "quill": (0.12, 0.1),
         "flange_radius": 0.03,

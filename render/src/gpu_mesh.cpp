@@ -19,21 +19,21 @@ bool winding_agrees_with_normals(const TriangleMesh& m) {
   return true;
 }
 
-Eigen::Vector4d box_center(const TriangleMesh& m) {
-  Eigen::Vector3f lo = m.positions.front(), hi = m.positions.front();
+Eigen::Vector3d corner(const TriangleMesh& m, bool upper) {
+  Eigen::Vector3f c = m.positions.front();
   for (const auto& p : m.positions) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    if (upper) c = c.cwiseMax(p);
+    else c = c.cwiseMin(p);
   }
-  const Eigen::Vector3d c = (0.5f * (lo + hi)).cast<double>();
-  return {c.x(), c.y(), c.z(), 1.0};
+  return c.cast<double>();
 }
 
 }  // namespace
 
 GpuMesh::GpuMesh(const TriangleMesh& mesh)
     : vao(make_vertex_array()), vertices(make_buffer()), indices(make_buffer()),
-      index_count(static_cast<GLsizei>(mesh.indices.size())), positions(mesh.positions), center(box_center(mesh)), has_colors(mesh.has_colors),
+      index_count(static_cast<GLsizei>(mesh.indices.size())), positions(mesh.positions), lo(corner(mesh, false)), hi(corner(mesh, true)),
+      center((0.5 * (lo + hi)).homogeneous()), has_colors(mesh.has_colors),
       closed_outward(winding_agrees_with_normals(mesh)) {
   std::vector<float> data;
   data.reserve(mesh.positions.size() * kFloatsPerVertex);

@@ -11,6 +11,7 @@ struct GpuMesh {
   GlBuffer vertices, indices;
   GLsizei index_count = 0;
   std::vector<Eigen::Vector3f> positions;
+  Eigen::Vector3d lo, hi;  // bounding box
   Eigen::Vector4d center;  // of the bounding box, homogeneous
   bool has_colors = false;
   /// Every triangle's winding agrees with its normals, so back faces can be

@@ -61,6 +61,41 @@ GlTexture make_layer_array(GLenum format, int w, int h, int n) {
   return t;
 }
 
+/// A pixel rectangle [x0, x1) x [y0, y1), y up as in GL.
+struct Rect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+/// The pixels a layer can touch: its meshes' bounding boxes projected, one
+/// pixel wider for the edge samples; the whole frame when a box reaches
+/// behind the camera (close-ups). Clearing, drawing, resolving and
+/// compositing only these pixels is most of a frame's time saved.
+Rect layer_rect(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height) {
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (const DrawItem& item : items) {
+    const Eigen::Matrix4d m = view_projection * item.model;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(), (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
+                                   (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
+      const Eigen::Vector4d clip = m * corner;
+      if (clip.w() <= 1e-9) return {0, 0, width, height};
+      const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  Rect r{static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, static_cast<int>(std::ceil(x1)) + 1,
+         static_cast<int>(std::ceil(y1)) + 1};
+  r.x0 = std::clamp(r.x0, 0, width);
+  r.x1 = std::clamp(r.x1, 0, width);
+  r.y0 = std::clamp(r.y0, 0, height);
+  r.y1 = std::clamp(r.y1, 0, height);
+  return r;
+}
+
 /// One multisampled colour + depth target that every layer is drawn into,
 /// the resolved layers, and the output; kept while the size stays.
 struct Targets {
@@ -103,14 +138,14 @@ struct Targets {
 
   /// Averages the samples of colour (premultiplied, so edges keep their
   /// coverage) and keeps one sample of depth, which only orders the layers.
-  void resolve_into_layer(int l) {
+  void resolve_into_layer(int l, const Rect& r) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layer_fbo.get());
     glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, color.get(), 0, l);
     glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, depth.get(), 0, l);
     if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError(fmt::format("cannot make a {}x{} layer framebuffer", width, height));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo.get());
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+    glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
                       GL_NEAREST);
   }
 };
@@ -196,15 +231,30 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glEnable(GL_MULTISAMPLE);
   const GLfloat clear_color[] = {0, 0, 0, 0};
   const GLfloat clear_depth = 1;
+  std::vector<Rect> rects;
+  Rect all{width, height, 0, 0};
+  glEnable(GL_SCISSOR_TEST);
   for (int l = 0; l < layers; ++l) {
+    const bool drawn = static_cast<std::size_t>(l) < list.layers.size();
+    const Rect r = drawn ? layer_rect(list.layers[static_cast<std::size_t>(l)], projection * view, width, height) : Rect{};
+    rects.push_back(r);
+    if (r.empty()) continue;
+    all = {std::min(all.x0, r.x0), std::min(all.y0, r.y0), std::max(all.x1, r.x1), std::max(all.y1, r.y1)};
+    glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.ms_fbo.get());
     glClearBufferfv(GL_COLOR, 0, clear_color);
     glClearBufferfv(GL_DEPTH, 0, &clear_depth);
-    if (static_cast<std::size_t>(l) < list.layers.size()) draw_layer(list.layers[static_cast<std::size_t>(l)], view, projection);
-    targets.resolve_into_layer(l);
+    draw_layer(list.layers[static_cast<std::size_t>(l)], view, projection);
+    targets.resolve_into_layer(l, r);
   }
 
   glBindFramebuffer(GL_FRAMEBUFFER, targets.output_fbo.get());
+  glDisable(GL_SCISSOR_TEST);
+  const float white = background == Background::white ? 1.0f : 0.0f;
+  const GLfloat clear_background[] = {white, white, white, white};
+  glClearBufferfv(GL_COLOR, 0, clear_background);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(all.x0, all.y0, std::max(0, all.x1 - all.x0), std::max(0, all.y1 - all.y0));
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   auto& program = composite_programs[layers];
@@ -216,10 +266,14 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glBindTexture(GL_TEXTURE_2D_ARRAY, targets.depth.get());
   glUniform1i(program.uniform("colors"), 0);
   glUniform1i(program.uniform("depths"), 1);
-  const float white = background == Background::white ? 1.0f : 0.0f;
   glUniform4f(program.uniform("background"), white, white, white, white);
+  for (int l = 0; l < layers; ++l) {
+    const Rect& r = rects[static_cast<std::size_t>(l)];
+    glUniform4i(program.uniform(fmt::format("rect{}", l).c_str()), r.x0, r.y0, r.x1, r.y1);
+  }
   glBindVertexArray(empty_vao.get());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (!all.empty()) glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_SCISSOR_TEST);
 
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -77,9 +77,13 @@ void main() {
   vec4 t;
   float u;
 )";
+  for (int i = 0; i < n; ++i) s.insert(s.find("out vec4"), fmt::format("uniform ivec4 rect{};  // x0, y0, x1, y1\n", i));
+  // outside its rectangle a layer was not drawn this frame: empty
   for (int i = 0; i < n; ++i)
-    s += fmt::format("  vec4 c{0} = texelFetch(colors, ivec3(p, {0}), 0);\n"
-                     "  float d{0} = texelFetch(depths, ivec3(p, {0}), 0).r;\n", i);
+    s += fmt::format("  vec4 c{0} = vec4(0.0);\n  float d{0} = 1.0;\n"
+                     "  if (all(greaterThanEqual(p, rect{0}.xy)) && all(lessThan(p, rect{0}.zw))) {{\n"
+                     "    c{0} = texelFetch(colors, ivec3(p, {0}), 0);\n"
+                     "    if (c{0}.a > 0.0) d{0} = texelFetch(depths, ivec3(p, {0}), 0).r;\n  }}\n", i);
   for (int pass = 0; pass < n; ++pass)
     for (int i = pass % 2; i + 1 < n; i += 2)
       s += fmt::format("  if (d{1} < d{0}) {{ u = d{0}; d{0} = d{1}; d{1} = u; t = c{0}; c{0} = c{1}; c{1} = t; }}\n", i,

@@ -556,5 +556,102 @@ TEST(ModelFileErrors, PrismaticPoeJointHasNoPoint) {
               HasSubstr("robot.json: joints[0]: unknown key 'point' (expected type, axis, limits)"));
 }
 
+// ---------------------------------------------------------------------------
+// Link visuals
+
+/// A one-joint DH file with the given "visuals" array.
+std::string file_with_visuals(const std::string& visuals) {
+  return R"({"convention": "dh", "joints": [)" + std::string(kRevoluteDh) + R"(], "visuals": )" + visuals + "}";
+}
+
+TEST(ModelFileVisuals, BuiltinRobotsHaveOneMeshPerLink) {
+  for (const std::string& name : builtin_robot_names()) {
+    const Model m = *builtin_robot(name);
+    ASSERT_EQ(m.visuals.size(), static_cast<std::size_t>(m.dof() + 1)) << name;
+    EXPECT_EQ(m.visuals.front().mesh, "assets://meshes/" + name + "/link0.obj");
+    // the last link's mesh is authored in the tool frame (identity DH tool)
+    EXPECT_LE(pose_difference(m.visuals.back().origin, m.home), kTolerance) << name;
+  }
+}
+
+TEST(ModelFileVisuals, RoundTripKeepsEveryField) {
+  Model original = hand_made_poe_model();
+  LinkVisual v;
+  v.link = original.dof();
+  v.mesh = "/meshes/tool.stl";
+  v.origin = pose(Vec3(0.1, -0.2, 0.3), Vec3(0.01, 0.02, 0.03));
+  v.scale = Vec3(0.001, 0.001, 0.002);
+  v.color = Vec4(0.1, 0.2, 0.3, 0.5);
+  original.visuals = {LinkVisual{0, "assets://meshes/ur5/link0.obj", SE3::identity(), Vec3::Ones(), std::nullopt}, v};
+  const Model read = parse_model_json(model_to_json(original), "written.json");
+  ASSERT_EQ(read.visuals.size(), 2u);
+  EXPECT_EQ(read.visuals[0].mesh, "assets://meshes/ur5/link0.obj");
+  EXPECT_FALSE(read.visuals[0].color.has_value());
+  const LinkVisual& r = read.visuals[1];
+  EXPECT_EQ(r.link, original.dof());
+  EXPECT_EQ(r.mesh, "/meshes/tool.stl");
+  EXPECT_LE(pose_difference(r.origin, v.origin), kTolerance);
+  EXPECT_EQ(r.scale, v.scale);
+  ASSERT_TRUE(r.color.has_value());
+  EXPECT_EQ(*r.color, *v.color);
+}
+
+TEST(ModelFileVisuals, BuiltinRobotKeepsItsVisualsThroughAFile) {
+  const Model original = *builtin_robot("scara");
+  const Model read = parse_model_json(model_to_json(original), "somewhere/scara.json");
+  ASSERT_EQ(read.visuals.size(), original.visuals.size());
+  for (std::size_t i = 0; i < read.visuals.size(); ++i) {
+    EXPECT_EQ(read.visuals[i].mesh, original.visuals[i].mesh);  // "assets://" is not resolved
+    EXPECT_LE(pose_difference(read.visuals[i].origin, original.visuals[i].origin), kTolerance);
+  }
+}
+
+TEST_F(ModelFileOnDisk, RelativeMeshPathsAreResolvedAgainstTheModelFilesFolder) {
+  const std::string path = write("arm.json", file_with_visuals(R"([{"link": 1, "mesh": "meshes/upper.stl"}])"));
+  const Model m = load_model_file(path);
+  ASSERT_EQ(m.visuals.size(), 1u);
+  EXPECT_EQ(m.visuals[0].mesh, (dir_ / "meshes/upper.stl").string());
+  EXPECT_LE(pose_difference(m.visuals[0].origin, SE3::identity()), kTolerance);  // origin defaults to identity
+  EXPECT_EQ(m.visuals[0].scale, Vec3::Ones());
+}
+
+TEST(ModelFileVisuals, PoeModelsTakeVisualsToo) {
+  const Model m = parse_model_json(
+      poe_file(R"({"type": "revolute", "axis": [0, 0, 1], "point": [0, 0, 0]})").insert(1, R"("visuals": [{"link": 0, "mesh": "/b.obj"}], )"),
+      "robot.json");
+  ASSERT_EQ(m.visuals.size(), 1u);
+  EXPECT_EQ(m.visuals[0].mesh, "/b.obj");
+}
+
+TEST(ModelFileVisuals, LinkBeyondTheLastJoint) {
+  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 2, "mesh": "a.stl"}])")),
+              HasSubstr("robot.json: visuals[0].link: expected a link index from 0 (the base) to 1 (the last joint), found 2"));
+}
+
+TEST(ModelFileVisuals, MisspelledKey) {
+  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "colour": [1, 0, 0, 1]}])")),
+              HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, origin, scale, color)"));
+}
+
+TEST(ModelFileVisuals, EmptyMeshPath) {
+  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": ""}])")),
+              HasSubstr("robot.json: visuals[0].mesh: expected a mesh file path, found an empty string"));
+}
+
+TEST(ModelFileVisuals, NonPositiveScale) {
+  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "scale": [1, 0, 1]}])")),
+              HasSubstr("robot.json: visuals[0].scale: expected three positive scale factors, found [1, 0, 1]"));
+}
+
+TEST(ModelFileVisuals, ColorOutOfRange) {
+  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "color": [1, 2, 0, 1]}])")),
+              HasSubstr("robot.json: visuals[0].color: expected RGBA values in [0, 1], found [1, 2, 0, 1]"));
+}
+
+TEST(ModelFileVisuals, NotAnArray) {
+  EXPECT_THAT(parse_error_of(file_with_visuals(R"({"link": 0})")),
+              HasSubstr("robot.json: visuals: expected an array of link visuals, found an object"));
+}
+
 }  // namespace
 }  // namespace poecal
