@@ -2,9 +2,10 @@
 set(POECAL_DEMO_DIR ${PROJECT_SOURCE_DIR}/assets/demo)
 file(READ ${POECAL_DEMO_DIR}/ur5_calibration.csv POECAL_DEMO_CALIBRATION)
 file(READ ${POECAL_DEMO_DIR}/ur5_verification.csv POECAL_DEMO_VERIFICATION)
+file(READ ${POECAL_DEMO_DIR}/ur5_actual.json POECAL_DEMO_ACTUAL)
 configure_file(demo_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${POECAL_DEMO_DIR}/ur5_calibration.csv ${POECAL_DEMO_DIR}/ur5_verification.csv)
+  ${POECAL_DEMO_DIR}/ur5_calibration.csv ${POECAL_DEMO_DIR}/ur5_verification.csv ${POECAL_DEMO_DIR}/ur5_actual.json)
 
 add_executable(poecal
   main.cpp
@@ -12,6 +13,7 @@ add_executable(poecal
   demo_command.cpp
   simulate_command.cpp
   output.cpp
+  calibration_figures.cpp
   render_command.cpp
   report_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp)

@@ -1,4 +1,5 @@
 #include "calibrate_command.hpp"
+#include "calibration_figures.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "report_output.hpp"
@@ -48,7 +49,9 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   c->add_option("--max-iterations", o.max_iterations, "Most updates of the parameters")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  c->add_option("--actual", o.actual, "The true robot as a model file (simulated data), drawn in the renders");
   c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
+  c->add_flag("--no-render", o.no_render, "Do not render the robots (figures/robot_*.png)");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
 }
 
@@ -60,19 +63,50 @@ IdentificationOptions identification_options(const CalibrateOptions& o) {
   return io;
 }
 
+namespace {
+
+/// Renders into `dir` and into `result.renders`; returns them for the report.
+/// A render that fails costs the figures, not the calibration.
+std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResult& result,
+                                                const MeasurementSet& calibration, const MeasurementSet* verification,
+                                                const Model* actual) {
+  std::vector<reports::ReportImage> images;
+  try {
+    const MeasurementSet& shown = verification ? *verification : calibration;
+    const SetReport& errors = verification ? *result.verification : result.calibration;
+    for (const render::RenderedFigure& f : render_result_figures(result, shown, errors, actual)) {
+      const std::string file = "figures/" + f.name + ".png";
+      dir.write(file, f.png);
+      result.renders.push_back({file, f.title, f.caption, f.magnification});
+      images.push_back({f.title, f.caption, std::vector<unsigned char>(f.png.begin(), f.png.end())});
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "poecal: warning: no renders: {}\n", e.what());
+    result.renders.clear();
+    images.clear();
+  }
+  return images;
+}
+
+}  // namespace
+
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
-                        const IdentificationOptions& options, const std::string& out, bool report) {
-  const CalibrationResult result = calibrate(nominal, calibration, verification, options);
+                        const IdentificationOptions& options, const std::string& out, const OutputOptions& output) {
+  CalibrationResult result = calibrate(nominal, calibration, verification, options);
   OutputDir dir(out);
+  std::vector<reports::ReportImage> images;
+  if (output.render) images = write_renders(dir, result, calibration, verification, output.actual);
   const std::string result_json = result_to_json(result);
   dir.write("result.json", result_json);
   dir.write("calibrated.json", model_to_json(result.calibrated));
-  if (report) write_report(dir, result_json, {});
+  if (output.report) write_report(dir, result_json, images);
   dir.commit();
   print_warnings(stderr, result);
   print_calibration_summary(stdout, result);
-  fmt::print("wrote {}/result.json and {}/calibrated.json\n", dir.target().string(), dir.target().string());
-  if (report) fmt::print("wrote {}/report.pdf and {}/figures/\n", dir.target().string(), dir.target().string());
+  const std::string d = dir.target().string();
+  fmt::print("wrote {}/result.json and {}/calibrated.json\n", d, d);
+  if (!result.renders.empty()) fmt::print("wrote {} renders into {}/figures/\n", result.renders.size(), d);
+  if (output.report) fmt::print("wrote {}/report.pdf and {}/figures/\n", d, d);
   return 0;
 }
 
@@ -81,8 +115,10 @@ int run_calibrate(const CalibrateOptions& o) {
   const MeasurementSet calibration = read_measurements(o.calibration);
   std::optional<MeasurementSet> verification;
   if (!o.verification.empty()) verification = read_measurements(o.verification);
-  return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr,
-                             identification_options(o), o.out, !o.no_report);
+  std::optional<Model> actual;
+  if (!o.actual.empty()) actual = load_model_file(o.actual);
+  return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr, identification_options(o),
+                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr});
 }
 
 }  // namespace poecal::app

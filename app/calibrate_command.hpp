@@ -11,10 +11,17 @@ namespace poecal::app {
 
 IdentificationOptions identification_options(const CalibrateOptions& options);
 
-/// Calibrates, writes result.json and calibrated.json (and with `report`
-/// report.pdf and figures/*.png) into `out`, all or nothing; prints the
-/// before/after table; returns the exit code.
+/// What a calibration run writes beside result.json and calibrated.json.
+struct OutputOptions {
+  bool report = true;             // report.pdf and figures/*.png
+  bool render = true;             // figures/robot_*.png, also shown in the report
+  const Model* actual = nullptr;  // the true robot, when known (simulated data)
+};
+
+/// Calibrates, writes result.json, calibrated.json, the renders and the
+/// report into `out`, all or nothing; prints the before/after table; returns
+/// the exit code.
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
-                        const IdentificationOptions& options, const std::string& out, bool report = true);
+                        const IdentificationOptions& options, const std::string& out, const OutputOptions& output);
 
 }  // namespace poecal::app

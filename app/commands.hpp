@@ -18,7 +18,9 @@ struct CalibrateOptions {
   std::string method = "ml";
   std::string sigma;         // "SP,SR" or empty
   int max_iterations = 20;
+  std::string actual;        // model file of the true robot, or empty
   bool no_report = false;
+  bool no_render = false;
   std::string out = "poecal-out";
 };
 
@@ -36,6 +38,7 @@ struct SimulateOptions {
 struct DemoOptions {
   std::string out = "poecal-demo";
   bool no_report = false;
+  bool no_render = false;
 };
 
 struct ReportCommandOptions {

@@ -7,8 +7,10 @@ namespace poecal::app {
 
 inline constexpr std::string_view kDemoCalibrationName = "assets/demo/ur5_calibration.csv";
 inline constexpr std::string_view kDemoVerificationName = "assets/demo/ur5_verification.csv";
+inline constexpr std::string_view kDemoActualName = "assets/demo/ur5_actual.json";
 
 std::string_view demo_calibration_csv();
 std::string_view demo_verification_csv();
+std::string_view demo_actual_json();  // the simulated truth the data was made with
 
 }  // namespace poecal::app

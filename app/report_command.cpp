@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -40,12 +41,31 @@ std::string read_text(const std::string& path) {
 
 }  // namespace
 
+/// The renders result.json lists, read from beside it and staged in `dir` too,
+/// so the new folder is complete. A render file that is gone is left out.
+std::vector<reports::ReportImage> read_renders(const std::string& result_path, std::string_view json, OutputDir& dir) {
+  std::vector<reports::ReportImage> images;
+  const std::filesystem::path folder = std::filesystem::path(result_path).parent_path();
+  for (const reports::RenderRecord& r : reports::parse_result(json, result_path).renders) {
+    const std::filesystem::path file = folder / r.file;
+    if (!std::filesystem::is_regular_file(file)) {
+      fmt::print(stderr, "poecal: warning: render '{}' listed in {} is missing\n", file.string(), result_path);
+      continue;
+    }
+    const std::string png = read_text(file.string());
+    dir.write(r.file, png);
+    images.push_back({r.title, r.caption, std::vector<unsigned char>(png.begin(), png.end())});
+  }
+  return images;
+}
+
 int run_report(const ReportCommandOptions& o) {
   const std::string json = read_text(o.result);
   OutputDir dir(o.out);
   std::size_t count = 0;
   try {
-    count = write_report(dir, json, {}, {.dpi = o.dpi, .png = true, .svg = o.svg}, o.result);
+    const std::vector<reports::ReportImage> images = read_renders(o.result, json, dir);
+    count = write_report(dir, json, images, {.dpi = o.dpi, .png = true, .svg = o.svg}, o.result);
   } catch (const reports::ResultFormatError& e) {
     throw InputError(e.what());  // a bad result.json is bad input (exit code 3)
   }

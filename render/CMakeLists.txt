@@ -2,6 +2,7 @@ find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(poecal_render
   src/assets.cpp
@@ -26,4 +27,4 @@ target_compile_definitions(poecal_render PRIVATE POECAL_DEFAULT_ASSETS_DIR="${PR
 # would route them through GLX.
 target_link_libraries(poecal_render
   PUBLIC poecal::calib
-  PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::CAIRO fmt::fmt poecal_warnings)
+  PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::PNG fmt::fmt poecal_warnings)

@@ -122,6 +122,12 @@ std::string result_to_json(const CalibrationResult& r) {
                      {"names", r.parameter_names},
                      {"identified", identified}};
   j["axes"] = axes_json(r.nominal, r.calibrated);
+  if (!r.renders.empty()) {
+    Json renders = Json::array();
+    for (const RenderRecord& f : r.renders)
+      renders.push_back({{"file", f.file}, {"title", f.title}, {"caption", f.caption}, {"magnification", f.magnification}});
+    j["renders"] = renders;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -142,6 +142,7 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
   Renderer renderer;
   std::vector<RenderedFigure> figures;
   for (const Spec& s : specs) {
+    if (s.layout == Layout::side_by_side && !options.side_by_side) continue;
     RenderOptions ro;
     ro.width = options.width;
     ro.height = options.height;

@@ -1,15 +1,16 @@
-// PNG files through cairo, which writes the same bytes for the same pixels
-// (no time stamps, fixed compression settings).
+// PNG files: written with libpng, read with cairo.
 #include "poecal/render/image.hpp"
 
 #include "poecal/calib/error.hpp"
 
 #include <cairo.h>
+#include <png.h>
 #include <fmt/format.h>
 
 #include <cstring>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 namespace poecal::render {
 
@@ -20,10 +21,6 @@ struct SurfaceDeleter {
 };
 using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 
-cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
 
 }  // namespace
 
@@ -36,20 +33,59 @@ Rgba8 Image::color(int x, int y) const {
   return {channel((p >> 16) & 0xff), channel((p >> 8) & 0xff), channel(p & 0xff), a};
 }
 
+namespace {
+
+void append_png(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+}
+
+void flush_png(png_structp) {}
+
+bool opaque(const Image& image) {
+  for (std::uint32_t p : image.pixels)
+    if ((p >> 24) != 0xff) return false;
+  return true;
+}
+
+/// libpng reports errors by longjmp: nothing with a destructor lives in here.
+bool write_png(png_structp png, png_infop info, const Image& image, bool rgba, unsigned char* row, std::string* out) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, out, append_png, flush_png);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               rgba ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_level(png, 1);
+  png_write_info(png, info);
+  const int channels = rgba ? 4 : 3;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgba8 c = image.color(x, y);
+      unsigned char* px = row + x * channels;
+      px[0] = c.r, px[1] = c.g, px[2] = c.b;
+      if (rgba) px[3] = c.a;
+    }
+    png_write_row(png, row);
+  }
+  png_write_end(png, info);
+  return true;
+}
+
+}  // namespace
+
+// libpng directly, with fast settings (the UP filter, zlib level 1): cairo's
+// own writer took 75 ms of a 220 ms frame. Fixed settings and no time stamp:
+// the same pixels give the same bytes.
 std::string encode_png(const Image& image) {
-  const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, image.width);
-  if (stride != image.width * 4) throw std::logic_error("encode_png: unexpected cairo stride");
-  // cairo only reads the pixels, but its API takes them non-const
-  Surface surface(cairo_image_surface_create_for_data(
-      reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.pixels.data())), CAIRO_FORMAT_ARGB32,
-      image.width, image.height, stride));
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("cairo: {}", cairo_status_to_string(cairo_surface_status(surface.get()))));
-  std::string bytes;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(surface.get(), append, &bytes);
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("cairo cannot write the PNG: {}", cairo_status_to_string(status)));
-  return bytes;
+  const bool rgba = !opaque(image);
+  std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * 4);
+  std::string out;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  const bool ok = info && write_png(png, info, image, rgba, row.data(), &out);
+  png_destroy_write_struct(&png, &info);
+  if (!ok) throw std::runtime_error("cannot encode the PNG");
+  return out;
 }
 
 Image read_png(const std::filesystem::path& path) {

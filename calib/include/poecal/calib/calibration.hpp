@@ -24,6 +24,14 @@ struct SetReport {
   SetStatistics before_stats, after_stats;
 };
 
+/// A render of the robots that belongs to the result (written by the app's
+/// render step), so that a report re-drawn from result.json can show it.
+struct RenderRecord {
+  std::string file;  // relative to result.json's folder
+  std::string title, caption;
+  double magnification = 1;
+};
+
 struct CalibrationResult {
   Model nominal;
   Model calibrated;
@@ -31,6 +39,7 @@ struct CalibrationResult {
   IdentificationResult identification;
   SetReport calibration;
   std::optional<SetReport> verification;
+  std::vector<RenderRecord> renders;
 };
 
 /// Identifies eta from `calibration` and evaluates both sets. The verification

@@ -61,6 +61,7 @@ struct FigureOptions {
   const Eigen::VectorXd* calibrated_eta = nullptr;
   std::optional<Vec3> measured_position;
   std::optional<Mat3> measured_orientation;
+  bool side_by_side = true;  // also the robots side by side (one more frame)
 };
 
 /// The report's renders at joint values q: the overlay in the iso view, the

@@ -84,6 +84,13 @@ struct RobotInfo {
   int dof = 0, revolute = 0, prismatic = 0;
 };
 
+/// A render the run wrote beside result.json (its "renders" list).
+struct RenderRecord {
+  std::string file;  // relative to result.json's folder
+  std::string title, caption;
+  double magnification = 1;
+};
+
 struct ResultData {
   RobotInfo robot;
   std::string method;
@@ -97,6 +104,7 @@ struct ResultData {
   Noise noise;
   Parameters parameters;
   std::vector<JointAxisPair> axes;
+  std::vector<RenderRecord> renders;
 };
 
 /// Parses result.json text; throws ResultFormatError naming the missing or

@@ -1,0 +1,21 @@
+// The render step of `calibrate` and `demo`: the nominal, actual and
+// calibrated robots at one representative configuration of the data.
+#pragma once
+
+#include "poecal/calib/calibration.hpp"
+#include "poecal/render/figures.hpp"
+
+#include <vector>
+
+namespace poecal::app {
+
+/// The pose whose error before calibration is the median of its set: neither
+/// the best case nor the worst.
+std::size_t representative_pose(const SetReport& set);
+
+/// The overlay (iso view) and the tool close-up at that pose of `shown`, deviations magnified automatically. Without `actual`, the
+/// measured tool pose is drawn in its place.
+std::vector<render::RenderedFigure> render_result_figures(const CalibrationResult& result, const MeasurementSet& shown,
+                                                          const SetReport& shown_errors, const Model* actual);
+
+}  // namespace poecal::app
