@@ -118,23 +118,14 @@ ProcessResult run_poecal(const fs::path& cwd, const std::vector<std::string>& ar
   return run;
 }
 
-/// Whether this poecal has --no-report (reports take a few hundred ms a run;
-/// these tests are about calibration and files, so they skip them). CLI11
-/// option names are string literals, so the executable's bytes tell without
-/// another run of it.
-bool has_no_report_flag() {
-  static const bool has = [] {
-    std::ifstream in(POECAL_EXE, std::ios::binary);
-    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    return bytes.find("--no-report") != std::string::npos;
-  }();
-  return has;
-}
-
-/// `args` with --no-report added to calibrate and demo runs when supported.
+/// `args` with --no-report --no-render added to calibrate and demo runs:
+/// these tests are about calibration and files, and the report and the renders
+/// take most of a run's time. The tests that want them run poecal_as_given.
 std::vector<std::string> without_report(std::vector<std::string> args) {
-  if (!args.empty() && (args[0] == "calibrate" || args[0] == "demo") && has_no_report_flag())
+  if (!args.empty() && (args[0] == "calibrate" || args[0] == "demo")) {
     args.push_back("--no-report");
+    args.push_back("--no-render");
+  }
   return args;
 }
 
@@ -405,15 +396,29 @@ TEST_F(Cli, DemoPrintsTheBeforeAfterTable) {
 }
 
 TEST_F(Cli, DemoIsDeterministic) {
-  // Once as users run it (with the report, where the app has one), once
-  // without: the report must not change the results either.
-  const ProcessResult full = poecal_as_given({"demo", "--out", "D1"});
-  ASSERT_EQ(full.exit_code, 0) << describe(full);
-  poecal_ok({"demo", "--out", "nested/deeper/D2"});  // parents are created
-  EXPECT_EQ(read_text(path("D1/result.json")), read_text(path("nested/deeper/D2/result.json")));
-  EXPECT_EQ(read_text(path("D1/calibrated.json")), read_text(path("nested/deeper/D2/calibrated.json")));
+  // As users run it: with the renders and the report. Every file of two runs
+  // is byte-identical, PNGs and the PDF included.
+  const ProcessResult first = poecal_as_given({"demo", "--out", "D1"});
+  ASSERT_EQ(first.exit_code, 0) << describe(first);
+  const ProcessResult second = poecal_as_given({"demo", "--out", "nested/deeper/D2"});  // parents are created
+  ASSERT_EQ(second.exit_code, 0) << describe(second);
+  const Snapshot a = snapshot(path("D1")), b = snapshot(path("nested/deeper/D2"));
+  EXPECT_EQ(a, b);
+  for (const char* file : {"result.json", "calibrated.json", "report.pdf", "figures/robot_overlay_iso.png",
+                           "figures/robot_overlay_tool.png", "figures/convergence.png"})
+    EXPECT_TRUE(a.contains(file)) << file;
   EXPECT_TRUE(staging_leftovers(dir_).empty());
   EXPECT_TRUE(staging_leftovers(path("nested/deeper")).empty());
+  // The renders are listed in result.json, and a report re-drawn from it
+  // elsewhere brings them along.
+  const Json j = read_json(path("D1/result.json"));
+  ASSERT_EQ(j["renders"].size(), 2u);
+  EXPECT_EQ(j["renders"][0]["file"], "figures/robot_overlay_iso.png");
+  EXPECT_GT(j["renders"][0]["magnification"].get<double>(), 1.0);
+  const ProcessResult redraw = poecal_as_given({"report", "--result", "D1/result.json", "--out", "R"});
+  ASSERT_EQ(redraw.exit_code, 0) << describe(redraw);
+  EXPECT_EQ(read_text(path("R/figures/robot_overlay_iso.png")), read_text(path("D1/figures/robot_overlay_iso.png")));
+  EXPECT_EQ(read_text(path("R/report.pdf")), read_text(path("D1/report.pdf")));
 }
 
 TEST_F(Cli, DemoRunsAgainIntoItsOwnOutput) {
