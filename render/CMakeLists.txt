@@ -9,6 +9,7 @@ add_library(poecal_render
   src/camera.cpp
   src/draw_list.cpp
   src/figures.cpp
+  src/gl_functions.cpp
   src/gpu_mesh.cpp
   src/magnify.cpp
   src/mesh_loader.cpp
@@ -21,10 +22,11 @@ add_library(poecal_render
 )
 add_library(poecal::render ALIAS poecal_render)
 target_include_directories(poecal_render PUBLIC include PRIVATE src)
+target_include_directories(poecal_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # Built-in robots name their meshes "assets://..."; POECAL_ASSETS_DIR overrides this.
 target_compile_definitions(poecal_render PRIVATE POECAL_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-# Only libOSMesa: it exports the GL entry points itself (src/gl.hpp); libGL
-# would route them through GLX.
+# libOSMesa is opened with dlopen when the first renderer is made (src/gl.hpp):
+# only its headers are needed at build time.
 target_link_libraries(poecal_render
   PUBLIC poecal::calib
-  PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::PNG fmt::fmt poecal_warnings)
+  PRIVATE assimp::assimp ${CMAKE_DL_LIBS} PkgConfig::CAIRO PkgConfig::PNG fmt::fmt poecal_warnings)

@@ -7,7 +7,8 @@
 
 namespace poecal::render {
 
-template <void (*Delete)(GLsizei, const GLuint*)>
+// `Delete` points at the loaded entry point (gl.hpp), which is set only at run time.
+template <void (**Delete)(GLsizei, const GLuint*)>
 class GlName {
  public:
   GlName() = default;
@@ -23,7 +24,7 @@ class GlName {
   }
   GLuint get() const { return id_; }
   void reset() {
-    if (id_) Delete(1, &id_);
+    if (id_) (*Delete)(1, &id_);
     id_ = 0;
   }
 
@@ -31,11 +32,11 @@ class GlName {
   GLuint id_ = 0;
 };
 
-using GlBuffer = GlName<glDeleteBuffers>;
-using GlVertexArray = GlName<glDeleteVertexArrays>;
-using GlTexture = GlName<glDeleteTextures>;
-using GlFramebuffer = GlName<glDeleteFramebuffers>;
-using GlRenderbuffer = GlName<glDeleteRenderbuffers>;
+using GlBuffer = GlName<&glDeleteBuffers>;
+using GlVertexArray = GlName<&glDeleteVertexArrays>;
+using GlTexture = GlName<&glDeleteTextures>;
+using GlFramebuffer = GlName<&glDeleteFramebuffers>;
+using GlRenderbuffer = GlName<&glDeleteRenderbuffers>;
 
 inline GlBuffer make_buffer() { GLuint id = 0; glGenBuffers(1, &id); return GlBuffer(id); }
 inline GlVertexArray make_vertex_array() { GLuint id = 0; glGenVertexArrays(1, &id); return GlVertexArray(id); }

@@ -4,11 +4,45 @@
 #include "poecal/render/renderer.hpp"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <fmt/format.h>
 
 namespace poecal::render {
 
 namespace {
+
+/// libOSMesa, opened on first use and kept for the life of the process (GL
+/// state lives in it), with the entry points poecal calls.
+struct OsMesaLibrary {
+  void* handle = nullptr;
+  decltype(&::OSMesaCreateContextAttribs) create = nullptr;
+  decltype(&::OSMesaDestroyContext) destroy = nullptr;
+  decltype(&::OSMesaMakeCurrent) make_current = nullptr;
+
+  template <typename F>
+  void resolve(F& f, const char* name) {
+    f = reinterpret_cast<F>(dlsym(handle, name));
+    if (!f) throw RenderError(fmt::format("libOSMesa has no {}", name));
+  }
+
+  OsMesaLibrary() {
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"})
+      if ((handle = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+    if (!handle)
+      throw RenderError(fmt::format("cannot load libOSMesa ({}); renders need Debian's libosmesa6", dlerror()));
+    resolve(create, "OSMesaCreateContextAttribs");
+    resolve(destroy, "OSMesaDestroyContext");
+    resolve(make_current, "OSMesaMakeCurrent");
+    // libOSMesa exports every GL entry point itself.
+    static void* gl_handle = handle;
+    load_gl_functions([](const char* name) { return dlsym(gl_handle, name); });
+  }
+};
+
+const OsMesaLibrary& osmesa() {
+  static const OsMesaLibrary library;  // throws again on the next call if it failed
+  return library;
+}
 
 constexpr int kBufferSize = 4;  // pixels of the unused default framebuffer
 
@@ -23,7 +57,7 @@ OsMesaContext::OsMesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                             OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                             OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  context_ = osmesa().create(attributes, nullptr);
   if (!context_)
     throw RenderError(
         "cannot create an offscreen OpenGL 3.3 core profile context with OSMesa (libOSMesa, Mesa's "
@@ -33,11 +67,11 @@ OsMesaContext::OsMesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
 }
 
 OsMesaContext::~OsMesaContext() {
-  if (context_) OSMesaDestroyContext(context_);
+  if (context_) osmesa().destroy(context_);
 }
 
 void OsMesaContext::make_current() {
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
+  if (!osmesa().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
     throw RenderError("cannot make the OSMesa OpenGL context current");
 }
 
