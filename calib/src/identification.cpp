@@ -71,8 +71,43 @@ struct GroupSolve {
   std::vector<double> post_rss, redundancy;
 };
 
+/// The minimum-norm solution of A x = b and, if asked, tr(H_g) for every
+/// n-row group of A: the group's block of the hat matrix A A^+ (the full
+/// problem's hat matrix has the same traces).
+struct StackedSolve {
+  Eigen::VectorXd x;
+  std::vector<double> traces;
+};
+
+StackedSolve solve_stacked(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int groups, double rank_tolerance,
+                           bool with_traces) {
+  const auto n = A.cols();
+  StackedSolve s;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A.rows(), n);
+  qr.setThreshold(rank_tolerance);
+  qr.compute(A);
+  if (qr.rank() == n) {
+    s.x = qr.solve(b);
+    if (!with_traces) return s;
+    // A P = Q R, so H = (A P R^-1)(A P R^-1)^T and tr(H_g) = |A_g P R^-1|_F^2.
+    const auto R = qr.matrixR().topLeftCorner(n, n).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd X = R.transpose().solve((A * qr.colsPermutation()).transpose());
+    for (int g = 0; g < groups; ++g) s.traces.push_back(X.middleCols(g * n, n).squaredNorm());
+    return s;
+  }
+  // Rank deficient: the undetermined combinations stay where they are.
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A.rows(), n);
+  cod.setThreshold(rank_tolerance);
+  cod.compute(A);
+  s.x = cod.solve(b);
+  if (!with_traces) return s;
+  const Eigen::MatrixXd H = A * cod.pseudoInverse();
+  for (int g = 0; g < groups; ++g) s.traces.push_back(H.diagonal().segment(g * n, n).sum());
+  return s;
+}
+
 GroupSolve solve_groups(const std::vector<const StackedQr*>& groups, const std::vector<double>& sigma,
-                        double rank_tolerance) {
+                        double rank_tolerance, bool with_traces = true) {
   const int n = groups.front()->cols();
   const auto G = static_cast<int>(groups.size());
   Eigen::MatrixXd A(G * n, n);
@@ -81,17 +116,14 @@ GroupSolve solve_groups(const std::vector<const StackedQr*>& groups, const std::
     A.middleRows(g * n, n) = groups[static_cast<std::size_t>(g)]->R() / sigma[static_cast<std::size_t>(g)];
     b.segment(g * n, n) = groups[static_cast<std::size_t>(g)]->z() / sigma[static_cast<std::size_t>(g)];
   }
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A.rows(), A.cols());
-  cod.setThreshold(rank_tolerance);
-  cod.compute(A);
+  StackedSolve solved = solve_stacked(A, b, G, rank_tolerance, with_traces);
   GroupSolve s;
-  s.x = cod.solve(b);
-  // tr(H_g): the group's block of A A^+ (the full problem's hat matrix has the same traces).
-  const Eigen::MatrixXd H = A * cod.pseudoInverse();
+  s.x = std::move(solved.x);
+  if (!with_traces) return s;
   for (int g = 0; g < G; ++g) {
     const StackedQr& q = *groups[static_cast<std::size_t>(g)];
     s.post_rss.push_back((q.z() - q.R() * s.x).squaredNorm() + std::max(0.0, q.sum_of_squares() - q.z().squaredNorm()));
-    s.redundancy.push_back(static_cast<double>(q.rows()) - H.diagonal().segment(g * n, n).sum());
+    s.redundancy.push_back(static_cast<double>(q.rows()) - solved.traces[static_cast<std::size_t>(g)]);
   }
   return s;
 }
@@ -136,7 +168,7 @@ class Identifier {
   Eigen::VectorXd step(Method method, std::vector<Accumulator>& acc);
   void apply(const Eigen::VectorXd& x, const std::vector<int>& columns);
   IterationRecord record(const ErrorSums& e, int index) const;
-  Identifiability identifiability();
+  Identifiability identifiability(std::vector<Accumulator>* at_solution);
 
   const MinimalModel& model_;
   const MeasurementSet& data_;
@@ -192,32 +224,37 @@ Eigen::VectorXd Identifier::step(Method method, std::vector<Accumulator>& acc) {
   const Rows rows = rows_of(method);
   if (rows == Rows::split) {
     std::vector<double> sigma = sigma_;
-    const GroupSolve s = options_.sigma ? solve_groups({&acc[0].qr(), &acc[1].qr()}, sigma, tol)
+    const GroupSolve s = options_.sigma ? solve_groups({&acc[0].qr(), &acc[1].qr()}, sigma, tol, false)
                                         : solve_variance_components({&acc[0].qr(), &acc[1].qr()}, sigma, tol);
     sigma_ = sigma;
     apply(s.x, acc[0].columns());
     return s.x;
   }
   if (rows == Rows::rotation) {  // MIM: orientation first, then position at the updated eta
-    const Eigen::VectorXd xw = solve_groups({&acc[0].qr()}, {1.0}, tol).x;
+    const Eigen::VectorXd xw = solve_groups({&acc[0].qr()}, {1.0}, tol, false).x;
     apply(xw, acc[0].columns());
     rows_.run(eta_, Rows::position, &acc[1], nullptr);
-    const Eigen::VectorXd xp = solve_groups({&acc[1].qr()}, {1.0}, tol).x;
+    const Eigen::VectorXd xp = solve_groups({&acc[1].qr()}, {1.0}, tol, false).x;
     apply(xp, acc[1].columns());
     Eigen::VectorXd both(xw.size() + xp.size());
     both << xw, xp;
     return both;
   }
-  const Eigen::VectorXd x = solve_groups({&acc[0].qr()}, {1.0}, tol).x;
+  const Eigen::VectorXd x = solve_groups({&acc[0].qr()}, {1.0}, tol, false).x;
   apply(x, acc[0].columns());
   return x;
 }
 
-Identifiability Identifier::identifiability() {
+/// `at_solution`: ML's rows at the final eta when the last pass made them, or null.
+Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solution) {
   // The ML rows of the data at the solution, weighted by their estimated sigmas.
   const Rows rows = rows_of(Method::ml);
-  std::vector<Accumulator> acc(rows == Rows::split ? 2 : 1, Accumulator(active_));
-  rows_.run(eta_, rows, &acc[0], rows == Rows::split ? &acc[1] : nullptr);
+  std::vector<Accumulator> own;
+  if (!at_solution) {
+    own.assign(rows == Rows::split ? 2 : 1, Accumulator(active_));
+    rows_.run(eta_, rows, &own[0], rows == Rows::split ? &own[1] : nullptr);
+  }
+  std::vector<Accumulator>& acc = at_solution ? *at_solution : own;
   std::vector<const StackedQr*> groups{&acc[0].qr()};
   if (rows == Rows::split) groups.push_back(&acc[1].qr());
   std::vector<double> sigma(groups.size(), 1.0);
@@ -229,7 +266,10 @@ Identifiability Identifier::identifiability() {
   const int n = groups.front()->cols();
   Eigen::MatrixXd A(static_cast<Eigen::Index>(groups.size()) * n, n);
   for (std::size_t g = 0; g < groups.size(); ++g) A.middleRows(static_cast<Eigen::Index>(g) * n, n) = groups[g]->R() / sigma[g];
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+  // The same singular values and right vectors as A's, from its n x n factor.
+  const Eigen::HouseholderQR<Eigen::MatrixXd> reduced(A);
+  const Eigen::MatrixXd R = reduced.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
   Identifiability id;
   id.singular_values = svd.singularValues();
   const double smax = id.singular_values.size() ? id.singular_values[0] : 0.0;
@@ -290,7 +330,8 @@ IdentificationResult Identifier::run() {
     step_small = step(method, acc).lpNorm<Eigen::Infinity>() < options_.step_tolerance;
   }
 
-  result.identifiability = identifiability();
+  // The loop ends right after a pass at the final eta: ML's rows are there already.
+  result.identifiability = identifiability(method == Method::ml || rows == Rows::position ? &acc : nullptr);
   result.eta = eta_;
   result.identified = active_;
   result.sigma_position = sigma_[0];

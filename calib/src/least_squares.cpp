@@ -19,17 +19,20 @@ StackedQr::StackedQr(int cols)
       qr_(work_.rows(), work_.cols()) {}
 
 void StackedQr::reset() {
-  work_.setZero();
+  work_.topRows(cols_).setZero();  // fold() leaves the pending rows zero
   filled_ = 0;
   rows_ = 0;
   rss_ = 0;
 }
 
 void StackedQr::fold() {
-  qr_.compute(work_);
+  // Only the rows in use: a last, short block costs what it holds. (A block
+  // of another height re-sizes the QR's storage: once per pass, not per row.)
+  const auto used = static_cast<Eigen::Index>(cols_ + filled_);
+  qr_.compute(work_.topRows(used));
   // The factor is the upper triangle of matrixQR(); below it are Householder vectors.
   work_.topRows(cols_) = qr_.matrixQR().topRows(cols_).triangularView<Eigen::Upper>();
-  work_.bottomRows(work_.rows() - cols_).setZero();
+  work_.middleRows(cols_, filled_).setZero();
   filled_ = 0;
 }
 
