@@ -31,6 +31,9 @@ Vec6 twist(const Vec3& w, const Vec3& v) {
   return x;
 }
 
+/// Ad(g) [0; v] = [0; R v]: a third of Ad_apply's work.
+Vec6 translation_column(const SE3& g, const Vec3& v) { return twist(Vec3::Zero(), g.R * v); }
+
 }  // namespace
 
 MinimalModel::MinimalModel(const Model& nominal) : nominal_(nominal) {
@@ -94,14 +97,14 @@ SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q,
         const Vec3 db = rotation_derivative(w, Vec3(0, 1, -b / w.z()), qi, s, c);
         J->col(o) = Ad_apply(T, twist(da, p.cross(da)));
         J->col(o + 1) = Ad_apply(T, twist(db, p.cross(db)));
-        J->col(o + 2) = Ad_apply(T, twist(Vec3::Zero(), Vec3::UnitX() - e.R.col(0)));
-        J->col(o + 3) = Ad_apply(T, twist(Vec3::Zero(), Vec3::UnitY() - e.R.col(1)));
+        J->col(o + 2) = translation_column(T, Vec3::UnitX() - e.R.col(0));
+        J->col(o + 3) = translation_column(T, Vec3::UnitY() - e.R.col(1));
       }
     } else {
       e.p = w * qi;
       if constexpr (WithJacobian) {
-        J->col(o) = Ad_apply(T, twist(Vec3::Zero(), qi * Vec3(1, 0, -a / w.z())));
-        J->col(o + 1) = Ad_apply(T, twist(Vec3::Zero(), qi * Vec3(0, 1, -b / w.z())));
+        J->col(o) = translation_column(T, qi * Vec3(1, 0, -a / w.z()));
+        J->col(o + 1) = translation_column(T, qi * Vec3(0, 1, -b / w.z()));
       }
     }
     T = T * e;
