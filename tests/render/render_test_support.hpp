@@ -2,6 +2,9 @@
 // whole suite, and baseline comparison.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "poecal/calib/model.hpp"
 #include "poecal/render/image.hpp"
 #include "poecal/render/renderer.hpp"
@@ -43,5 +46,16 @@ double image_difference(const Image& a, const Image& b);
 /// The mean difference below which two renders are the same picture:
 /// Mesa versions may round a few edge samples differently.
 inline constexpr double kBaselineThreshold = 0.004;
+
+/// The unit-cube test meshes, one per format assimp is asked to read.
+inline const std::vector<std::string> kCubeMeshes{"cube_ascii.stl", "cube_binary.stl", "cube.obj",
+                                                  "cube.dae",       "cube.gltf",       "cube.ply"};
+
+/// "cube.obj" -> "cube_obj": a test or baseline name.
+inline std::string mesh_test_name(std::string file) {
+  for (char& c : file)
+    if (c == '.') c = '_';
+  return file;
+}
 
 }  // namespace poecal::render::test

@@ -54,21 +54,13 @@ Scene three_robot_scene() {
 class CubeImage : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CubeImage, MatchesBaseline) {
-  std::string name = GetParam();
-  for (char& c : name)
-    if (c == '.') c = '_';
-  EXPECT_TRUE(matches_baseline(shared_renderer().render(cube_scene(GetParam()), test_options()), name));
+  EXPECT_TRUE(matches_baseline(shared_renderer().render(cube_scene(GetParam()), test_options()),
+                               test::mesh_test_name(GetParam())));
 }
 
 INSTANTIATE_TEST_SUITE_P(Images, CubeImage,
-                         ::testing::Values("cube_ascii.stl", "cube_binary.stl", "cube.obj", "cube.dae", "cube.gltf",
-                                           "cube.ply"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '.') c = '_';
-                           return name;
-                         });
+                         ::testing::ValuesIn(test::kCubeMeshes),
+                         [](const auto& info) { return test::mesh_test_name(info.param); });
 
 TEST(Images, Ur5AtZeroMatchesBaseline) {
   Scene s;

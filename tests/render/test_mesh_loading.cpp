@@ -59,14 +59,8 @@ TEST_P(EveryFormat, UnitCubeHasTwelveTrianglesUnitNormalsAndItsExtent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MeshLoading, EveryFormat,
-                         ::testing::Values("cube_ascii.stl", "cube_binary.stl", "cube.obj", "cube.dae", "cube.gltf",
-                                           "cube.ply"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '.') c = '_';
-                           return name;
-                         });
+                         ::testing::ValuesIn(test::kCubeMeshes),
+                         [](const auto& info) { return test::mesh_test_name(info.param); });
 
 class ColoredFormat : public ::testing::TestWithParam<std::string> {};
 
