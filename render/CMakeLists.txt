@@ -16,6 +16,7 @@ add_library(poecal_render
   src/osmesa_context.cpp
   src/png.cpp
   src/primitives.cpp
+  src/composite.cpp
   src/renderer.cpp
   src/scene.cpp
   src/shaders.cpp

@@ -1,11 +1,12 @@
 // One frame: each layer (a robot; the triads and markers) is drawn opaque
-// into its own multisampled colour + depth layer and resolved; then one
-// full-screen pass sorts the layers per pixel by depth and blends them front
-// to back. Robots are thus see-through against each other in the right depth
-// order, yet never show their own hidden faces, and the result does not
-// depend on the drawing order.
+// into a multisampled colour + depth target, resolved and read back; then
+// the layers are sorted per pixel by depth and blended front to back
+// (composite.hpp). Robots are thus see-through against each other in the
+// right depth order, yet never show their own hidden faces, and the result
+// does not depend on the drawing order.
 #include "poecal/render/renderer.hpp"
 
+#include "composite.hpp"
 #include "draw_list.hpp"
 #include "gl_objects.hpp"
 #include "osmesa_context.hpp"
@@ -17,7 +18,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 
 namespace poecal::render {
 
@@ -50,115 +50,107 @@ Eigen::Matrix4d perspective(const Camera& c, double aspect) {
   return m;
 }
 
-GlTexture make_layer_array(GLenum format, int w, int h, int n) {
-  GlTexture t = make_texture();
-  glBindTexture(GL_TEXTURE_2D_ARRAY, t.get());
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, static_cast<GLint>(format), w, h, n, 0,
-               format == GL_RGBA8 ? GL_RGBA : GL_DEPTH_COMPONENT, format == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
-               nullptr);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  return t;
-}
-
-/// A pixel rectangle [x0, x1) x [y0, y1), y up as in GL.
-struct Rect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-};
-
-/// The pixels a layer can touch: its meshes' bounding boxes projected, one
+/// The tiles a layer can touch: each mesh's bounding box projected, one
 /// pixel wider for the edge samples; the whole frame when a box reaches
-/// behind the camera (close-ups). Clearing, drawing, resolving and
-/// compositing only these pixels is most of a frame's time saved.
-Rect layer_rect(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height) {
-  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+/// behind the camera (close-ups).
+void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
+                TileMask& tiles) {
+  tiles.reset(width, height);
   for (const DrawItem& item : items) {
     const Eigen::Matrix4d m = view_projection * item.model;
+    double x0 = width, y0 = height, x1 = 0, y1 = 0;
     for (int c = 0; c < 8; ++c) {
       const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(), (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
                                    (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
       const Eigen::Vector4d clip = m * corner;
-      if (clip.w() <= 1e-9) return {0, 0, width, height};
+      if (clip.w() <= 1e-9) return tiles.mark({0, 0, width, height});
       const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);
       y0 = std::min(y0, y);
       y1 = std::max(y1, y);
     }
+    if (x1 < x0) continue;
+    tiles.mark({static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
+                static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1});
   }
-  Rect r{static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, static_cast<int>(std::ceil(x1)) + 1,
-         static_cast<int>(std::ceil(y1)) + 1};
-  r.x0 = std::clamp(r.x0, 0, width);
-  r.x1 = std::clamp(r.x1, 0, width);
-  r.y0 = std::clamp(r.y0, 0, height);
-  r.y1 = std::clamp(r.y1, 0, height);
-  return r;
 }
 
-/// One multisampled colour + depth target that every layer is drawn into,
-/// the resolved layers, and the output; kept while the size stays.
+/// A multisampled colour + depth target that every layer is drawn into, and
+/// its resolved single-sample copy that is read back; kept while the size stays.
 struct Targets {
-  int width = 0, height = 0, layers = 0, samples = 0;
-  GlRenderbuffer ms_color, ms_depth;
-  GlTexture color, depth;  // resolved layers: 2D arrays
-  GlFramebuffer ms_fbo, layer_fbo, output_fbo;
-  GlRenderbuffer output;
+  int width = 0, height = 0, samples = 0;
+  GlRenderbuffer ms_color, ms_depth, color, depth;
+  GlFramebuffer ms_fbo, resolved_fbo;
 
-  void ensure(int w, int h, int n, int s) {
-    if (w == width && h == height && n <= layers && s == samples) return;
+  void ensure(int w, int h, int s) {
+    if (w == width && h == height && s == samples) return;
     width = w;
     height = h;
-    layers = n;
     samples = s;
-    ms_color = make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, ms_color.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
-    ms_depth = make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, ms_depth.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT32F, w, h);
-    ms_fbo = make_framebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_color.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth.get());
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError(fmt::format("cannot make a {}x{} multisampled framebuffer", w, h));
-    color = make_layer_array(GL_RGBA8, w, h, n);
-    depth = make_layer_array(GL_DEPTH_COMPONENT32F, w, h, n);
-    layer_fbo = make_framebuffer();
-    output = make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, output.get());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    output_fbo = make_framebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, output_fbo.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, output.get());
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError(fmt::format("cannot make a {}x{} output framebuffer", w, h));
+    ms_color = make_storage(GL_RGBA8, s);
+    ms_depth = make_storage(GL_DEPTH_COMPONENT32F, s);
+    ms_fbo = make_target(ms_color, ms_depth, "multisampled");
+    color = make_storage(GL_RGBA8, 0);
+    depth = make_storage(GL_DEPTH_COMPONENT32F, 0);
+    resolved_fbo = make_target(color, depth, "resolved");
   }
 
   /// Averages the samples of colour (premultiplied, so edges keep their
-  /// coverage) and keeps one sample of depth, which only orders the layers.
-  void resolve_into_layer(int l, const Rect& r) {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layer_fbo.get());
-    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, color.get(), 0, l);
-    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, depth.get(), 0, l);
-    if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError(fmt::format("cannot make a {}x{} layer framebuffer", width, height));
+  /// coverage) and keeps one sample of depth, which only orders the layers;
+  /// then reads both back, in the layer's marked tiles only.
+  void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles) {
+    const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    layer.rgba.resize(4 * pixels);
+    layer.depth.resize(pixels);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo.get());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo.get());
-    glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
-                      GL_NEAREST);
+    for (const Rect& r : rectangles)
+      glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+                        GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ROW_LENGTH, width);
+    for (const Rect& r : rectangles) {
+      const std::size_t first = static_cast<std::size_t>(r.y0) * static_cast<std::size_t>(width) + static_cast<std::size_t>(r.x0);
+      glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, layer.rgba.data() + 4 * first);
+      glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_DEPTH_COMPONENT, GL_FLOAT, layer.depth.data() + first);
+    }
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  }
+
+ private:
+  GlRenderbuffer make_storage(GLenum format, int s) const {
+    GlRenderbuffer b = make_renderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, b.get());
+    if (s > 0) glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, format, width, height);
+    else glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    return b;
+  }
+
+  GlFramebuffer make_target(const GlRenderbuffer& c, const GlRenderbuffer& d, const char* what) const {
+    GlFramebuffer f = make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, f.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d.get());
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError(fmt::format("cannot make a {}x{} {} framebuffer", width, height, what));
+    return f;
   }
 };
+
+/// llvmpipe clears a whole target as a cheap tile operation, but a scissored
+/// clear is drawn pixel by pixel: worth it only for small rectangles.
+constexpr double kScissoredClearFraction = 0.25;
 
 }  // namespace
 
 struct Renderer::Impl {
   OsMesaContext context;
   GlProgram mesh_program = make_mesh_program();
-  std::map<int, GlProgram> composite_programs;  // by layer count
-  GlVertexArray empty_vao = make_vertex_array();
   MeshCache meshes;
   Targets targets;
+  std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
   int samples = 1;
   int max_size = 0;
 
@@ -216,10 +208,10 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
 
 Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, int width, int height,
                                    Background background) {
-  const int layers = std::max<int>(1, static_cast<int>(list.layers.size()));
-  if (layers > kMaxLayers)
+  const std::size_t layers = list.layers.size();
+  if (layers > static_cast<std::size_t>(kMaxLayers))
     throw InputError(fmt::format("a render shows at most {} robots, not {}", kMaxLayers - 1, layers - 1));
-  targets.ensure(width, height, layers, samples);
+  targets.ensure(width, height, samples);
   const Eigen::Matrix4d view = look_at(camera);
   const Eigen::Matrix4d projection = perspective(camera, static_cast<double>(width) / height);
 
@@ -231,64 +223,26 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glEnable(GL_MULTISAMPLE);
   const GLfloat clear_color[] = {0, 0, 0, 0};
   const GLfloat clear_depth = 1;
-  std::vector<Rect> rects;
-  Rect all{width, height, 0, 0};
-  glEnable(GL_SCISSOR_TEST);
-  for (int l = 0; l < layers; ++l) {
-    const bool drawn = static_cast<std::size_t>(l) < list.layers.size();
-    const Rect r = drawn ? layer_rect(list.layers[static_cast<std::size_t>(l)], projection * view, width, height) : Rect{};
-    rects.push_back(r);
-    if (r.empty()) continue;
-    all = {std::min(all.x0, r.x0), std::min(all.y0, r.y0), std::max(all.x1, r.x1), std::max(all.y1, r.y1)};
-    glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+  layer_pixels.resize(layers);
+  for (std::size_t l = 0; l < layers; ++l) {
+    LayerPixels& pixels = layer_pixels[l];
+    mark_tiles(list.layers[l], projection * view, width, height, pixels.tiles);
+    const std::vector<Rect> rectangles = pixels.tiles.rectangles();
+    if (rectangles.empty()) continue;
+    const Rect r = bounding(rectangles);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.ms_fbo.get());
+    glScissor(r.x0, r.y0, r.width(), r.height());
+    if (static_cast<double>(r.width()) * r.height() < kScissoredClearFraction * width * height) glEnable(GL_SCISSOR_TEST);
     glClearBufferfv(GL_COLOR, 0, clear_color);
     glClearBufferfv(GL_DEPTH, 0, &clear_depth);
-    draw_layer(list.layers[static_cast<std::size_t>(l)], view, projection);
-    targets.resolve_into_layer(l, r);
+    glEnable(GL_SCISSOR_TEST);
+    draw_layer(list.layers[l], view, projection);
+    glDisable(GL_SCISSOR_TEST);
+    targets.resolve_into(pixels, rectangles);
   }
-
-  glBindFramebuffer(GL_FRAMEBUFFER, targets.output_fbo.get());
-  glDisable(GL_SCISSOR_TEST);
-  const float white = background == Background::white ? 1.0f : 0.0f;
-  const GLfloat clear_background[] = {white, white, white, white};
-  glClearBufferfv(GL_COLOR, 0, clear_background);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(all.x0, all.y0, std::max(0, all.x1 - all.x0), std::max(0, all.y1 - all.y0));
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  auto& program = composite_programs[layers];
-  if (!program.get()) program = make_composite_program(layers);
-  glUseProgram(program.get());
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, targets.color.get());
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, targets.depth.get());
-  glUniform1i(program.uniform("colors"), 0);
-  glUniform1i(program.uniform("depths"), 1);
-  glUniform4f(program.uniform("background"), white, white, white, white);
-  for (int l = 0; l < layers; ++l) {
-    const Rect& r = rects[static_cast<std::size_t>(l)];
-    glUniform4i(program.uniform(fmt::format("rect{}", l).c_str()), r.x0, r.y0, r.x1, r.y1);
-  }
-  glBindVertexArray(empty_vao.get());
-  if (!all.empty()) glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDisable(GL_SCISSOR_TEST);
-
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
-  Image image(width, height);
-  for (int y = 0; y < height; ++y) {
-    const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) * 4;
-    for (int x = 0; x < width; ++x) {
-      const std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;
-      image.at(x, y) = (std::uint32_t{p[3]} << 24) | (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
-    }
-  }
-  return image;
+  return composite_layers(layer_pixels, width, height, background);
 }
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}

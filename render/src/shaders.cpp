@@ -55,45 +55,6 @@ void main() {
 }
 )";
 
-constexpr const char* kCompositeVertex = R"(#version 330 core
-void main() {
-  // one triangle that covers the viewport
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);
-}
-)";
-
-/// The composite shader for n layers, written out: fetch, an odd-even
-/// transposition sorting network (nearest first; ties keep the layer order),
-/// blend front to back.
-std::string composite_fragment(int n) {
-  std::string s = R"(#version 330 core
-uniform sampler2DArray colors;
-uniform sampler2DArray depths;
-uniform vec4 background;  // premultiplied
-out vec4 out_color;
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 t;
-  float u;
-)";
-  for (int i = 0; i < n; ++i) s.insert(s.find("out vec4"), fmt::format("uniform ivec4 rect{};  // x0, y0, x1, y1\n", i));
-  // outside its rectangle a layer was not drawn this frame: empty
-  for (int i = 0; i < n; ++i)
-    s += fmt::format("  vec4 c{0} = vec4(0.0);\n  float d{0} = 1.0;\n"
-                     "  if (all(greaterThanEqual(p, rect{0}.xy)) && all(lessThan(p, rect{0}.zw))) {{\n"
-                     "    c{0} = texelFetch(colors, ivec3(p, {0}), 0);\n"
-                     "    if (c{0}.a > 0.0) d{0} = texelFetch(depths, ivec3(p, {0}), 0).r;\n  }}\n", i);
-  for (int pass = 0; pass < n; ++pass)
-    for (int i = pass % 2; i + 1 < n; i += 2)
-      s += fmt::format("  if (d{1} < d{0}) {{ u = d{0}; d{0} = d{1}; d{1} = u; t = c{0}; c{0} = c{1}; c{1} = t; }}\n", i,
-                       i + 1);
-  s += "  vec4 acc = c0;\n";
-  for (int i = 1; i < n; ++i) s += fmt::format("  acc += (1.0 - acc.a) * c{};\n", i);
-  s += "  out_color = acc + (1.0 - acc.a) * background;\n}\n";
-  return s;
-}
-
 GLuint compile(GLenum stage, const std::string& source, const char* name) {
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
@@ -132,7 +93,5 @@ GlProgram link(const std::string& vertex, const std::string& fragment, const cha
 }  // namespace
 
 GlProgram make_mesh_program() { return link(kMeshVertex, kMeshFragment, "mesh"); }
-
-GlProgram make_composite_program(int layers) { return link(kCompositeVertex, composite_fragment(layers), "composite"); }
 
 }  // namespace poecal::render

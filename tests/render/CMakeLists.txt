@@ -4,7 +4,10 @@ poecal_add_test(render_tests
     test_mesh_loading.cpp
     test_robot_scenes.cpp
     test_images.cpp
+    test_composite.cpp
   LIBS poecal::render GTest::gmock)
+# the compositor is private to the library, tested without a GL context
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 
 if(POECAL_BUILD_BENCHMARKS)
   # Not a test: prints milliseconds per frame (README, Renders).

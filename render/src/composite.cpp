@@ -1,0 +1,126 @@
+#include "composite.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace poecal::render {
+
+void TileMask::reset(int width, int height) {
+  width_ = width;
+  height_ = height;
+  tiles_x_ = (width + kTile - 1) / kTile;
+  tiles_y_ = (height + kTile - 1) / kTile;
+  marked_.assign(static_cast<std::size_t>(tiles_x_ * tiles_y_), 0);
+}
+
+void TileMask::mark(const Rect& r) {
+  const int x0 = std::max(r.x0, 0), y0 = std::max(r.y0, 0);
+  const int x1 = std::min(r.x1, width_), y1 = std::min(r.y1, height_);
+  if (x1 <= x0 || y1 <= y0) return;
+  for (int ty = y0 / kTile; ty <= (y1 - 1) / kTile; ++ty)
+    for (int tx = x0 / kTile; tx <= (x1 - 1) / kTile; ++tx) marked_[static_cast<std::size_t>(ty * tiles_x_ + tx)] = 1;
+}
+
+bool TileMask::any() const {
+  return std::any_of(marked_.begin(), marked_.end(), [](std::uint8_t m) { return m != 0; });
+}
+
+std::vector<Rect> TileMask::rectangles() const {
+  std::vector<Rect> done, open;  // open: the previous row's runs, still growing
+  for (int ty = 0; ty <= tiles_y_; ++ty) {
+    std::vector<Rect> row;
+    for (int tx = 0; ty < tiles_y_ && tx < tiles_x_;) {
+      if (!marked(tx, ty)) {
+        ++tx;
+        continue;
+      }
+      const int start = tx;
+      while (tx < tiles_x_ && marked(tx, ty)) ++tx;
+      row.push_back({start * kTile, ty * kTile, std::min(tx * kTile, width_), std::min((ty + 1) * kTile, height_)});
+    }
+    const bool same = row.size() == open.size() &&
+                      std::equal(row.begin(), row.end(), open.begin(),
+                                 [](const Rect& a, const Rect& b) { return a.x0 == b.x0 && a.x1 == b.x1; });
+    if (same) {
+      for (std::size_t i = 0; i < row.size(); ++i) open[i].y1 = row[i].y1;
+    } else {
+      done.insert(done.end(), open.begin(), open.end());
+      open = std::move(row);
+    }
+  }
+  return done;
+}
+
+Rect bounding(std::span<const Rect> rectangles) {
+  if (rectangles.empty()) return {};
+  Rect b = rectangles.front();
+  for (const Rect& r : rectangles) b = {std::min(b.x0, r.x0), std::min(b.y0, r.y0), std::max(b.x1, r.x1), std::max(b.y1, r.y1)};
+  return b;
+}
+
+namespace {
+
+struct Fragment {
+  float depth;
+  const std::uint8_t* rgba;
+};
+
+std::uint32_t to_argb(const std::array<float, 4>& c) {
+  // as GL stores a float in an 8-bit unorm channel: nearest
+  const auto channel = [](float v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+  return (channel(c[3]) << 24) | (channel(c[0]) << 16) | (channel(c[1]) << 8) | channel(c[2]);
+}
+
+/// One tile's pixels, blending the given layers.
+void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile, int width, int height, float bg,
+                    Image& image) {
+  std::array<Fragment, kMaxLayers> fragments{};
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    std::uint32_t* row = image.pixels.data() + static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width);
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+      std::size_t n = 0;
+      for (const LayerPixels* layer : layers) {
+        const std::uint8_t* rgba = layer->rgba.data() + 4 * i;
+        if (rgba[3] == 0) continue;
+        // insertion keeps equal depths in layer order
+        const Fragment f{layer->depth[i], rgba};
+        std::size_t j = n++;
+        for (; j > 0 && fragments[j - 1].depth > f.depth; --j) fragments[j] = fragments[j - 1];
+        fragments[j] = f;
+      }
+      if (n == 0) continue;
+      std::array<float, 4> acc{0, 0, 0, 0};
+      for (std::size_t k = 0; k < n; ++k) {
+        const float t = (1.0f - acc[3]) / 255.0f;
+        for (std::size_t ch = 0; ch < 4; ++ch) acc[ch] += t * static_cast<float>(fragments[k].rgba[ch]);
+      }
+      const float t = 1.0f - acc[3];
+      row[x] = to_argb({acc[0] + t * bg, acc[1] + t * bg, acc[2] + t * bg, acc[3] + t * bg});
+    }
+  }
+}
+
+}  // namespace
+
+Image composite_layers(std::span<const LayerPixels> layers, int width, int height, Background background) {
+  const float bg = background == Background::white ? 1.0f : 0.0f;
+  Image image(width, height);
+  std::fill(image.pixels.begin(), image.pixels.end(), to_argb({bg, bg, bg, bg}));
+  if (layers.empty()) return image;
+  const TileMask& grid = layers.front().tiles;
+  std::array<const LayerPixels*, kMaxLayers> present{};
+  for (int ty = 0; ty < grid.tiles_y(); ++ty)
+    for (int tx = 0; tx < grid.tiles_x(); ++tx) {
+      std::size_t n = 0;
+      for (const LayerPixels& layer : layers)
+        if (n < present.size() && layer.tiles.marked(tx, ty)) present[n++] = &layer;
+      if (n == 0) continue;
+      const Rect tile{tx * TileMask::kTile, ty * TileMask::kTile, std::min((tx + 1) * TileMask::kTile, width),
+                      std::min((ty + 1) * TileMask::kTile, height)};
+      composite_tile({present.data(), n}, tile, width, height, bg, image);
+    }
+  return image;
+}
+
+}  // namespace poecal::render

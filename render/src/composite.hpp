@@ -1,0 +1,63 @@
+// Compositing the resolved robot layers into one image on the CPU. A robot
+// covers a fraction of its bounding box, so each layer records the tiles its
+// meshes can touch, and only those are resolved, read back and blended; a
+// full-screen shader pass pays texture fetches and a sorting network on every
+// pixel, which llvmpipe made a quarter of the frame time.
+#pragma once
+
+#include "poecal/render/image.hpp"
+#include "poecal/render/renderer.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace poecal::render {
+
+/// At most this many layers (robots plus one for triads and markers).
+inline constexpr int kMaxLayers = 8;
+
+/// A pixel rectangle [x0, x1) x [y0, y1), y up as in GL.
+struct Rect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+};
+
+/// The smallest rectangle holding all of them.
+Rect bounding(std::span<const Rect> rectangles);
+
+/// Which square tiles of a frame a layer covers.
+class TileMask {
+ public:
+  static constexpr int kTile = 32;  // pixels
+
+  void reset(int width, int height);
+  void mark(const Rect& pixels);
+  bool marked(int tx, int ty) const { return marked_[static_cast<std::size_t>(ty * tiles_x_ + tx)] != 0; }
+  bool any() const;
+  int tiles_x() const { return tiles_x_; }
+  int tiles_y() const { return tiles_y_; }
+  /// The marked pixels as a few rectangles: runs of tiles in a row, rows
+  /// with the same runs merged, clipped to the frame.
+  std::vector<Rect> rectangles() const;
+
+ private:
+  int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
+  std::vector<std::uint8_t> marked_;
+};
+
+/// One resolved layer: premultiplied RGBA and window depth over the whole
+/// frame, rows bottom up as glReadPixels gives them, valid in marked tiles.
+struct LayerPixels {
+  TileMask tiles;
+  std::vector<std::uint8_t> rgba;
+  std::vector<float> depth;
+};
+
+/// Per pixel, the layers sorted by depth (nearest first; equal depths keep
+/// the layer order) and blended front to back over the background.
+Image composite_layers(std::span<const LayerPixels> layers, int width, int height, Background background);
+
+}  // namespace poecal::render

@@ -1,0 +1,75 @@
+// The CPU compositor against hand-computed pixels: no GL involved.
+#include "composite.hpp"
+
+#include <gtest/gtest.h>
+
+namespace poecal::render {
+namespace {
+
+constexpr int kWidth = 70, kHeight = 40;  // 3 x 2 tiles, the last ones partial
+
+LayerPixels layer(const Rect& marked) {
+  LayerPixels l;
+  l.tiles.reset(kWidth, kHeight);
+  l.tiles.mark(marked);
+  l.rgba.assign(4 * kWidth * kHeight, 0);
+  l.depth.assign(kWidth * kHeight, 1.0f);
+  return l;
+}
+
+void put(LayerPixels& l, int x, int y, std::array<std::uint8_t, 4> rgba, float depth) {
+  const std::size_t i = static_cast<std::size_t>(y * kWidth + x);
+  std::copy(rgba.begin(), rgba.end(), l.rgba.begin() + static_cast<std::ptrdiff_t>(4 * i));
+  l.depth[i] = depth;
+}
+
+TEST(TileMask, RectanglesCoverTheMarkedTilesClippedToTheFrame) {
+  TileMask m;
+  m.reset(kWidth, kHeight);
+  m.mark({33, 5, 40, 6});   // tile (1, 0)
+  m.mark({65, 35, 90, 50});  // tile (2, 1), partly outside
+  m.mark({40, 33, 41, 34});  // tile (1, 1)
+  const std::vector<Rect> r = m.rectangles();
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ((std::array{r[0].x0, r[0].y0, r[0].x1, r[0].y1}), (std::array{32, 0, 64, 32}));
+  EXPECT_EQ((std::array{r[1].x0, r[1].y0, r[1].x1, r[1].y1}), (std::array{32, 32, 70, 40}));
+  EXPECT_FALSE(m.marked(0, 0));
+  EXPECT_TRUE(m.marked(2, 1));
+}
+
+TEST(TileMask, EqualRunsOfConsecutiveRowsMerge) {
+  TileMask m;
+  m.reset(kWidth, kHeight);
+  m.mark({0, 0, 10, 40});
+  const std::vector<Rect> r = m.rectangles();
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ((std::array{r[0].x0, r[0].y0, r[0].x1, r[0].y1}), (std::array{0, 0, 32, 40}));
+}
+
+TEST(Composite, NearestLayerFirstOverTheBackground) {
+  std::vector<LayerPixels> layers{layer({0, 0, kWidth, kHeight}), layer({0, 0, kWidth, kHeight})};
+  // half-transparent red behind half-transparent blue (premultiplied)
+  put(layers[0], 3, 2, {128, 0, 0, 128}, 0.6f);
+  put(layers[1], 3, 2, {0, 0, 128, 128}, 0.4f);
+  const Image image = composite_layers(layers, kWidth, kHeight, Background::white);
+  // blue + (1 - 0.502) red + (1 - 0.751) white, in 8 bits
+  const double a_blue = 128 / 255.0, red = (1 - a_blue) * 128 / 255.0, a = a_blue + (1 - a_blue) * a_blue;
+  const std::uint32_t white = static_cast<std::uint32_t>((1 - a) * 255 + 0.5);
+  const std::uint32_t expected = (255u << 24) | ((static_cast<std::uint32_t>(red * 255 + 0.5) + white) << 16) |
+                                 (white << 8) | (128 + white);
+  EXPECT_EQ(image.at(3, kHeight - 1 - 2), expected);  // the image's rows are top down
+  EXPECT_EQ(image.at(0, 0), 0xffffffffu);
+}
+
+TEST(Composite, EqualDepthsKeepTheLayerOrderAndUnmarkedTilesAreIgnored) {
+  std::vector<LayerPixels> layers{layer({0, 0, 32, 32}), layer({0, 0, 32, 32}), layer({40, 0, 70, 32})};
+  put(layers[0], 1, 1, {0, 255, 0, 255}, 0.5f);
+  put(layers[1], 1, 1, {255, 0, 0, 255}, 0.5f);
+  put(layers[2], 1, 1, {0, 0, 255, 255}, 0.1f);  // outside its marked tiles
+  const Image image = composite_layers(layers, kWidth, kHeight, Background::transparent);
+  EXPECT_EQ(image.at(1, kHeight - 2), 0xff00ff00u);
+  EXPECT_EQ(image.at(5, 5), 0u);
+}
+
+}  // namespace
+}  // namespace poecal::render
