@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -65,6 +66,12 @@ IdentificationOptions identification_options(const CalibrateOptions& o) {
 
 namespace {
 
+std::string hex_color(render::Role role) {
+  const render::Rgb c = render::role_color(role);
+  const auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
+}
+
 /// Renders into `dir` and into `result.renders`; returns them for the report.
 /// A render that fails costs the figures, not the calibration.
 std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResult& result,
@@ -77,8 +84,12 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
     for (const render::RenderedFigure& f : render_result_figures(result, shown, errors, actual)) {
       const std::string file = "figures/" + f.name + ".png";
       dir.write(file, f.png);
-      result.renders.push_back({file, f.title, f.caption, f.magnification});
-      images.push_back({f.title, f.caption, std::vector<unsigned char>(f.png.begin(), f.png.end())});
+      std::vector<ColorKey> legend;
+      for (const render::Role role : f.legend) legend.push_back({std::string(render::role_name(role)), hex_color(role)});
+      result.renders.push_back({file, f.title, f.caption, f.magnification, legend});
+      std::vector<reports::ColorKey> report_legend;
+      for (const ColorKey& e : legend) report_legend.push_back({e.label, e.color});
+      images.push_back({f.title, f.caption, std::vector<unsigned char>(f.png.begin(), f.png.end()), report_legend});
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "poecal: warning: no renders: {}\n", e.what());

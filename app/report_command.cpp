@@ -54,7 +54,7 @@ std::vector<reports::ReportImage> read_renders(const std::string& result_path, s
     }
     const std::string png = read_text(file.string());
     dir.write(r.file, png);
-    images.push_back({r.title, r.caption, std::vector<unsigned char>(png.begin(), png.end())});
+    images.push_back({r.title, r.caption, std::vector<unsigned char>(png.begin(), png.end()), r.legend});
   }
   return images;
 }

@@ -124,8 +124,15 @@ std::string result_to_json(const CalibrationResult& r) {
   j["axes"] = axes_json(r.nominal, r.calibrated);
   if (!r.renders.empty()) {
     Json renders = Json::array();
-    for (const RenderRecord& f : r.renders)
-      renders.push_back({{"file", f.file}, {"title", f.title}, {"caption", f.caption}, {"magnification", f.magnification}});
+    for (const RenderRecord& f : r.renders) {
+      Json legend = Json::array();
+      for (const ColorKey& e : f.legend) legend.push_back({{"label", e.label}, {"color", e.color}});
+      renders.push_back({{"file", f.file},
+                         {"title", f.title},
+                         {"caption", f.caption},
+                         {"magnification", f.magnification},
+                         {"legend", legend}});
+    }
     j["renders"] = renders;
   }
   return j.dump(2) + "\n";

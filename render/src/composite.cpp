@@ -61,8 +61,15 @@ Rect bounding(std::span<const Rect> rectangles) {
 namespace {
 
 struct Fragment {
-  float depth;
+  double distance;
   const std::uint8_t* rgba;
+};
+
+/// Window depth in [0, 1] to the distance along the view axis.
+struct Linearize {
+  double a, b;  // distance = a / (b - depth)
+  explicit Linearize(const DepthRange& r) : a(r.near * r.far / (r.far - r.near)), b(r.far / (r.far - r.near)) {}
+  double operator()(float depth) const { return a / (b - static_cast<double>(depth)); }
 };
 
 std::uint32_t to_argb(const std::array<float, 4>& c) {
@@ -72,8 +79,8 @@ std::uint32_t to_argb(const std::array<float, 4>& c) {
 }
 
 /// One tile's pixels, blending the given layers.
-void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile, int width, int height, float bg,
-                    Image& image) {
+void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile, int width, int height,
+                    const Linearize& distance, float bg, Image& image) {
   std::array<Fragment, kMaxLayers> fragments{};
   for (int y = tile.y0; y < tile.y1; ++y) {
     std::uint32_t* row = image.pixels.data() + static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width);
@@ -83,10 +90,10 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
       for (const LayerPixels* layer : layers) {
         const std::uint8_t* rgba = layer->rgba.data() + 4 * i;
         if (rgba[3] == 0) continue;
-        // insertion keeps equal depths in layer order
-        const Fragment f{layer->depth[i], rgba};
+        const Fragment f{distance(layer->depth[i]), rgba};
         std::size_t j = n++;
-        for (; j > 0 && fragments[j - 1].depth > f.depth; --j) fragments[j] = fragments[j - 1];
+        for (; j > 0 && fragments[j - 1].distance * (1 + kCoincidentDepth) > f.distance; --j)
+          fragments[j] = fragments[j - 1];
         fragments[j] = f;
       }
       if (n == 0) continue;
@@ -103,7 +110,9 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
 
 }  // namespace
 
-Image composite_layers(std::span<const LayerPixels> layers, int width, int height, Background background) {
+Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,
+                       Background background) {
+  const Linearize distance(range);
   const float bg = background == Background::white ? 1.0f : 0.0f;
   Image image(width, height);
   std::fill(image.pixels.begin(), image.pixels.end(), to_argb({bg, bg, bg, bg}));
@@ -118,7 +127,7 @@ Image composite_layers(std::span<const LayerPixels> layers, int width, int heigh
       if (n == 0) continue;
       const Rect tile{tx * TileMask::kTile, ty * TileMask::kTile, std::min((tx + 1) * TileMask::kTile, width),
                       std::min((ty + 1) * TileMask::kTile, height)};
-      composite_tile({present.data(), n}, tile, width, height, bg, image);
+      composite_tile({present.data(), n}, tile, width, height, distance, bg, image);
     }
   return image;
 }

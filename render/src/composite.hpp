@@ -56,8 +56,20 @@ struct LayerPixels {
   std::vector<float> depth;
 };
 
-/// Per pixel, the layers sorted by depth (nearest first; equal depths keep
-/// the layer order) and blended front to back over the background.
-Image composite_layers(std::span<const LayerPixels> layers, int width, int height, Background background);
+/// The camera's clipping distances, to turn window depth into distance.
+struct DepthRange {
+  double near = 0, far = 1;
+};
+
+/// Surfaces closer than this fraction of their distance count as one: the
+/// actual and the calibrated robot often coincide, and the sign of their
+/// tiny depth differences would otherwise stripe them pixel by pixel.
+inline constexpr double kCoincidentDepth = 3e-3;
+
+/// Per pixel, the layers sorted by distance, nearest first, a later layer in
+/// front of an earlier one that it coincides with; blended front to back over
+/// the background.
+Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,
+                       Background background);
 
 }  // namespace poecal::render

@@ -113,6 +113,8 @@ std::string comparison_caption(const Model& nominal, const Comparison& c, const 
   if (roles.size() > 1)
     text += fmt::format(" Deviations from the nominal drawn {} times larger (magnification {}x).", format_factor(k),
                         format_factor(k));
+  if (c.actual && c.calibrated)
+    text += " Where the calibrated robot coincides with the actual one, it is drawn in front.";
   return text;
 }
 

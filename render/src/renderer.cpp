@@ -242,7 +242,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   }
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
-  return composite_layers(layer_pixels, width, height, background);
+  return composite_layers(layer_pixels, width, height, {camera.near, camera.far}, background);
 }
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}

@@ -1,33 +1,63 @@
-// Page 8: the views the render step wrote, each with its title and caption
-// (which states the magnification of the deviations).
+// Page 8: the views the render step wrote, each with its title, a legend of
+// its colours and its caption (which states the magnification). The first
+// view (the overlay) spans the column; each other one takes half of it, its
+// legend and caption beside it.
 #include "figures.hpp"
 #include "plots.hpp"
 #include "theme.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 namespace poecal::reports {
 
 namespace {
 
-constexpr double kHeight = 640;
 constexpr double kGap = 12;
+constexpr double kTitleRoom = 15;
+constexpr double kLegendRoom = 14;
 constexpr double kCaptionRoom = 34;
+constexpr double kAspect = 0.75;  // the renders' 1280 x 960
+constexpr double kSwatch = 7;
 
-void draw_render(Canvas& canvas, const Rect& cell, const ReportImage& image) {
+/// "#rrggbb" to a colour; grey when it is not one.
+Color parse_hex(const std::string& hex) {
+  if (hex.size() != 7 || hex[0] != '#') return theme::kMuted;
+  const long v = std::strtol(hex.c_str() + 1, nullptr, 16);
+  return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0};
+}
+
+double wide_height() { return kTitleRoom + theme::kFigureWidth * kAspect + kLegendRoom + kCaptionRoom; }
+double half_width() { return (theme::kFigureWidth - kGap) / 2; }
+double half_height() { return kTitleRoom + half_width() * kAspect; }
+
+void draw_legend(Canvas& canvas, Point at, const std::vector<ColorKey>& legend) {
+  for (const ColorKey& e : legend) {
+    canvas.fill_rect({at.x, at.y + 1.5, kSwatch, kSwatch}, parse_hex(e.color));
+    const Size s = canvas.text({at.x + kSwatch + 3, at.y}, e.label, {.size = theme::kCaptionFont});
+    at.x += kSwatch + 3 + s.w + 12;
+  }
+}
+
+/// The image at `width` from the top left of `cell`, then legend and caption
+/// below it (`beside` false) or to its right.
+void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, const ReportImage& image) {
   canvas.text({cell.x, cell.y}, image.title, {.size = theme::kPanelTitleFont, .bold = true});
-  const Rect box{cell.x, cell.y + 15, cell.w, cell.h - 15 - kCaptionRoom};
-  const Rect used = canvas.image(box, image.png);
-  canvas.text({cell.x, used.bottom() + 4}, image.caption,
-              {.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = cell.w});
+  const Rect used = canvas.image({cell.x, cell.y + kTitleRoom, width, width * kAspect}, image.png);
+  const Point text = beside ? Point{used.right() + kGap, used.y} : Point{cell.x, used.bottom() + 3};
+  draw_legend(canvas, text, image.legend);
+  canvas.text({text.x, text.y + kLegendRoom}, image.caption,
+              {.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = cell.right() - text.x});
 }
 
 }  // namespace
 
 Figure renders_figure(const std::vector<ReportImage>& images) {
   constexpr double kNoteHeight = 200;
+  const double others = images.size() > 1 ? static_cast<double>(images.size() - 1) : 0;
+  const double height = images.empty() ? kNoteHeight : wide_height() + others * (kGap + half_height());
   // write_file false: the render step writes these images itself.
-  Figure f{"renders", "Renders", "", images.empty() ? kNoteHeight : kHeight, {}, false};
+  Figure f{"renders", "Renders", "", height, {}, false};
   f.caption = "Offscreen renders of the nominal, actual and calibrated robot at the same joint values. "
               "Deviations from the nominal robot are magnified by the factor given with each view.";
   f.draw = [&images](Canvas& canvas) {
@@ -36,13 +66,10 @@ Figure renders_figure(const std::vector<ReportImage>& images) {
                 "No renders: they appear here when the render step supplies them.");
       return;
     }
-    const int columns = images.size() == 1 ? 1 : 2;
-    const int rows = static_cast<int>((images.size() + columns - 1) / static_cast<std::size_t>(columns));
-    const double w = (theme::kFigureWidth - (columns - 1) * kGap) / columns;
-    const double h = (kHeight - (rows - 1) * kGap) / rows;
-    for (std::size_t i = 0; i < images.size(); ++i) {
-      const int c = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
-      draw_render(canvas, {c * (w + kGap), row * (h + kGap), w, h}, images[i]);
+    draw_render(canvas, {0, 0, theme::kFigureWidth, wide_height()}, theme::kFigureWidth, false, images.front());
+    for (std::size_t i = 1; i < images.size(); ++i) {
+      const double top = wide_height() + kGap + static_cast<double>(i - 1) * (half_height() + kGap);
+      draw_render(canvas, {0, top, theme::kFigureWidth, half_height()}, half_width(), true, images[i]);
     }
   };
   return f;

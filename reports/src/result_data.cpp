@@ -104,9 +104,13 @@ ResultData result_from(const Json& j) {
   if (j.contains("noise")) r.noise = noise_from(j.at("noise"));
   r.parameters = parameters_from(j.at("parameters"));
   for (const Json& a : j.value("axes", Json::array())) r.axes.push_back(axis_from(a));
-  for (const Json& f : j.value("renders", Json::array()))
-    r.renders.push_back({f.at("file").get<std::string>(), f.at("title").get<std::string>(),
-                         f.at("caption").get<std::string>(), f.value("magnification", 1.0)});
+  for (const Json& f : j.value("renders", Json::array())) {
+    RenderRecord render{f.at("file").get<std::string>(), f.at("title").get<std::string>(),
+                        f.at("caption").get<std::string>(), f.value("magnification", 1.0), {}};
+    for (const Json& e : f.value("legend", Json::array()))
+      render.legend.push_back({e.at("label").get<std::string>(), e.at("color").get<std::string>()});
+    r.renders.push_back(std::move(render));
+  }
   return r;
 }
 

@@ -415,6 +415,11 @@ TEST_F(Cli, DemoIsDeterministic) {
   ASSERT_EQ(j["renders"].size(), 2u);
   EXPECT_EQ(j["renders"][0]["file"], "figures/robot_overlay_iso.png");
   EXPECT_GT(j["renders"][0]["magnification"].get<double>(), 1.0);
+  const Json legend = j["renders"][0]["legend"];
+  ASSERT_EQ(legend.size(), 3u);
+  EXPECT_EQ(legend[2]["label"], "calibrated");
+  EXPECT_EQ(legend[2]["color"], "#0072b2");  // render/colors.hpp, as the report's swatch
+  // (the re-drawn PDF equals the first only if the legend came through too)
   const ProcessResult redraw = poecal_as_given({"report", "--result", "D1/result.json", "--out", "R"});
   ASSERT_EQ(redraw.exit_code, 0) << describe(redraw);
   EXPECT_EQ(read_text(path("R/figures/robot_overlay_iso.png")), read_text(path("D1/figures/robot_overlay_iso.png")));

@@ -7,6 +7,13 @@ namespace poecal::render {
 namespace {
 
 constexpr int kWidth = 70, kHeight = 40;  // 3 x 2 tiles, the last ones partial
+constexpr DepthRange kRange{0.5, 10.0};
+
+/// The window depth of a distance along the view axis (GL's perspective).
+float window_depth(double distance) {
+  const auto [n, f] = kRange;
+  return static_cast<float>((f / (f - n)) * (1 - n / distance));
+}
 
 LayerPixels layer(const Rect& marked) {
   LayerPixels l;
@@ -49,9 +56,9 @@ TEST(TileMask, EqualRunsOfConsecutiveRowsMerge) {
 TEST(Composite, NearestLayerFirstOverTheBackground) {
   std::vector<LayerPixels> layers{layer({0, 0, kWidth, kHeight}), layer({0, 0, kWidth, kHeight})};
   // half-transparent red behind half-transparent blue (premultiplied)
-  put(layers[0], 3, 2, {128, 0, 0, 128}, 0.6f);
-  put(layers[1], 3, 2, {0, 0, 128, 128}, 0.4f);
-  const Image image = composite_layers(layers, kWidth, kHeight, Background::white);
+  put(layers[0], 3, 2, {128, 0, 0, 128}, window_depth(3.0));
+  put(layers[1], 3, 2, {0, 0, 128, 128}, window_depth(2.9));
+  const Image image = composite_layers(layers, kWidth, kHeight, kRange, Background::white);
   // blue + (1 - 0.502) red + (1 - 0.751) white, in 8 bits
   const double a_blue = 128 / 255.0, red = (1 - a_blue) * 128 / 255.0, a = a_blue + (1 - a_blue) * a_blue;
   const std::uint32_t white = static_cast<std::uint32_t>((1 - a) * 255 + 0.5);
@@ -61,14 +68,22 @@ TEST(Composite, NearestLayerFirstOverTheBackground) {
   EXPECT_EQ(image.at(0, 0), 0xffffffffu);
 }
 
-TEST(Composite, EqualDepthsKeepTheLayerOrderAndUnmarkedTilesAreIgnored) {
-  std::vector<LayerPixels> layers{layer({0, 0, 32, 32}), layer({0, 0, 32, 32}), layer({40, 0, 70, 32})};
-  put(layers[0], 1, 1, {0, 255, 0, 255}, 0.5f);
-  put(layers[1], 1, 1, {255, 0, 0, 255}, 0.5f);
-  put(layers[2], 1, 1, {0, 0, 255, 255}, 0.1f);  // outside its marked tiles
-  const Image image = composite_layers(layers, kWidth, kHeight, Background::transparent);
-  EXPECT_EQ(image.at(1, kHeight - 2), 0xff00ff00u);
-  EXPECT_EQ(image.at(5, 5), 0u);
+TEST(Composite, ALaterLayerIsInFrontOfAnEarlierOneItCoincidesWith) {
+  std::vector<LayerPixels> layers{layer({0, 0, 32, 32}), layer({0, 0, 32, 32})};
+  put(layers[0], 1, 1, {0, 255, 0, 255}, window_depth(2.0));
+  put(layers[1], 1, 1, {255, 0, 0, 255}, window_depth(2.0 * (1 + 0.5 * kCoincidentDepth)));
+  put(layers[0], 2, 1, {0, 255, 0, 255}, window_depth(2.0));
+  put(layers[1], 2, 1, {255, 0, 0, 255}, window_depth(2.0 * (1 + 2 * kCoincidentDepth)));
+  const Image image = composite_layers(layers, kWidth, kHeight, kRange, Background::transparent);
+  EXPECT_EQ(image.at(1, kHeight - 2), 0xffff0000u);
+  EXPECT_EQ(image.at(2, kHeight - 2), 0xff00ff00u);
+}
+
+TEST(Composite, PixelsOutsideALayersMarkedTilesAreIgnored) {
+  std::vector<LayerPixels> layers{layer({40, 0, 70, 32})};
+  put(layers[0], 1, 1, {0, 0, 255, 255}, window_depth(1.0));
+  const Image image = composite_layers(layers, kWidth, kHeight, kRange, Background::transparent);
+  EXPECT_EQ(image.at(1, kHeight - 2), 0u);
 }
 
 }  // namespace

@@ -132,7 +132,7 @@ TEST(Report, RendersAppearOnTheirPage) {
   const std::string& png = files.at("figures/convergence.png");
   const std::vector<unsigned char> bytes(png.begin(), png.end());
   const auto with = make_report(parse_result(test::fixture().dump()),
-                                {{"Overlay", "Deviations magnified 50x.", bytes}}, kPdfOnly);
+                                {{"Overlay", "Deviations magnified 50x.", bytes, {{"calibrated", "#0072b2"}}}}, kPdfOnly);
   const std::string text = pdf_text(with.front().content);
   EXPECT_TRUE(contains(text, "Deviations magnified 50x."));
   EXPECT_FALSE(contains(text, "No render"));

@@ -26,10 +26,17 @@ struct SetReport {
 
 /// A render of the robots that belongs to the result (written by the app's
 /// render step), so that a report re-drawn from result.json can show it.
+/// A colour of a figure and what it shows ("calibrated", "#0072b2").
+struct ColorKey {
+  std::string label;
+  std::string color;  // sRGB, "#rrggbb"
+};
+
 struct RenderRecord {
   std::string file;  // relative to result.json's folder
   std::string title, caption;
   double magnification = 1;
+  std::vector<ColorKey> legend;
 };
 
 struct CalibrationResult {

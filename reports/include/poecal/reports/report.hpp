@@ -15,6 +15,7 @@ namespace poecal::reports {
 struct ReportImage {
   std::string title, caption;
   std::vector<unsigned char> png;
+  std::vector<ColorKey> legend;  // drawn as swatches under the image
 };
 
 struct ReportOptions {

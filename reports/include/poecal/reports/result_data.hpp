@@ -84,11 +84,18 @@ struct RobotInfo {
   int dof = 0, revolute = 0, prismatic = 0;
 };
 
+/// A colour of a render and what it shows ("calibrated", "#0072b2").
+struct ColorKey {
+  std::string label;
+  std::string color;  // sRGB, "#rrggbb"
+};
+
 /// A render the run wrote beside result.json (its "renders" list).
 struct RenderRecord {
   std::string file;  // relative to result.json's folder
   std::string title, caption;
   double magnification = 1;
+  std::vector<ColorKey> legend;
 };
 
 struct ResultData {
