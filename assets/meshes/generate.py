@@ -12,6 +12,7 @@ folder: python3 assets/meshes/generate.py
 """
 import math
 import os
+import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PI = math.pi
@@ -276,37 +277,38 @@ def fmt(x):
     return "0.00000" if s == "-0.00000" else s
 
 
-def write_obj(path, mesh, frame, name):
-    lines = ["# poecal built-in robot mesh (assets/meshes/generate.py), metres, DH frame of this link",
-             "mtllib materials.mtl", "o " + name]
-    vertex_index, normal_index = {}, {}
-    v_lines, vn_lines, f_lines = [], [], []
+def write_ply(path, mesh, frame, name):
+    """Binary little-endian PLY: assimp reads it in one pass, where its OBJ
+    reader fills a 16 MB line cache per file."""
+    vertex_index, vertices, faces = {}, [], []
     for material in sorted(mesh.groups):
-        f_lines.append("usemtl " + material)
+        rgb = tuple(int(round(255 * c)) for c in MATERIALS[material])
         for tri in mesh.groups[material]:
-            refs = []
+            face = []
             for p, nrm in tri:
-                pk = " ".join(fmt(c) for c in inverse_apply(frame, p))
-                nk = " ".join("%.4f" % c for c in unit(inverse_apply(frame, nrm, True)))
-                nk = nk.replace("-0.0000", "0.0000")
-                if pk not in vertex_index:
-                    vertex_index[pk] = len(vertex_index) + 1
-                    v_lines.append("v " + pk)
-                if nk not in normal_index:
-                    normal_index[nk] = len(normal_index) + 1
-                    vn_lines.append("vn " + nk)
-                refs.append("%d//%d" % (vertex_index[pk], normal_index[nk]))
-            f_lines.append("f " + " ".join(refs))
-    with open(path, "w", newline="\n") as f:
-        f.write("\n".join(lines + v_lines + vn_lines + f_lines) + "\n")
-
-
-def write_mtl(path):
-    with open(path, "w", newline="\n") as f:
-        f.write("# poecal built-in robot materials (assets/meshes/generate.py)\n")
-        for name in sorted(MATERIALS):
-            r, g, b = MATERIALS[name]
-            f.write("newmtl %s\nKd %.3f %.3f %.3f\nKs 0.000 0.000 0.000\nd 1.0\n" % (name, r, g, b))
+                pk = tuple(float(fmt(c)) for c in inverse_apply(frame, p))
+                nk = tuple(float(("%.4f" % c).replace("-0.0000", "0.0000")) for c in unit(inverse_apply(frame, nrm, True)))
+                key = (pk, nk, rgb)
+                if key not in vertex_index:
+                    vertex_index[key] = len(vertices)
+                    vertices.append(key)
+                face.append(vertex_index[key])
+            faces.append(face)
+    header = "\n".join([
+        "ply", "format binary_little_endian 1.0",
+        "comment poecal built-in robot mesh %s (assets/meshes/generate.py), metres, DH frame of this link" % name,
+        "element vertex %d" % len(vertices),
+        "property float x", "property float y", "property float z",
+        "property float nx", "property float ny", "property float nz",
+        "property uchar red", "property uchar green", "property uchar blue",
+        "element face %d" % len(faces),
+        "property list uchar int vertex_indices", "end_header"]) + "\n"
+    with open(path, "wb") as f:
+        f.write(header.encode("ascii"))
+        for pk, nk, rgb in vertices:
+            f.write(struct.pack("<6f3B", *pk, *nk, *rgb))
+        for face in faces:
+            f.write(struct.pack("<B3i", 3, *face))
 
 
 def main():
@@ -314,9 +316,8 @@ def main():
         folder = os.path.join(HERE, robot)
         os.makedirs(folder, exist_ok=True)
         frames, links = build(spec)
-        write_mtl(os.path.join(folder, "materials.mtl"))
         for i, mesh in enumerate(links):
-            write_obj(os.path.join(folder, "link%d.obj" % i), mesh, frames[i], "%s_link%d" % (robot, i))
+            write_ply(os.path.join(folder, "link%d.ply" % i), mesh, frames[i], "%s_link%d" % (robot, i))
 
 
 if __name__ == "__main__":

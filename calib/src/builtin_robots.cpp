@@ -28,7 +28,7 @@ std::vector<LinkVisual> dh_link_visuals(const std::string& name, const DhTable& 
     prefix.joints.assign(table.joints.begin(), table.joints.begin() + static_cast<std::ptrdiff_t>(i));
     LinkVisual v;
     v.link = static_cast<int>(i);
-    v.mesh = fmt::format("{}meshes/{}/link{}.obj", kAssetsScheme, name, i);
+    v.mesh = fmt::format("{}meshes/{}/link{}.ply", kAssetsScheme, name, i);
     v.origin = dh_forward_kinematics(prefix, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(i)));
     visuals.push_back(std::move(v));
   }

@@ -90,7 +90,7 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
       for (const LayerPixels* layer : layers) {
         const std::uint8_t* rgba = layer->rgba.data() + 4 * i;
         if (rgba[3] == 0) continue;
-        const Fragment f{distance(layer->depth[i]), rgba};
+        const Fragment f{distance(layer->depth.data()[i]), rgba};
         std::size_t j = n++;
         for (; j > 0 && fragments[j - 1].distance * (1 + kCoincidentDepth) > f.distance; --j)
           fragments[j] = fragments[j - 1];

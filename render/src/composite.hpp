@@ -9,6 +9,7 @@
 #include "poecal/render/renderer.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -48,12 +49,32 @@ class TileMask {
   std::vector<std::uint8_t> marked_;
 };
 
+/// Storage that is not zeroed: a frame-sized layer is written and read only in
+/// its marked tiles, and zeroing (then faulting in) all of it cost more than
+/// drawing on these virtual machines.
+template <class T>
+class UninitializedBuffer {
+ public:
+  void reserve(std::size_t n) {
+    if (n > capacity_) {
+      data_.reset(new T[n]);  // default-initialised: not zeroed
+      capacity_ = n;
+    }
+  }
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
+
+ private:
+  std::unique_ptr<T[]> data_;
+  std::size_t capacity_ = 0;
+};
+
 /// One resolved layer: premultiplied RGBA and window depth over the whole
 /// frame, rows bottom up as glReadPixels gives them, valid in marked tiles.
 struct LayerPixels {
   TileMask tiles;
-  std::vector<std::uint8_t> rgba;
-  std::vector<float> depth;
+  UninitializedBuffer<std::uint8_t> rgba;
+  UninitializedBuffer<float> depth;
 };
 
 /// The camera's clipping distances, to turn window depth into distance.

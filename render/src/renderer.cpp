@@ -101,8 +101,8 @@ struct Targets {
   /// then reads both back, in the layer's marked tiles only.
   void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles) {
     const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    layer.rgba.resize(4 * pixels);
-    layer.depth.resize(pixels);
+    layer.rgba.reserve(4 * pixels);
+    layer.depth.reserve(pixels);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo.get());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo.get());
     for (const Rect& r : rectangles)

@@ -568,7 +568,7 @@ TEST(ModelFileVisuals, BuiltinRobotsHaveOneMeshPerLink) {
   for (const std::string& name : builtin_robot_names()) {
     const Model m = *builtin_robot(name);
     ASSERT_EQ(m.visuals.size(), static_cast<std::size_t>(m.dof() + 1)) << name;
-    EXPECT_EQ(m.visuals.front().mesh, "assets://meshes/" + name + "/link0.obj");
+    EXPECT_EQ(m.visuals.front().mesh, "assets://meshes/" + name + "/link0.ply");
     // the last link's mesh is authored in the tool frame (identity DH tool)
     EXPECT_LE(pose_difference(m.visuals.back().origin, m.home), kTolerance) << name;
   }

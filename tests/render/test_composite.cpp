@@ -19,15 +19,23 @@ LayerPixels layer(const Rect& marked) {
   LayerPixels l;
   l.tiles.reset(kWidth, kHeight);
   l.tiles.mark(marked);
-  l.rgba.assign(4 * kWidth * kHeight, 0);
-  l.depth.assign(kWidth * kHeight, 1.0f);
+  l.rgba.reserve(4 * kWidth * kHeight);
+  l.depth.reserve(kWidth * kHeight);
+  std::fill_n(l.rgba.data(), 4 * kWidth * kHeight, std::uint8_t{0});
+  std::fill_n(l.depth.data(), kWidth * kHeight, 1.0f);
   return l;
+}
+
+std::vector<LayerPixels> layers_marked(std::initializer_list<Rect> marked) {
+  std::vector<LayerPixels> layers;
+  for (const Rect& r : marked) layers.push_back(layer(r));
+  return layers;
 }
 
 void put(LayerPixels& l, int x, int y, std::array<std::uint8_t, 4> rgba, float depth) {
   const std::size_t i = static_cast<std::size_t>(y * kWidth + x);
-  std::copy(rgba.begin(), rgba.end(), l.rgba.begin() + static_cast<std::ptrdiff_t>(4 * i));
-  l.depth[i] = depth;
+  std::copy(rgba.begin(), rgba.end(), l.rgba.data() + 4 * i);
+  l.depth.data()[i] = depth;
 }
 
 TEST(TileMask, RectanglesCoverTheMarkedTilesClippedToTheFrame) {
@@ -54,7 +62,7 @@ TEST(TileMask, EqualRunsOfConsecutiveRowsMerge) {
 }
 
 TEST(Composite, NearestLayerFirstOverTheBackground) {
-  std::vector<LayerPixels> layers{layer({0, 0, kWidth, kHeight}), layer({0, 0, kWidth, kHeight})};
+  std::vector<LayerPixels> layers = layers_marked({{0, 0, kWidth, kHeight}, {0, 0, kWidth, kHeight}});
   // half-transparent red behind half-transparent blue (premultiplied)
   put(layers[0], 3, 2, {128, 0, 0, 128}, window_depth(3.0));
   put(layers[1], 3, 2, {0, 0, 128, 128}, window_depth(2.9));
@@ -69,7 +77,7 @@ TEST(Composite, NearestLayerFirstOverTheBackground) {
 }
 
 TEST(Composite, ALaterLayerIsInFrontOfAnEarlierOneItCoincidesWith) {
-  std::vector<LayerPixels> layers{layer({0, 0, 32, 32}), layer({0, 0, 32, 32})};
+  std::vector<LayerPixels> layers = layers_marked({{0, 0, 32, 32}, {0, 0, 32, 32}});
   put(layers[0], 1, 1, {0, 255, 0, 255}, window_depth(2.0));
   put(layers[1], 1, 1, {255, 0, 0, 255}, window_depth(2.0 * (1 + 0.5 * kCoincidentDepth)));
   put(layers[0], 2, 1, {0, 255, 0, 255}, window_depth(2.0));
@@ -80,7 +88,7 @@ TEST(Composite, ALaterLayerIsInFrontOfAnEarlierOneItCoincidesWith) {
 }
 
 TEST(Composite, PixelsOutsideALayersMarkedTilesAreIgnored) {
-  std::vector<LayerPixels> layers{layer({40, 0, 70, 32})};
+  std::vector<LayerPixels> layers = layers_marked({{40, 0, 70, 32}});
   put(layers[0], 1, 1, {0, 0, 255, 255}, window_depth(1.0));
   const Image image = composite_layers(layers, kWidth, kHeight, kRange, Background::transparent);
   EXPECT_EQ(image.at(1, kHeight - 2), 0u);

@@ -10,7 +10,7 @@ namespace poecal::render {
 /// compiled in (an installed poecal sets the variable).
 std::filesystem::path assets_dir();
 
-/// "assets://meshes/ur5/link1.obj" -> <assets_dir()>/meshes/ur5/link1.obj;
+/// "assets://meshes/ur5/link1.ply" -> <assets_dir()>/meshes/ur5/link1.ply;
 /// every other path is returned as given.
 std::filesystem::path resolve_asset_path(std::string_view path);
 
