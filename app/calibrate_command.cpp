@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace poecal::app {
 
@@ -40,8 +42,12 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara) or model file (JSON)")->required();
   c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3 or point)")->required();
   c->add_option("--verification", o.verification, "Measurement CSV to verify the result on");
-  c->add_option("--method", o.method, "ml (maximum likelihood), mim (the paper's modified method) or tim")
-      ->check(CLI::IsMember({"ml", "mim", "tim"}))
+  std::vector<std::string> methods;
+  for (Method m : all_methods()) methods.emplace_back(method_name(m));
+  c->add_option("--method", o.method,
+                "ml (maximum likelihood), mim (the paper's modified method), tim, or a baseline: cm2 (adjoint "
+                "error model), cm3 / cm4 (local POE with / without redundancy), dh (DH with Hayati's beta)")
+      ->check(CLI::IsMember(methods))
       ->capture_default_str();
   c->add_option("--sigma", o.sigma, "SP,SR: noise sigmas (m, rad) that fix ML's weights instead of estimating them")
       ->check(CLI::Validator(

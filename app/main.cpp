@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("demo")) return run_demo(demo);
     if (app.got_subcommand("render")) return run_render(render);
     if (app.got_subcommand("report")) return run_report(report);
+  } catch (const poecal::UsageError& e) {
+    fmt::print(stderr, "poecal: error: {}\n", e.what());
+    return kUsage;
   } catch (const poecal::InputError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kBadInput;

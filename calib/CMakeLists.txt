@@ -1,8 +1,11 @@
 add_library(poecal_calib
   src/auxiliary_frames.cpp
+  src/baseline_identification.cpp
+  src/baseline_models.cpp
   src/builtin_robots.cpp
   src/calibration.cpp
   src/identification.cpp
+  src/iteration_control.cpp
   src/least_squares.cpp
   src/measurement_csv.cpp
   src/minimal_model.cpp

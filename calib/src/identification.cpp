@@ -3,6 +3,8 @@
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/least_squares.hpp"
 
+#include "baseline_identification.hpp"
+#include "iteration_control.hpp"
 #include "residual_rows.hpp"
 
 #include <Eigen/QR>
@@ -21,12 +23,26 @@ std::string_view method_name(Method method) {
     case Method::ml: return "ml";
     case Method::mim: return "mim";
     case Method::tim: return "tim";
+    case Method::cm2: return "cm2";
+    case Method::cm3: return "cm3";
+    case Method::cm4: return "cm4";
+    case Method::dh: return "dh";
   }
   return "?";
 }
 
+const std::vector<Method>& all_methods() {
+  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml,
+                                           Method::cm2, Method::cm3, Method::cm4, Method::dh};
+  return methods;
+}
+
+bool is_baseline(Method method) {
+  return method == Method::cm2 || method == Method::cm3 || method == Method::cm4 || method == Method::dh;
+}
+
 std::optional<Method> parse_method(std::string_view name) {
-  for (Method m : {Method::ml, Method::mim, Method::tim})
+  for (Method m : all_methods())
     if (method_name(m) == name) return m;
   return std::nullopt;
 }
@@ -36,6 +52,7 @@ std::string_view stop_reason_name(StopReason reason) {
     case StopReason::step_below_tolerance: return "step below tolerance";
     case StopReason::rms_settled: return "rms settled";
     case StopReason::max_iterations: return "maximum iterations";
+    case StopReason::no_descent: return "no step lowers the cost";
   }
   return "?";
 }
@@ -161,13 +178,29 @@ class Identifier {
         active_(rows_.active()) {}
 
   IdentificationResult run();
+  void check() const {
+    check_joint_count(data_, model_.nominal());
+    check_equation_count();
+  }
+  /// Fills in what a baseline's result shares with the others at its eta.
+  IdentificationResult describe(IdentificationResult r);
 
  private:
+  /// The row groups of one pass: MIM fills its rotation and position halves in
+  /// one split pass, each over its own columns.
+  struct Pass {
+    std::vector<Accumulator> acc;
+    ErrorSums errors;
+  };
+
   Rows rows_of(Method method) const;
+  Rows pass_rows() const;
+  Pass make_pass() const;
+  void run_pass(const Eigen::VectorXd& eta, Pass& pass);
   void check_equation_count() const;
-  Eigen::VectorXd step(Method method, std::vector<Accumulator>& acc);
-  void apply(const Eigen::VectorXd& x, const std::vector<int>& columns);
-  IterationRecord record(const ErrorSums& e, int index) const;
+  bool step(Method method);
+  bool descend_in(const std::vector<std::size_t>& groups, const std::vector<double>& sigma, const GroupSolve& gn);
+  IterationRecord record(const Pass& pass, int index) const;
   Identifiability identifiability(std::vector<Accumulator>* at_solution);
 
   const MinimalModel& model_;
@@ -177,16 +210,32 @@ class Identifier {
   detail::RowPass rows_;
   const std::vector<int>& active_;
   std::vector<double> sigma_{1.0, 1.0};  // position, rotation: an unweighted first pass
+  Pass current_, trial_;
+  double last_step_ = 0;  // |delta eta|_inf of the last accepted update
 };
 
 Rows Identifier::rows_of(Method method) const {
   if (data_.kind == MeasurementKind::point) return Rows::position;
-  switch (method) {
-    case Method::tim: return Rows::twist;
-    case Method::mim: return Rows::rotation;
-    case Method::ml: return detail::ml_rows(data_.kind);
-  }
-  return Rows::none;
+  if (method == Method::mim) return Rows::rotation;
+  if (method == Method::ml) return detail::ml_rows(data_.kind);
+  return Rows::twist;  // TIM, and the baselines' error (the same y)
+}
+
+Rows Identifier::pass_rows() const {
+  const Rows rows = rows_of(options_.method);
+  return rows == Rows::rotation ? Rows::split : rows;
+}
+
+Identifier::Pass Identifier::make_pass() const {
+  Pass p;
+  const Rows rows = rows_of(options_.method);
+  if (rows == Rows::rotation) p.acc = {Accumulator(rows_.position()), Accumulator(rows_.orientation())};
+  else p.acc.assign(rows == Rows::split ? 2 : 1, Accumulator(active_));
+  return p;
+}
+
+void Identifier::run_pass(const Eigen::VectorXd& eta, Pass& pass) {
+  pass.errors = rows_.run(eta, pass_rows(), &pass.acc[0], pass.acc.size() > 1 ? &pass.acc[1] : nullptr);
 }
 
 void Identifier::check_equation_count() const {
@@ -202,47 +251,87 @@ void Identifier::check_equation_count() const {
       data_.source, data_.size(), kind_name(data_.kind), equations, n, n / static_cast<std::size_t>(per_pose) + 1));
 }
 
-IterationRecord Identifier::record(const ErrorSums& e, int index) const {
+IterationRecord Identifier::record(const Pass& pass, int index) const {
   IterationRecord r;
   r.index = index;
+  const ErrorSums& e = pass.errors;
   const auto n = static_cast<double>(std::max<std::size_t>(e.poses, 1));
   r.position_rms = std::sqrt(e.position / n);
   if (data_.has_orientation()) r.orientation_rms = std::sqrt(e.orientation / n);
+  for (const Accumulator& a : pass.acc) r.cost += a.qr().sum_of_squares();
   return r;
 }
 
-void Identifier::apply(const Eigen::VectorXd& x, const std::vector<int>& columns) {
-  for (std::size_t j = 0; j < columns.size(); ++j) eta_[columns[j]] += x[static_cast<Eigen::Index>(j)];
-  if (!model_.valid(eta_))
-    throw NotIdentifiableError(fmt::format("{}: the identification diverged (a joint direction left the unit disc)",
-                                           data_.source));
+/// The cost of some groups of a pass: their weighted sum of squared residuals.
+double group_cost(const std::vector<Accumulator>& acc, const std::vector<std::size_t>& groups,
+                  const std::vector<double>& sigma) {
+  double cost = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) cost += acc[groups[g]].qr().sum_of_squares() / (sigma[g] * sigma[g]);
+  return cost;
 }
 
-/// One update of eta; returns its largest entry. `acc` holds the method's rows at the current eta.
-Eigen::VectorXd Identifier::step(Method method, std::vector<Accumulator>& acc) {
+/// Moves eta along the step `gn` solved from `groups` of the current pass, damped
+/// while it would raise those groups' cost; on return the current pass is at the
+/// new eta. False when no step lowers the cost.
+bool Identifier::descend_in(const std::vector<std::size_t>& groups, const std::vector<double>& sigma,
+                            const GroupSolve& gn) {
+  const std::vector<int>& columns = current_.acc[groups.front()].columns();
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  const auto solve = [&](double lambda) -> Eigen::VectorXd {
+    if (lambda == 0) return gn.x;
+    if (A.size() == 0) {
+      const auto n = static_cast<Eigen::Index>(columns.size());
+      A.resize(static_cast<Eigen::Index>(groups.size()) * n, n);
+      b.resize(A.rows());
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        const StackedQr& q = current_.acc[groups[g]].qr();
+        A.middleRows(static_cast<Eigen::Index>(g) * n, n) = q.R() / sigma[g];
+        b.segment(static_cast<Eigen::Index>(g) * n, n) = q.z() / sigma[g];
+      }
+    }
+    return detail::damped_solution(A, b, lambda, options_.rank_tolerance);
+  };
+  Eigen::VectorXd eta = eta_;
+  double step = 0;
+  const auto trial = [&](const Eigen::VectorXd& x) {
+    eta = eta_;
+    for (std::size_t j = 0; j < columns.size(); ++j) eta[columns[j]] += x[static_cast<Eigen::Index>(j)];
+    step = x.lpNorm<Eigen::Infinity>();
+    if (!model_.valid(eta)) return std::numeric_limits<double>::infinity();
+    run_pass(eta, trial_);
+    return group_cost(trial_.acc, groups, sigma);
+  };
+  const std::optional<double> lambda =
+      detail::descend(group_cost(current_.acc, groups, sigma), options_.damping, solve, trial);
+  if (!lambda) return false;
+  if (!model_.valid(eta))
+    throw NotIdentifiableError(fmt::format("{}: the identification diverged (a joint direction left the unit disc)",
+                                           data_.source));
+  eta_ = eta;
+  std::swap(current_, trial_);
+  last_step_ = std::max(last_step_, step);
+  return true;
+}
+
+/// One update of eta; false when no step lowers the cost. The current pass
+/// holds the method's rows at eta before and after.
+bool Identifier::step(Method method) {
   const double tol = options_.rank_tolerance;
   const Rows rows = rows_of(method);
+  last_step_ = 0;
   if (rows == Rows::split) {
     std::vector<double> sigma = sigma_;
-    const GroupSolve s = options_.sigma ? solve_groups({&acc[0].qr(), &acc[1].qr()}, sigma, tol, false)
-                                        : solve_variance_components({&acc[0].qr(), &acc[1].qr()}, sigma, tol);
+    const std::vector<const StackedQr*> qr{&current_.acc[0].qr(), &current_.acc[1].qr()};
+    const GroupSolve s = options_.sigma ? solve_groups(qr, sigma, tol, false) : solve_variance_components(qr, sigma, tol);
     sigma_ = sigma;
-    apply(s.x, acc[0].columns());
-    return s.x;
+    return descend_in({0, 1}, sigma, s);
   }
   if (rows == Rows::rotation) {  // MIM: orientation first, then position at the updated eta
-    const Eigen::VectorXd xw = solve_groups({&acc[0].qr()}, {1.0}, tol, false).x;
-    apply(xw, acc[0].columns());
-    rows_.run(eta_, Rows::position, &acc[1], nullptr);
-    const Eigen::VectorXd xp = solve_groups({&acc[1].qr()}, {1.0}, tol, false).x;
-    apply(xp, acc[1].columns());
-    Eigen::VectorXd both(xw.size() + xp.size());
-    both << xw, xp;
-    return both;
+    if (!descend_in({1}, {1.0}, solve_groups({&current_.acc[1].qr()}, {1.0}, tol, false))) return false;
+    return descend_in({0}, {1.0}, solve_groups({&current_.acc[0].qr()}, {1.0}, tol, false));
   }
-  const Eigen::VectorXd x = solve_groups({&acc[0].qr()}, {1.0}, tol, false).x;
-  apply(x, acc[0].columns());
-  return x;
+  return descend_in({0}, {1.0}, solve_groups({&current_.acc[0].qr()}, {1.0}, tol, false));
 }
 
 /// `at_solution`: ML's rows at the final eta when the last pass made them, or null.
@@ -290,48 +379,54 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
   return id;
 }
 
+IdentificationResult Identifier::describe(IdentificationResult r) {
+  eta_ = r.eta;
+  r.identifiability = identifiability(nullptr);
+  r.identified = active_;
+  r.sigma_position = sigma_[0];
+  if (rows_of(Method::ml) == Rows::split) r.sigma_orientation = sigma_[1];
+  r.sigma_estimated = !options_.sigma.has_value();
+  return r;
+}
+
 IdentificationResult Identifier::run() {
-  check_joint_count(data_, model_.nominal());
-  check_equation_count();
+  check();
   if (options_.sigma) sigma_ = {options_.sigma->position, options_.sigma->orientation};
   const Method method = options_.method;
-  const Rows rows = rows_of(method);
-  std::vector<Accumulator> acc;
-  if (rows == Rows::rotation) acc = {Accumulator(rows_.orientation()), Accumulator(rows_.position())};
-  else acc.assign(rows == Rows::split ? 2 : 1, Accumulator(active_));
+  current_ = make_pass();
+  trial_ = make_pass();
 
   IdentificationResult result;
   result.method = method;
-  bool step_small = false;
-  for (int it = 0;; ++it) {
-    const ErrorSums e = rows_.run(eta_, rows, &acc[0], rows == Rows::split ? &acc[1] : nullptr);
-    result.iterations.push_back(record(e, it));
-    if (step_small) {
+  run_pass(eta_, current_);
+  result.iterations.push_back(record(current_, 0));
+  for (int it = 1;; ++it) {
+    if (it > options_.max_iterations) {
+      result.stop_reason = StopReason::max_iterations;
+      break;
+    }
+    if (!step(method)) {  // no step lowers the cost: a minimum to rounding
+      result.converged = true;
+      result.stop_reason = StopReason::no_descent;
+      break;
+    }
+    result.iterations.push_back(record(current_, it));
+    if (last_step_ < options_.step_tolerance) {
       result.converged = true;
       result.stop_reason = StopReason::step_below_tolerance;
       break;
     }
-    if (it > 0) {
-      const IterationRecord& a = result.iterations[result.iterations.size() - 2];
-      const IterationRecord& b = result.iterations.back();
-      const double tol = options_.rms_tolerance;
-      const bool settled = std::abs(b.position_rms - a.position_rms) <= tol * a.position_rms &&
-                           (!b.orientation_rms || std::abs(*b.orientation_rms - *a.orientation_rms) <= tol * *a.orientation_rms);
-      if (settled) {
-        result.converged = true;
-        result.stop_reason = StopReason::rms_settled;
-        break;
-      }
-    }
-    if (it == options_.max_iterations) {
-      result.stop_reason = StopReason::max_iterations;
+    if (detail::rms_settled(result.iterations[result.iterations.size() - 2], result.iterations.back(),
+                            options_.rms_tolerance)) {
+      result.converged = true;
+      result.stop_reason = StopReason::rms_settled;
       break;
     }
-    step_small = step(method, acc).lpNorm<Eigen::Infinity>() < options_.step_tolerance;
   }
 
   // The loop ends right after a pass at the final eta: ML's rows are there already.
-  result.identifiability = identifiability(method == Method::ml || rows == Rows::position ? &acc : nullptr);
+  const Rows rows = rows_of(method);
+  result.identifiability = identifiability(method == Method::ml || rows == Rows::position ? &current_.acc : nullptr);
   result.eta = eta_;
   result.identified = active_;
   result.sigma_position = sigma_[0];
@@ -344,7 +439,10 @@ IdentificationResult Identifier::run() {
 
 IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
                               const IdentificationOptions& options) {
-  return Identifier(model, data, options).run();
+  Identifier identifier(model, data, options);
+  if (!is_baseline(options.method)) return identifier.run();
+  identifier.check();
+  return identifier.describe(detail::identify_baseline(model, data, options));
 }
 
 }  // namespace poecal

@@ -155,4 +155,29 @@ Model MinimalModel::actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, s
   return m;
 }
 
+std::optional<Eigen::VectorXd> MinimalModel::eta_of(const Model& actual) const {
+  Eigen::VectorXd eta(parameter_count());
+  for (int i = 0; i < dof(); ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const int o = offset_[i];
+    const Vec6 zeta = Ad_apply(g_[ui].inverse(), actual.joints[ui].twist);
+    if (types_[ui] == JointType::revolute) {
+      const Vec3 w = zeta.head<3>().normalized();
+      if (!(w.z() > 0)) return std::nullopt;
+      // The axis's point nearest the origin of {i}, w x v, slid along w onto z = 0.
+      const Vec3 nearest = w.cross(zeta.tail<3>() / zeta.head<3>().norm());
+      const Vec3 p = nearest - (nearest.z() / w.z()) * w;
+      eta.segment<4>(o) << w.x(), w.y(), p.x(), p.y();
+    } else {
+      const Vec3 v = zeta.tail<3>().normalized();
+      if (!(v.z() > 0)) return std::nullopt;
+      eta.segment<2>(o) << v.x(), v.y();
+    }
+  }
+  const SE3 E = nominal_.home.inverse() * actual.home;
+  eta.segment<3>(offset_[static_cast<std::size_t>(dof())]) = log_so3(E.R);
+  eta.segment<3>(offset_[static_cast<std::size_t>(dof())] + 3) = E.p;
+  return eta;
+}
+
 }  // namespace poecal

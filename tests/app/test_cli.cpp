@@ -441,6 +441,9 @@ TEST_F(Cli, DemoRunsAgainIntoItsOwnOutput) {
 // ---------------------------------------------------------------------------
 // 2. calibrated.json round trip
 
+void expect_failure(const fs::path& dir, const std::vector<std::string>& args, int code,
+                    const std::vector<std::string>& expected);
+
 TEST_F(Cli, CalibratedModelReproducesTheActualRobot) {
   simulate("kr500", "pose", 40, 3, 4, "cal.csv", "actual.json");
   simulate("kr500", "pose", 20, 9, 4, "ver.csv");
@@ -468,6 +471,10 @@ TEST_F(Cli, CalibratedModelReproducesTheActualRobot) {
   EXPECT_EQ(e["converged"], true);
   EXPECT_LT(max_error(e, "calibration", "before"), kExactFit);
   EXPECT_LT(max_error(e, "calibration", "after"), kExactFit);
+  // calibrated.json holds joint twists, no DH table: the dh baseline cannot start from it.
+  expect_failure(dir_, {"calibrate", "--robot", "D/calibrated.json", "--calibration", "ver.csv", "--method", "dh",
+                        "--out", "F"},
+                 2, {"poecal: error: method dh needs a robot with a DH table"});
   EXPECT_LT(e["calibration"]["after"]["orientation_rad"]["max"].get<double>(), kExactFit);
 }
 
@@ -506,7 +513,9 @@ TEST_P(CliMethod, ConvergesOnNoiseFreeData) {
 INSTANTIATE_TEST_SUITE_P(AllMethods, CliMethod,
                          ::testing::Values(MethodCase{"ml", "smr3"}, MethodCase{"mim", "smr3"},
                                            MethodCase{"tim", "smr3"}, MethodCase{"ml", "point"},
-                                           MethodCase{"mim", "point"}, MethodCase{"tim", "point"}),
+                                           MethodCase{"mim", "point"}, MethodCase{"tim", "point"},
+                                           MethodCase{"cm2", "smr3"}, MethodCase{"cm3", "smr3"},
+                                           MethodCase{"cm4", "smr3"}, MethodCase{"dh", "smr3"}),
                          [](const ::testing::TestParamInfo<MethodCase>& info) {
                            return info.param.method + "_" + info.param.kind;
                          });

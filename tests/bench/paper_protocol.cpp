@@ -1,6 +1,7 @@
 // The paper's Calibration I and II (METHOD.md, The paper's numbers) on kr500,
 // printed as figures: 50 calibration poses with noise, 20 noise-free
-// verification poses, TIM, MIM and ML against the statistical floor.
+// verification poses, every method (TIM, MIM, ML and the baselines) against
+// the statistical floor.
 //   build/release/tests/bench/paper_protocol [trials]
 #include "poecal/calib/calibration.hpp"
 #include "poecal/calib/simulation.hpp"
@@ -12,6 +13,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace {
 
@@ -19,7 +22,7 @@ using namespace poecal;
 
 /// Mean and max over trials of each trial's verification mean and max error.
 struct Figures {
-  double mean_p = 0, max_p = 0, mean_r = 0, max_r = 0, rms_p = 0;
+  double mean_p = 0, max_p = 0, mean_r = 0, max_r = 0, rms_p = 0, iterations = 0;
   void add(const SetStatistics& s, int trials) {
     mean_p += s.position.mean / trials;
     max_p = std::max(max_p, s.position.max);
@@ -32,7 +35,8 @@ struct Figures {
 void run(const char* name, const NoiseModel& noise, const NoiseSigma& sigma, int trials) {
   const Model nominal = *builtin_robot("kr500");
   const MinimalModel model(nominal);
-  Figures before, tim, mim, ml;
+  Figures before;
+  std::vector<Figures> methods(all_methods().size());
   double floor2 = 0;
   for (int t = 1; t <= trials; ++t) {
     Random rng(static_cast<std::uint64_t>(t));
@@ -41,13 +45,13 @@ void run(const char* name, const NoiseModel& noise, const NoiseSigma& sigma, int
         simulate_measurements(actual, random_joints(nominal, 50, rng), MeasurementKind::pose, noise, rng, "cal");
     const MeasurementSet ver =
         simulate_measurements(actual, random_joints(nominal, 20, rng), MeasurementKind::pose, {}, rng, "ver");
-    Figures* out[] = {&tim, &mim, &ml};
-    int i = 0;
-    for (Method m : {Method::tim, Method::mim, Method::ml}) {
+    for (std::size_t i = 0; i < all_methods().size(); ++i) {
+      const Method m = all_methods()[i];
       IdentificationOptions o;
       o.method = m;
       const CalibrationResult r = calibrate(nominal, cal, &ver, o);
-      out[i++]->add(r.verification->after_stats, trials);
+      methods[i].add(r.verification->after_stats, trials);
+      methods[i].iterations += static_cast<double>(r.identification.iterations.size() - 1) / trials;
       if (m == Method::ml) {
         before.add(r.verification->before_stats, trials);
         floor2 += std::pow(statistical_floor(model, r.identification.eta, cal, sigma, ver.joints).position_rms, 2) / trials;
@@ -55,12 +59,16 @@ void run(const char* name, const NoiseModel& noise, const NoiseSigma& sigma, int
     }
   }
   fmt::print("{} ({} trials): verification errors, mean of the trials' means and max over all trials\n", name, trials);
-  fmt::print("  {:<8} {:>10} {:>10} {:>12} {:>12} {:>10}\n", "", "mean mm", "max mm", "mean mrad", "max mrad", "RMS mm");
-  for (const auto& [label, f] : {std::pair{"before", before}, std::pair{"TIM", tim}, std::pair{"MIM", mim}, std::pair{"ML", ml}})
-    fmt::print("  {:<8} {:>10.4f} {:>10.4f} {:>12.4f} {:>12.4f} {:>10.4f}\n", label, f.mean_p * 1e3, f.max_p * 1e3,
-               f.mean_r * 1e3, f.max_r * 1e3, std::sqrt(f.rms_p) * 1e3);
-  fmt::print("  statistical floor (RMS): {:.4f} mm; ML / floor = {:.3f}\n\n", std::sqrt(floor2) * 1e3,
-             std::sqrt(ml.rms_p / floor2));
+  fmt::print("  {:<8} {:>10} {:>10} {:>12} {:>12} {:>10} {:>8} {:>6}\n", "", "mean mm", "max mm", "mean mrad",
+             "max mrad", "RMS mm", "/floor", "iter");
+  const auto row = [&](std::string_view label, const Figures& f) {
+    fmt::print("  {:<8} {:>10.4f} {:>10.4f} {:>12.4f} {:>12.4f} {:>10.4f} {:>8.2f} {:>6.1f}\n", label, f.mean_p * 1e3,
+               f.max_p * 1e3, f.mean_r * 1e3, f.max_r * 1e3, std::sqrt(f.rms_p) * 1e3, std::sqrt(f.rms_p / floor2),
+               f.iterations);
+  };
+  row("before", before);
+  for (std::size_t i = 0; i < methods.size(); ++i) row(method_name(all_methods()[i]), methods[i]);
+  fmt::print("  statistical floor (RMS): {:.4f} mm\n\n", std::sqrt(floor2) * 1e3);
 }
 
 }  // namespace

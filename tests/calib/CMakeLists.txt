@@ -3,7 +3,11 @@ poecal_add_test(calib_tests
     test_lie.cpp
     test_minimal_model.cpp
     test_identification.cpp
+    test_baselines.cpp
+    test_damping.cpp
     test_simulation.cpp
     test_measurement_csv.cpp
     test_model_file.cpp
   LIBS poecal::calib GTest::gmock)
+# The baselines' models are internal to the library; their tests read them directly.
+target_include_directories(calib_tests PRIVATE ${PROJECT_SOURCE_DIR}/calib/src)

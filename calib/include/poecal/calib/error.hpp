@@ -1,5 +1,6 @@
-// The error tiers of poecal: bad user input (exit 3), data that cannot
-// determine the model (exit 4). Solver outcomes are result structs, not errors.
+// The error tiers of poecal: a request that cannot be carried out (exit 2), bad
+// user input (exit 3), data that cannot determine the model (exit 4). Solver
+// outcomes are result structs, not errors.
 #pragma once
 
 #include <fmt/format.h>
@@ -21,6 +22,13 @@ class InputError : public std::runtime_error {
 /// The data cannot determine the model (fewer equations than parameters) or the
 /// iteration diverged.
 class NotIdentifiableError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A request that poecal cannot carry out as asked (exit 2): e.g. a method
+/// that cannot handle the data or the model it is given.
+class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

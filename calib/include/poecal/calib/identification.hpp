@@ -1,6 +1,7 @@
 // Identification of eta from measurements (METHOD.md, Identification): the
-// paper's traditional (TIM) and modified (MIM) methods and maximum likelihood
-// (ML, the default).
+// paper's traditional (TIM) and modified (MIM) methods, maximum likelihood
+// (ML, the default), and the baselines of METHOD.md (cm2, cm3, cm4, dh), whose
+// results are carried over into eta.
 #pragma once
 
 #include "poecal/calib/measurement.hpp"
@@ -14,7 +15,12 @@
 
 namespace poecal {
 
-enum class Method { ml, mim, tim };
+enum class Method { ml, mim, tim, cm2, cm3, cm4, dh };
+
+/// Every method, in the order comparisons list them.
+const std::vector<Method>& all_methods();
+/// The baselines of METHOD.md, which identify in their own parameters.
+bool is_baseline(Method method);
 
 std::string_view method_name(Method method);
 std::optional<Method> parse_method(std::string_view name);
@@ -35,6 +41,9 @@ struct IdentificationOptions {
   double rank_tolerance = 1e-10;
   /// ML with these weights instead of weights estimated from the residuals.
   std::optional<NoiseSigma> sigma;
+  /// Levenberg-Marquardt: damp any step that would raise the cost (off only to
+  /// show what plain Gauss-Newton does).
+  bool damping = true;
 };
 
 /// RMS errors of the calibration set at one iterate (index 0 = nominal).
@@ -42,9 +51,12 @@ struct IterationRecord {
   int index = 0;
   double position_rms = 0;
   std::optional<double> orientation_rms;
+  /// The method's own cost: its sum of squared (weighted) residuals; for MIM
+  /// the sum of its two halves'.
+  double cost = 0;
 };
 
-enum class StopReason { step_below_tolerance, rms_settled, max_iterations };
+enum class StopReason { step_below_tolerance, rms_settled, max_iterations, no_descent };
 std::string_view stop_reason_name(StopReason reason);
 
 /// A direction in parameter space that the data does not determine: the
@@ -64,6 +76,14 @@ struct Identifiability {
   std::vector<UnidentifiableCombination> unidentifiable;
 };
 
+/// Of a baseline's stacked Jacobian in its own parameters at the solution
+/// (cm3 is redundant by design; dh drops its redundant columns by pivoting).
+struct ModelJacobian {
+  int parameters = 0;
+  int rank = 0;
+  double condition_number = 0;  // largest / smallest singular value; inf if singular
+};
+
 struct IdentificationResult {
   Method method = Method::ml;
   Eigen::VectorXd eta;          // all 4r + 2p + 6 entries
@@ -77,6 +97,8 @@ struct IdentificationResult {
   double sigma_position = 0;
   std::optional<double> sigma_orientation;
   bool sigma_estimated = true;
+  /// Baselines only.
+  std::optional<ModelJacobian> own_jacobian;
 };
 
 /// Iterates from eta = 0 until converged or options.max_iterations. Throws

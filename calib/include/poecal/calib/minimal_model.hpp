@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,11 @@ class MinimalModel {
 
   /// The actual robot as a POE model: xi_i^a = Ad(g_i) zeta_i^a, home f(0) E.
   Model actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, std::string name) const;
+
+  /// The inverse of actual_model: the eta of a POE model with the same joint
+  /// types, whose joint directions lie within 90 degrees of the nominal ones.
+  /// nullopt when one does not (no eta describes it).
+  std::optional<Eigen::VectorXd> eta_of(const Model& actual) const;
 
   /// False when a direction parameter pair leaves the unit disc (a^2 + b^2 >= 1),
   /// where the model is undefined: the iteration has diverged.

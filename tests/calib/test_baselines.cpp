@@ -1,0 +1,169 @@
+// The baselines of METHOD.md (cm2, cm3, cm4, dh): Jacobians against central
+// differences of their own updates, and noise-free completeness.
+#include "baseline_models.hpp"
+
+#include "poecal/calib/calibration.hpp"
+#include "poecal/calib/error.hpp"
+#include "poecal/calib/identification.hpp"
+#include "poecal/calib/simulation.hpp"
+
+#include "test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <string>
+#include <tuple>
+
+namespace poecal {
+namespace {
+
+using ::testing::HasSubstr;
+using test::builtin;
+
+constexpr double kNoiseFreeError = 1e-9;
+
+const Method kBaselines[] = {Method::cm2, Method::cm3, Method::cm4, Method::dh};
+
+using JacobianCase = std::tuple<std::string, Method>;
+class BaselineJacobian : public ::testing::TestWithParam<JacobianCase> {};
+
+TEST_P(BaselineJacobian, MatchesCentralDifferencesOfItsUpdate) {
+  const auto& [robot, method] = GetParam();
+  const Model nominal = builtin(robot);
+  const MinimalModel model(nominal);
+  std::unique_ptr<detail::BaselineModel> m = detail::make_baseline(method, model);
+  const int n = m->parameter_count();
+  Random rng(17);
+  // Away from the nominal geometry, where the bases of cm2 are rebuilt.
+  Eigen::VectorXd d(n);
+  for (int k = 0; k < n; ++k) d[k] = rng.normal(1e-2);
+  m->update(d);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = test::random_joint_vector(nominal, rng);
+    PoseJacobian J(6, n);
+    const SE3 f = m->jacobian(q, J);
+    PoseJacobian scratch(6, n);
+    for (int k = 0; k < n; ++k) {
+      Vec6 side[2];
+      for (int s = 0; s < 2; ++s) {
+        std::unique_ptr<detail::BaselineModel> moved = m->clone();
+        moved->update(Eigen::VectorXd::Unit(n, k) * (s == 0 ? test::kDiffStep : -test::kDiffStep));
+        side[s] = log_se3(moved->jacobian(q, scratch) * f.inverse());
+      }
+      const Vec6 numeric = (side[0] - side[1]) / (2 * test::kDiffStep);
+      EXPECT_LT((J.col(k) - numeric).norm(), test::kDiffTolerance) << "column " << k;
+    }
+  }
+}
+
+TEST_P(BaselineJacobian, PoeModelIsTheSameKinematics) {
+  const auto& [robot, method] = GetParam();
+  const Model nominal = builtin(robot);
+  const MinimalModel model(nominal);
+  std::unique_ptr<detail::BaselineModel> m = detail::make_baseline(method, model);
+  Random rng(5);
+  Eigen::VectorXd d(m->parameter_count());
+  for (int k = 0; k < d.size(); ++k) d[k] = rng.normal(1e-2);
+  m->update(d);
+  const Model poe = m->poe_model();
+  const Model minimal = model.actual_model(*model.eta_of(poe), "round trip");
+  PoseJacobian J(6, m->parameter_count());
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = test::random_joint_vector(nominal, rng);
+    const SE3 f = m->jacobian(q, J);
+    EXPECT_LT(test::pose_distance(forward_kinematics(poe, q), f), 1e-12);
+    EXPECT_LT(test::pose_distance(forward_kinematics(minimal, q), f), 1e-12);
+  }
+}
+
+std::string jacobian_name(const ::testing::TestParamInfo<JacobianCase>& info) {
+  return fmt::format("{}_{}", std::get<0>(info.param), method_name(std::get<1>(info.param)));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRobots, BaselineJacobian,
+                         ::testing::Combine(::testing::Values("ur5", "kr500", "scara"), ::testing::ValuesIn(kBaselines)),
+                         jacobian_name);
+
+struct Scenario {
+  Model actual;
+  MeasurementSet calibration, verification;
+};
+
+Scenario noise_free(const Model& nominal, MeasurementKind kind, std::uint64_t seed) {
+  Random rng(seed);
+  Scenario s{perturbed_robot(nominal, seed + 1000), {}, {}};
+  s.calibration = simulate_measurements(s.actual, random_joints(nominal, 50, rng), kind, {}, rng, "cal.csv");
+  s.verification = simulate_measurements(s.actual, random_joints(nominal, 20, rng), kind, {}, rng, "ver.csv");
+  return s;
+}
+
+using CompletenessCase = std::tuple<std::string, MeasurementKind, Method>;
+class BaselineNoiseFree : public ::testing::TestWithParam<CompletenessCase> {};
+
+TEST_P(BaselineNoiseFree, CalibratesToMachinePrecision) {
+  const auto& [robot, kind, method] = GetParam();
+  const Model nominal = builtin(robot);
+  const Scenario s = noise_free(nominal, kind, 42);
+  IdentificationOptions options;
+  options.method = method;
+  const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, options);
+  const IdentificationResult& id = r.identification;
+  ASSERT_TRUE(id.own_jacobian);
+  RecordProperty("own_jacobian", fmt::format("rank {} of {}, condition {:.3g}", id.own_jacobian->rank,
+                                             id.own_jacobian->parameters, id.own_jacobian->condition_number));
+  if (method == Method::dh && kind == MeasurementKind::point) {
+    // The failure DH shows: without the tool's orientation its Jacobian loses
+    // rank (27 of 38 columns on ur5, 27 of 37 on kr500, 17 of 31 on scara) and
+    // the column-pivoted basic solutions creep (kr500: the calibration RMS goes
+    // from 1.5e-5 m after the first step to 1.5e-6 m after the 20th). The
+    // verification error left is 3.5e-8 m (ur5), 2.6e-6 m (kr500), below 1e-9 m (scara).
+    EXPECT_FALSE(id.converged);
+    EXPECT_EQ(id.stop_reason, StopReason::max_iterations);
+    EXPECT_LT(r.verification->after_stats.position.max, 1e-5);
+    return;
+  }
+  EXPECT_TRUE(id.converged) << stop_reason_name(id.stop_reason);
+  EXPECT_LT(r.verification->after_stats.position.max, kNoiseFreeError);
+  if (kind != MeasurementKind::point) {
+    EXPECT_LT(r.verification->after_stats.orientation->max, kNoiseFreeError);
+  }
+  // The redundant models keep their redundancy to the end; the others are full rank.
+  const int minimal = static_cast<int>(id.identified.size());
+  EXPECT_EQ(id.own_jacobian->rank, minimal);
+  if (method == Method::cm2 || method == Method::cm4) {
+    EXPECT_EQ(id.own_jacobian->parameters, kind == MeasurementKind::point ? minimal + 3 : minimal);
+  }
+  EXPECT_GT(r.verification->before_stats.position.max, 1e-4);
+}
+
+std::string completeness_name(const ::testing::TestParamInfo<CompletenessCase>& info) {
+  return fmt::format("{}_{}_{}", std::get<0>(info.param), kind_name(std::get<1>(info.param)),
+                     method_name(std::get<2>(info.param)));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRobotsKinds, BaselineNoiseFree,
+                         ::testing::Combine(::testing::Values("ur5", "kr500", "scara"),
+                                            ::testing::Values(MeasurementKind::pose, MeasurementKind::smr3,
+                                                              MeasurementKind::point),
+                                            ::testing::ValuesIn(kBaselines)),
+                         completeness_name);
+
+TEST(Baselines, DhNeedsADhTable) {
+  Model nominal = builtin("ur5");
+  nominal.dh.reset();
+  const Scenario s = noise_free(builtin("ur5"), MeasurementKind::pose, 3);
+  IdentificationOptions options;
+  options.method = Method::dh;
+  try {
+    identify(MinimalModel(nominal), s.calibration, options);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("method dh needs a robot with a DH table; ur5 is given by its joint twists only"));
+  }
+}
+
+}  // namespace
+}  // namespace poecal
