@@ -22,6 +22,9 @@ namespace {
 
 using ::testing::HasSubstr;
 using test::builtin;
+using test::NoiseFreeCase;
+using test::Scenario;
+using test::simulate;
 
 constexpr double kNoiseFreeError = 1e-9;
 
@@ -87,29 +90,11 @@ INSTANTIATE_TEST_SUITE_P(AllRobots, BaselineJacobian,
                          ::testing::Combine(::testing::Values("ur5", "kr500", "scara"), ::testing::ValuesIn(kBaselines)),
                          jacobian_name);
 
-struct Scenario {
-  Model actual;
-  MeasurementSet calibration, verification;
-};
-
-Scenario noise_free(const Model& nominal, MeasurementKind kind, std::uint64_t seed) {
-  Random rng(seed);
-  Scenario s{perturbed_robot(nominal, seed + 1000), {}, {}};
-  s.calibration = simulate_measurements(s.actual, random_joints(nominal, 50, rng), kind, {}, rng, "cal.csv");
-  s.verification = simulate_measurements(s.actual, random_joints(nominal, 20, rng), kind, {}, rng, "ver.csv");
-  return s;
-}
-
-using CompletenessCase = std::tuple<std::string, MeasurementKind, Method>;
-class BaselineNoiseFree : public ::testing::TestWithParam<CompletenessCase> {};
+class BaselineNoiseFree : public ::testing::TestWithParam<NoiseFreeCase> {};
 
 TEST_P(BaselineNoiseFree, CalibratesToMachinePrecision) {
   const auto& [robot, kind, method] = GetParam();
-  const Model nominal = builtin(robot);
-  const Scenario s = noise_free(nominal, kind, 42);
-  IdentificationOptions options;
-  options.method = method;
-  const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, options);
+  const CalibrationResult r = test::calibrate_noise_free(GetParam());
   const IdentificationResult& id = r.identification;
   ASSERT_TRUE(id.own_jacobian);
   RecordProperty("own_jacobian", fmt::format("rank {} of {}, condition {:.3g}", id.own_jacobian->rank,
@@ -139,22 +124,17 @@ TEST_P(BaselineNoiseFree, CalibratesToMachinePrecision) {
   EXPECT_GT(r.verification->before_stats.position.max, 1e-4);
 }
 
-std::string completeness_name(const ::testing::TestParamInfo<CompletenessCase>& info) {
-  return fmt::format("{}_{}_{}", std::get<0>(info.param), kind_name(std::get<1>(info.param)),
-                     method_name(std::get<2>(info.param)));
-}
-
 INSTANTIATE_TEST_SUITE_P(AllRobotsKinds, BaselineNoiseFree,
                          ::testing::Combine(::testing::Values("ur5", "kr500", "scara"),
                                             ::testing::Values(MeasurementKind::pose, MeasurementKind::smr3,
                                                               MeasurementKind::point),
                                             ::testing::ValuesIn(kBaselines)),
-                         completeness_name);
+                         test::noise_free_name);
 
 TEST(Baselines, DhNeedsADhTable) {
   Model nominal = builtin("ur5");
   nominal.dh.reset();
-  const Scenario s = noise_free(builtin("ur5"), MeasurementKind::pose, 3);
+  const Scenario s = simulate(builtin("ur5"), MeasurementKind::pose, {}, 3);
   IdentificationOptions options;
   options.method = Method::dh;
   try {

@@ -20,35 +20,18 @@ namespace {
 
 using ::testing::HasSubstr;
 using test::builtin;
+using test::NoiseFreeCase;
+using test::Scenario;
+using test::simulate;
 
 /// Noise-free data must calibrate to this (the bar: 1e-9 m and rad).
 constexpr double kNoiseFreeError = 1e-9;
 
-struct Scenario {
-  Model actual;
-  MeasurementSet calibration, verification;
-};
-
-Scenario simulate(const Model& nominal, MeasurementKind kind, const NoiseModel& noise, std::uint64_t seed,
-                  int calibration_poses = 50, int verification_poses = 20) {
-  Random rng(seed);
-  Scenario s{perturbed_robot(nominal, seed + 1000), {}, {}};
-  s.calibration = simulate_measurements(s.actual, random_joints(nominal, calibration_poses, rng), kind, noise, rng, "cal.csv");
-  // Verification is noise-free, as in the paper: it measures the model error itself.
-  s.verification = simulate_measurements(s.actual, random_joints(nominal, verification_poses, rng), kind, {}, rng, "ver.csv");
-  return s;
-}
-
-using NoiseFreeCase = std::tuple<std::string, MeasurementKind, Method>;
 class NoiseFree : public ::testing::TestWithParam<NoiseFreeCase> {};
 
 TEST_P(NoiseFree, CalibratesToMachinePrecision) {
   const auto& [robot, kind, method] = GetParam();
-  const Model nominal = builtin(robot);
-  const Scenario s = simulate(nominal, kind, {}, 42);
-  IdentificationOptions options;
-  options.method = method;
-  const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, options);
+  const CalibrationResult r = test::calibrate_noise_free(GetParam());
   const IdentificationResult& id = r.identification;
   EXPECT_TRUE(id.converged) << stop_reason_name(id.stop_reason);
   EXPECT_LE(id.iterations.size() - 1, 10u);
@@ -59,17 +42,12 @@ TEST_P(NoiseFree, CalibratesToMachinePrecision) {
   EXPECT_GT(r.verification->before_stats.position.max, 1e-4);  // there was something to calibrate
 }
 
-std::string noise_free_name(const ::testing::TestParamInfo<NoiseFreeCase>& info) {
-  return fmt::format("{}_{}_{}", std::get<0>(info.param), kind_name(std::get<1>(info.param)),
-                     method_name(std::get<2>(info.param)));
-}
-
 INSTANTIATE_TEST_SUITE_P(AllRobotsKindsMethods, NoiseFree,
                          ::testing::Combine(::testing::Values("ur5", "kr500", "scara"),
                                             ::testing::Values(MeasurementKind::pose, MeasurementKind::smr3,
                                                               MeasurementKind::point),
                                             ::testing::Values(Method::ml, Method::mim, Method::tim)),
-                         noise_free_name);
+                         test::noise_free_name);
 
 TEST(Identification, RecordsNominalAsIterationZero) {
   const Model nominal = builtin("ur5");

@@ -1,14 +1,21 @@
 // Shared helpers of the calib tests: seeded random inputs and named tolerances.
 #pragma once
 
+#include "poecal/calib/calibration.hpp"
+#include "poecal/calib/identification.hpp"
 #include "poecal/calib/lie.hpp"
 #include "poecal/calib/model.hpp"
 #include "poecal/calib/random.hpp"
+#include "poecal/calib/simulation.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
+#include <string>
+#include <tuple>
 
 namespace poecal::test {
 
@@ -43,5 +50,39 @@ inline Model builtin(std::string_view name) { return *builtin_robot(name); }
 
 /// |a b^-1| as a 6-vector norm: zero when the poses are equal.
 inline double pose_distance(const SE3& a, const SE3& b) { return log_se3(a * b.inverse()).norm(); }
+
+/// An actual robot with its calibration set (with noise) and its noise-free
+/// verification set, as in the paper: verification measures the model error itself.
+struct Scenario {
+  Model actual;
+  MeasurementSet calibration, verification;
+};
+
+inline Scenario simulate(const Model& nominal, MeasurementKind kind, const NoiseModel& noise, std::uint64_t seed,
+                         int calibration_poses = 50, int verification_poses = 20) {
+  Random rng(seed);
+  Scenario s{perturbed_robot(nominal, seed + 1000), {}, {}};
+  s.calibration = simulate_measurements(s.actual, random_joints(nominal, calibration_poses, rng), kind, noise, rng, "cal.csv");
+  s.verification = simulate_measurements(s.actual, random_joints(nominal, verification_poses, rng), kind, {}, rng, "ver.csv");
+  return s;
+}
+
+/// A noise-free calibration case: robot, data kind, method.
+using NoiseFreeCase = std::tuple<std::string, MeasurementKind, Method>;
+
+inline std::string noise_free_name(const ::testing::TestParamInfo<NoiseFreeCase>& info) {
+  return fmt::format("{}_{}_{}", std::get<0>(info.param), kind_name(std::get<1>(info.param)),
+                     method_name(std::get<2>(info.param)));
+}
+
+/// The case calibrated on 50 noise-free poses and verified on 20.
+inline CalibrationResult calibrate_noise_free(const NoiseFreeCase& c) {
+  const auto& [robot, kind, method] = c;
+  const Model nominal = builtin(robot);
+  const Scenario s = simulate(nominal, kind, {}, 42);
+  IdentificationOptions options;
+  options.method = method;
+  return calibrate(nominal, s.calibration, &s.verification, options);
+}
 
 }  // namespace poecal::test
