@@ -3,11 +3,14 @@ add_library(poecal_calib
   src/builtin_robots.cpp
   src/calibration.cpp
   src/identification.cpp
+  src/identifiability_hint.cpp
+  src/inverse_kinematics.cpp
   src/least_squares.cpp
   src/measurement_csv.cpp
   src/minimal_model.cpp
   src/model.cpp
   src/model_file.cpp
+  src/observability.cpp
   src/residual_rows.cpp
   src/statistical_floor.cpp
   src/result_json.cpp

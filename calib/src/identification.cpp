@@ -169,6 +169,7 @@ class Identifier {
   void apply(const Eigen::VectorXd& x, const std::vector<int>& columns);
   IterationRecord record(const ErrorSums& e, int index) const;
   Identifiability identifiability(std::vector<Accumulator>* at_solution);
+  void add_observability(Identifiability& id, const Eigen::MatrixXd& R, const std::vector<int>& columns) const;
 
   const MinimalModel& model_;
   const MeasurementSet& data_;
@@ -245,6 +246,18 @@ Eigen::VectorXd Identifier::step(Method method, std::vector<Accumulator>& acc) {
   return x;
 }
 
+/// The column-scaled indices and the covariance of the weighted factor R.
+void Identifier::add_observability(Identifiability& id, const Eigen::MatrixXd& R, const std::vector<int>& columns) const {
+  id.scaled = observability(R, static_cast<int>(data_.size()), options_.rank_tolerance);
+  const ParameterCovariance covariance = parameter_covariance(R, options_.rank_tolerance);
+  id.standard_deviations = covariance.standard_deviations;
+  for (Correlation c : strong_correlations(covariance.correlation, kStrongCorrelation)) {
+    c.i = columns[static_cast<std::size_t>(c.i)];
+    c.j = columns[static_cast<std::size_t>(c.j)];
+    id.correlations.push_back(c);
+  }
+}
+
 /// `at_solution`: ML's rows at the final eta when the last pass made them, or null.
 Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solution) {
   // The ML rows of the data at the solution, weighted by their estimated sigmas.
@@ -276,6 +289,7 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
   const double smin = id.singular_values.size() ? id.singular_values[id.singular_values.size() - 1] : 0.0;
   id.rank = static_cast<int>((id.singular_values.array() > options_.rank_tolerance * smax).count());
   id.condition_number = smin > 0 ? smax / smin : std::numeric_limits<double>::infinity();
+  add_observability(id, R, acc[0].columns());
   // Parameters that carry at least this share of a null vector are named in it.
   constexpr double kNamedWeight = 0.1;
   for (int c = id.rank; c < n; ++c) {
@@ -285,6 +299,7 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
     for (int j = 0; j < n; ++j)
       if (std::abs(v[j]) >= kNamedWeight) u.terms.emplace_back(acc[0].columns()[static_cast<std::size_t>(j)], v[j]);
     std::sort(u.terms.begin(), u.terms.end(), [](auto& a, auto& b) { return std::abs(a.second) > std::abs(b.second); });
+    u.hint = unidentifiable_hint(model_, u);
     id.unidentifiable.push_back(std::move(u));
   }
   return id;

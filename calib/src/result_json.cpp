@@ -36,17 +36,45 @@ Json set_json(const SetReport& r) {
 /// JSON has no infinity: a singular Jacobian's condition number is null.
 Json finite_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
-Json identifiability_json(const Identifiability& id, const std::vector<std::string>& names) {
+Json observability_json(const Observability& o) {
+  return {{"singular_values", std::vector<double>(o.singular_values.begin(), o.singular_values.end())},
+          {"rank", o.rank},
+          {"condition_number", finite_or_null(o.condition_number)},
+          {"o1", o.o1},
+          {"o5", o.o5},
+          {"log_det", finite_or_null(o.log_det)}};
+}
+
+/// Standard deviations by parameter name, and the strongly correlated pairs.
+Json covariance_json(const Identifiability& id, const std::vector<int>& identified, const std::vector<std::string>& names) {
+  Json sd = Json::object();
+  for (std::size_t j = 0; j < identified.size() && j < static_cast<std::size_t>(id.standard_deviations.size()); ++j)
+    sd[names[static_cast<std::size_t>(identified[j])]] = id.standard_deviations[static_cast<Eigen::Index>(j)];
+  Json correlations = Json::array();
+  for (const Correlation& c : id.correlations)
+    correlations.push_back({{"first", names[static_cast<std::size_t>(c.i)]},
+                            {"second", names[static_cast<std::size_t>(c.j)]},
+                            {"rho", c.rho}});
+  return {{"standard_deviations", sd}, {"correlations", correlations}};
+}
+
+Json identifiability_json(const Identifiability& id, const std::vector<int>& identified,
+                          const std::vector<std::string>& names) {
   Json unidentifiable = Json::array();
   for (const UnidentifiableCombination& u : id.unidentifiable) {
     Json terms = Json::array();
     for (const auto& [k, w] : u.terms) terms.push_back({{"parameter", names[static_cast<std::size_t>(k)]}, {"weight", w}});
-    unidentifiable.push_back({{"singular_value", u.singular_value}, {"terms", terms}});
+    unidentifiable.push_back({{"singular_value", u.singular_value}, {"terms", terms}, {"hint", u.hint}});
   }
+  const Json covariance = covariance_json(id, identified, names);
   return {{"rank", id.rank},
           {"condition_number", finite_or_null(id.condition_number)},
           {"singular_values", std::vector<double>(id.singular_values.begin(), id.singular_values.end())},
-          {"unidentifiable", unidentifiable}};
+          {"unidentifiable", unidentifiable},
+          {"column_scaled", observability_json(id.scaled)},
+          {"standard_deviations", covariance["standard_deviations"]},
+          {"correlation_threshold", kStrongCorrelation},
+          {"correlations", covariance["correlations"]}};
 }
 
 Json iterations_json(const std::vector<IterationRecord>& iterations) {
@@ -116,7 +144,7 @@ std::string result_to_json(const CalibrationResult& r) {
   j["iterations"] = iterations_json(id.iterations);
   j["calibration"] = set_json(r.calibration);
   if (r.verification) j["verification"] = set_json(*r.verification);
-  j["identifiability"] = identifiability_json(id.identifiability, r.parameter_names);
+  j["identifiability"] = identifiability_json(id.identifiability, id.identified, r.parameter_names);
   j["noise"] = noise;
   j["parameters"] = {{"eta", std::vector<double>(id.eta.begin(), id.eta.end())},
                      {"names", r.parameter_names},

@@ -5,10 +5,12 @@
 
 #include "poecal/calib/measurement.hpp"
 #include "poecal/calib/minimal_model.hpp"
+#include "poecal/calib/observability.hpp"
 
 #include <Eigen/Core>
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -52,6 +54,7 @@ std::string_view stop_reason_name(StopReason reason);
 struct UnidentifiableCombination {
   double singular_value = 0;
   std::vector<std::pair<int, double>> terms;
+  std::string hint;  // which joints to move more
 };
 
 /// Of the stacked identification Jacobian at the solution, rows scaled by the
@@ -62,7 +65,21 @@ struct Identifiability {
   double condition_number = 0;  // largest / smallest singular value; inf if singular
   Eigen::VectorXd singular_values;
   std::vector<UnidentifiableCombination> unidentifiable;
+  /// Of the same Jacobian with unit-norm columns (observability.hpp).
+  Observability scaled;
+  /// sqrt(C_jj) per identified parameter (order of IdentificationResult::identified),
+  /// C = (A^T A)^+ with the rows weighted by the sigmas estimated per unit block.
+  Eigen::VectorXd standard_deviations;
+  /// Pairs of identified parameters (indices into eta) with |rho| > kStrongCorrelation.
+  std::vector<Correlation> correlations;
 };
+
+inline constexpr double kStrongCorrelation = 0.95;
+
+/// "move joint 2 over a wider range": the joints whose parameters carry a
+/// combination, since joint i's columns scale with q_i; tool parameters ask
+/// for more varied tool orientations (joints 4 to n of a wrist).
+std::string unidentifiable_hint(const MinimalModel& model, const UnidentifiableCombination& combination);
 
 struct IdentificationResult {
   Method method = Method::ml;
