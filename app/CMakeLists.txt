@@ -10,6 +10,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_executable(poecal
   main.cpp
   calibrate_command.cpp
+  compensate_command.cpp
+  sigma_option.cpp
   demo_command.cpp
   simulate_command.cpp
   output.cpp

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "report_output.hpp"
+#include "sigma_option.hpp"
 
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/model_file.hpp"
@@ -10,29 +11,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 namespace poecal::app {
-
-namespace {
-
-/// "SP,SR" with both positive and finite, or nullopt.
-std::optional<NoiseSigma> parse_sigma(std::string_view text) {
-  const std::size_t comma = text.find(',');
-  if (comma == std::string_view::npos) return std::nullopt;
-  double v[2];
-  const std::string_view parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
-  for (int i = 0; i < 2; ++i) {
-    const auto [end, ec] = std::from_chars(parts[i].data(), parts[i].data() + parts[i].size(), v[i]);
-    if (parts[i].empty() || ec != std::errc() || end != parts[i].data() + parts[i].size() || !std::isfinite(v[i]) ||
-        v[i] <= 0)
-      return std::nullopt;
-  }
-  return NoiseSigma{v[0], v[1]};
-}
-
-}  // namespace
 
 void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   CLI::App* c = app.add_subcommand("calibrate", "Identify the robot's minimal parameters from measurements; "
@@ -44,9 +25,7 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
       ->check(CLI::IsMember({"ml", "mim", "tim"}))
       ->capture_default_str();
   c->add_option("--sigma", o.sigma, "SP,SR: noise sigmas (m, rad) that fix ML's weights instead of estimating them")
-      ->check(CLI::Validator(
-          [](std::string& s) { return parse_sigma(s) ? std::string() : "expected SP,SR: two positive numbers (m, rad)"; },
-          "SP,SR"));
+      ->check(sigma_validator());
   c->add_option("--max-iterations", o.max_iterations, "Most updates of the parameters")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

@@ -171,6 +171,7 @@ struct Layout {
   }
 
   std::string describe() const {
+    if (dof == 0) return join(data_columns);  // targets without seed joints
     return fmt::format("{},{}", joint_columns_text(dof), join(data_columns));
   }
 };
@@ -185,7 +186,7 @@ bool looks_like_joint_column(std::string_view name) {
 /// The number of leading columns q1, q2, ..., qn; throws unless n >= 1 and they
 /// come in order.
 std::size_t leading_joint_columns(std::span<const std::string_view> names, std::string_view source,
-                                  std::size_t line) {
+                                  std::size_t line, bool joints_optional) {
   std::size_t dof = 0;
   while (dof < names.size() && looks_like_joint_column(names[dof])) {
     const std::string expected = fmt::format("q{}", dof + 1);
@@ -198,7 +199,7 @@ std::size_t leading_joint_columns(std::span<const std::string_view> names, std::
     }
     ++dof;
   }
-  if (dof == 0)
+  if (dof == 0 && !joints_optional)
     throw_input_error(source, line, "", "header: expected the joint columns q1..qn first, got '{}'",
                       names.front());
   return dof;
@@ -212,14 +213,14 @@ bool names_match(std::span<const std::string_view> names, std::span<const std::s
 }
 
 Layout parse_header(std::span<const std::string_view> names, std::string_view source,
-                    std::size_t line) {
+                    std::size_t line, bool joints_optional) {
   for (std::string_view n : names)
     if (n.find(';') != std::string_view::npos)
       throw_input_error(source, line, "",
                         "header: columns must be separated by ',', found ';' in '{}' (a file "
                         "exported with a decimal comma?)",
                         n);
-  const std::size_t dof = leading_joint_columns(names, source, line);
+  const std::size_t dof = leading_joint_columns(names, source, line, joints_optional);
   const auto rest = names.subspan(dof);
   for (const KindColumns& k : kKinds)
     if (names_match(rest, k.columns)) return {k.kind, dof, k.columns};
@@ -381,7 +382,9 @@ SE3 smr_frame(const SmrPoints& t, std::string_view source, std::size_t line) {
   return g;
 }
 
-MeasurementSet read_measurements(const std::string& path) {
+namespace {
+
+std::ifstream open_measurement_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw_input_error(path, 0, "", "cannot open measurement file '{}': it is a directory", path);
@@ -392,10 +395,10 @@ MeasurementSet read_measurements(const std::string& path) {
     throw_input_error(path, 0, "", "cannot open measurement file '{}': {}", path,
                       error != 0 ? std::generic_category().message(error) : "unknown error");
   }
-  return parse_measurements(in, path);
+  return in;
 }
 
-MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
+MeasurementSet parse_rows(std::istream& in, const std::string& source, bool joints_optional) {
   LineReader reader(in, source);
   std::vector<std::string_view> fields;
   std::string_view line;
@@ -406,7 +409,7 @@ MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
                       accepted_column_groups());
   split_fields(line, fields);
   const std::size_t header_line = reader.line_number();
-  const Layout layout = parse_header(fields, source, header_line);
+  const Layout layout = parse_header(fields, source, header_line, joints_optional);
 
   MeasurementSet set;
   set.source = source;
@@ -424,6 +427,72 @@ MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
   set.joints = Eigen::Map<const Eigen::MatrixXd>(
       joints.data(), static_cast<Eigen::Index>(layout.dof), static_cast<Eigen::Index>(set.size()));
   return set;
+}
+
+}  // namespace
+
+MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
+  return parse_rows(in, source, false);
+}
+
+MeasurementSet parse_targets(std::istream& in, const std::string& source) {
+  MeasurementSet set = parse_rows(in, source, true);
+  if (set.kind != MeasurementKind::pose)
+    throw_input_error(source, set.header_line, "", "header: targets are tool poses: expected the columns {}, got {} data",
+                      join(kind_columns(MeasurementKind::pose).columns), kind_name(set.kind));
+  return set;
+}
+
+Eigen::MatrixXd parse_joints(std::istream& in, const std::string& source) {
+  LineReader reader(in, source);
+  std::vector<std::string_view> fields;
+  std::string_view line;
+  if (!reader.next_content(line))
+    throw_input_error(source, 0, "", "empty file: expected a header row of the joint columns q1..qn");
+  split_fields(line, fields);
+  const std::size_t header_line = reader.line_number();
+  const std::size_t columns = fields.size();
+  const Layout layout{MeasurementKind::pose, leading_joint_columns(fields, source, header_line, false), {}};
+  std::vector<double> joints;  // pose-major
+  while (reader.next_content(line)) {
+    split_fields(line, fields);
+    if (fields.size() != columns)
+      throw_input_error(source, reader.line_number(), "", "expected {} fields as in the header, got {}", columns,
+                        fields.size());
+    const Row row{layout, fields, source, reader.line_number()};
+    for (std::size_t j = 0; j < layout.dof; ++j) joints.push_back(row.number(j));
+  }
+  if (joints.empty()) throw_input_error(source, 0, "", "no data rows after the header on line {}", header_line);
+  const auto dof = static_cast<Eigen::Index>(layout.dof);
+  return Eigen::Map<const Eigen::MatrixXd>(joints.data(), dof, static_cast<Eigen::Index>(joints.size()) / dof);
+}
+
+Eigen::MatrixXd read_joints(const std::string& path) {
+  std::ifstream in = open_measurement_file(path);
+  return parse_joints(in, path);
+}
+
+void write_joints(std::ostream& out, const Eigen::MatrixXd& joints) {
+  fmt::memory_buffer row;
+  for (Eigen::Index j = 0; j < joints.rows(); ++j) fmt::format_to(std::back_inserter(row), "{}q{}", j ? "," : "", j + 1);
+  row.push_back('\n');
+  out.write(row.data(), static_cast<std::streamsize>(row.size()));
+  for (Eigen::Index k = 0; k < joints.cols(); ++k) {
+    row.clear();  // append_number separates from what the row holds
+    for (Eigen::Index j = 0; j < joints.rows(); ++j) append_number(row, joints(j, k));
+    row.push_back('\n');
+    out.write(row.data(), static_cast<std::streamsize>(row.size()));
+  }
+}
+
+MeasurementSet read_measurements(const std::string& path) {
+  std::ifstream in = open_measurement_file(path);
+  return parse_measurements(in, path);
+}
+
+MeasurementSet read_targets(const std::string& path) {
+  std::ifstream in = open_measurement_file(path);
+  return parse_targets(in, path);
 }
 
 void write_measurements(std::ostream& out, const MeasurementSet& set) {

@@ -3,6 +3,8 @@ poecal_add_test(calib_tests
     test_lie.cpp
     test_minimal_model.cpp
     test_identification.cpp
+    test_observability.cpp
+    test_inverse_kinematics.cpp
     test_simulation.cpp
     test_measurement_csv.cpp
     test_model_file.cpp
