@@ -11,6 +11,7 @@ add_library(poecal_calib
   src/model.cpp
   src/model_file.cpp
   src/observability.cpp
+  src/pose_plan.cpp
   src/residual_rows.cpp
   src/statistical_floor.cpp
   src/result_json.cpp

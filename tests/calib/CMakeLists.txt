@@ -5,6 +5,7 @@ poecal_add_test(calib_tests
     test_identification.cpp
     test_observability.cpp
     test_inverse_kinematics.cpp
+    test_pose_plan.cpp
     test_simulation.cpp
     test_measurement_csv.cpp
     test_model_file.cpp
