@@ -11,6 +11,7 @@ add_executable(poecal
   main.cpp
   calibrate_command.cpp
   compensate_command.cpp
+  export_command.cpp
   plan_command.cpp
   sigma_option.cpp
   demo_command.cpp

@@ -3,6 +3,7 @@
 // 0 ok, 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
 #include "commands.hpp"
 #include "compensate_command.hpp"
+#include "export_command.hpp"
 #include "plan_command.hpp"
 #include "render_command.hpp"
 
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   add_compensate_command(app, compensate);
   PlanCommandOptions plan;
   add_plan_command(app, plan);
+  ExportCommandOptions export_options;
+  add_export_command(app, export_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,6 +58,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("report")) return run_report(report);
     if (app.got_subcommand("compensate")) return run_compensate(compensate);
     if (app.got_subcommand("plan")) return run_plan(plan);
+    if (app.got_subcommand("export")) return run_export(export_options);
   } catch (const poecal::InputError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kBadInput;

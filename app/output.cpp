@@ -158,7 +158,8 @@ void print_warnings(std::FILE* out, const CalibrationResult& r) {
     std::string terms;
     for (const auto& [k, w] : u.terms)
       terms += fmt::format("{}{:.3f} {}", terms.empty() ? "" : " ", w, r.parameter_names[static_cast<std::size_t>(k)]);
-    fmt::print(out, "poecal: warning: the data does not determine the combination [{}]; it stays nominal\n", terms);
+    fmt::print(out, "poecal: warning: the data does not determine the combination [{}]; it stays nominal{}\n", terms,
+               u.hint.empty() ? "" : fmt::format(" ({})", u.hint));
   }
 }
 

@@ -9,6 +9,7 @@ add_library(poecal_calib
   src/measurement_csv.cpp
   src/minimal_model.cpp
   src/model.cpp
+  src/model_export.cpp
   src/model_file.cpp
   src/observability.cpp
   src/pose_plan.cpp

@@ -42,16 +42,35 @@ Table unidentifiable_table(const Identifiability& id) {
   for (const UnidentifiableCombination& u : id.unidentifiable) {
     std::string terms;
     for (const auto& [name, weight] : u.terms) terms += fmt::format("{}{:+.3f} {}", terms.empty() ? "" : "  ", weight, name);
+    if (!u.hint.empty()) terms += fmt::format(" ({})", u.hint);
     t.rows.push_back({format_general(u.singular_value), terms});
   }
   return t;
+}
+
+/// The strongest correlations; the rest are in result.json.
+constexpr std::size_t kCorrelationRows = 6;
+
+Table correlation_table(const Identifiability& id) {
+  Table t;
+  t.columns = {{"rho", 90}, {"Parameters whose estimates correlate", theme::kFigureWidth - 90, Align::start}};
+  for (std::size_t i = 0; i < id.correlations.size() && i < kCorrelationRows; ++i)
+    t.rows.push_back({fmt::format("{:+.4f}", id.correlations[i].rho),
+                      fmt::format("{} / {}", id.correlations[i].first, id.correlations[i].second)});
+  return t;
+}
+
+std::string observability_text(const ColumnScaled& c) {
+  return fmt::format("Column-scaled: condition number {}, O1 {}, O5 {}.",
+                     c.condition_number ? format_general(*c.condition_number) : "infinite", format_general(c.o1),
+                     format_general(c.o5));
 }
 
 }  // namespace
 
 Figure identifiability_figure(const ResultData& r) {
   const Identifiability& id = r.identifiability;
-  Figure f{"identifiability", "Identifiability", "", kPanelHeight + 200, {}, !id.singular_values.empty()};
+  Figure f{"identifiability", "Identifiability", "", kPanelHeight + 320, {}, !id.singular_values.empty()};
   f.caption = "Singular values of the identification Jacobian at the solution, largest first. A large ratio of the "
               "largest to the smallest (the condition number) means some parameters are poorly determined by the "
               "poses; values beyond the rank correspond to combinations the data does not determine.";
@@ -68,11 +87,19 @@ Figure identifiability_figure(const ResultData& r) {
         id.condition_number ? format_general(*id.condition_number) : "infinite (the Jacobian is singular)");
     canvas.text({0, y}, summary, {.size = theme::kBodyFont});
     y += 20;
-    if (id.unidentifiable.empty())
+    if (id.column_scaled) {
+      canvas.text({0, y}, observability_text(*id.column_scaled), {.size = theme::kBodyFont});
+      y += 20;
+    }
+    if (id.unidentifiable.empty()) {
       canvas.text({0, y}, "Every parameter of the minimal model is determined by the data.",
                   {.size = theme::kBodyFont, .color = theme::kMuted});
-    else
-      draw_table(canvas, {0, y}, unidentifiable_table(id));
+      y += 20;
+    } else {
+      y += draw_table(canvas, {0, y}, unidentifiable_table(id)) + 10;
+    }
+    if (!id.correlations.empty())
+      draw_table(canvas, {0, y}, correlation_table(id));
   };
   return f;
 }

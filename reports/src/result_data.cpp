@@ -45,8 +45,18 @@ Identifiability identifiability_from(const Json& j) {
   for (const Json& u : j.value("unidentifiable", Json::array())) {
     UnidentifiableCombination c{u.at("singular_value").get<double>(), {}};
     for (const Json& t : u.at("terms")) c.terms.emplace_back(t.at("parameter").get<std::string>(), t.at("weight").get<double>());
+    c.hint = u.value("hint", "");
     id.unidentifiable.push_back(std::move(c));
   }
+  if (j.contains("column_scaled")) {
+    const Json& s = j.at("column_scaled");
+    ColumnScaled c{std::nullopt, s.at("o1").get<double>(), s.at("o5").get<double>()};
+    if (!s.at("condition_number").is_null()) c.condition_number = s.at("condition_number").get<double>();
+    id.column_scaled = c;
+  }
+  for (const Json& c : j.value("correlations", Json::array()))
+    id.correlations.push_back({c.at("first").get<std::string>(), c.at("second").get<std::string>(), c.at("rho").get<double>()});
+  id.correlation_threshold = j.value("correlation_threshold", 0.95);
   return id;
 }
 

@@ -1003,3 +1003,90 @@ TEST_F(Cli, PointOnTheLastAxisIsReportedNotFatal) {
 
 }  // namespace
 }  // namespace poecal::test
+
+// ---------------------------------------------------------------------------
+// plan, compensate, export (issue 7)
+
+namespace poecal::test {
+namespace {
+
+TEST_F(Cli, PlanWritesTheSelectionAndBeatsRandom) {
+  const ProcessResult r = poecal_ok({"plan", "--robot", "ur5", "--candidates", "300", "--select", "12", "--kind", "pose",
+                                     "--seed", "3", "--out", "plan.csv"});
+  const Eigen::MatrixXd q = read_joints(path("plan.csv").string());
+  EXPECT_EQ(q.rows(), 6);
+  EXPECT_EQ(q.cols(), 12);
+  EXPECT_NE(r.out.find("selected"), std::string::npos) << describe(r);
+  EXPECT_NE(r.out.find("random"), std::string::npos) << describe(r);
+  const ProcessResult again = poecal_ok({"plan", "--robot", "ur5", "--candidates", "300", "--select", "12", "--kind",
+                                         "pose", "--seed", "3", "--out", "plan2.csv"});
+  EXPECT_EQ(read_text(path("plan.csv")), read_text(path("plan2.csv")));
+}
+
+TEST_F(Cli, PlanLimitsFileIsChecked) {
+  write_text(path("limits.csv"), "q1,q2,q3,q4,q5,q6\n-1,-1,-1,-1,-1,-1\n1,1,1,1,1,x\n");
+  const ProcessResult r = poecal({"plan", "--robot", "ur5", "--candidates", "50", "--select", "8", "--limits",
+                                  "limits.csv", "--out", "plan.csv"});
+  EXPECT_EQ(r.exit_code, 3) << describe(r);
+  EXPECT_NE(r.err.find("limits.csv:3: column 'q6'"), std::string::npos) << describe(r);
+  EXPECT_FALSE(fs::exists(path("plan.csv")));
+}
+
+TEST_F(Cli, CompensateReachesTargetsAndNamesTheUnreachable) {
+  write_data("ur5", "pose", 30, 1, 2, "cal.csv");
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "D"});
+  // Targets: poses of the calibrated robot, without joint columns; the last one is out of reach.
+  const Model calibrated = load_model_file(path("D/calibrated.json").string());
+  Random rng(4);
+  const Eigen::MatrixXd q = random_joints(calibrated, 5, rng);
+  std::string csv = "x,y,z,qw,qx,qy,qz\n";
+  for (Eigen::Index k = 0; k < q.cols(); ++k) {
+    const SE3 f = forward_kinematics(calibrated, q.col(k));
+    const Vec4 r = quaternion_from_rotation(f.R);
+    csv += fmt::format("{},{},{},{},{},{},{}\n", f.p.x(), f.p.y(), f.p.z(), r[0], r[1], r[2], r[3]);
+  }
+  csv += "3,0,0,1,0,0,0\n";
+  write_text(path("targets.csv"), csv);
+  const ProcessResult r = poecal_ok({"compensate", "--robot", "ur5", "--model", "D/calibrated.json", "--targets",
+                                     "targets.csv", "--out", "joints.csv"});
+  EXPECT_NE(r.err.find("targets.csv:7: target 6: unreachable"), std::string::npos) << describe(r);
+  std::istringstream rows(read_text(path("joints.csv")));
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "q1,q2,q3,q4,q5,q6,status,position_residual_m,orientation_residual_rad");
+  for (int k = 0; k < 5; ++k) {
+    std::getline(rows, line);
+    EXPECT_NE(line.find(",reached,"), std::string::npos) << line;
+  }
+  std::getline(rows, line);
+  EXPECT_TRUE(line.starts_with(",,,,,,unreachable,")) << line;
+  const Eigen::MatrixXd solved = read_joints(path("joints.csv").string()).leftCols(5);
+  for (Eigen::Index k = 0; k < 5; ++k) {
+    const SE3 target = forward_kinematics(calibrated, q.col(k));
+    EXPECT_LT((forward_kinematics(calibrated, solved.col(k)).p - target.p).norm(), 1e-9) << k;
+  }
+}
+
+TEST_F(Cli, ExportRoundTripsAndReportsParallelAxes) {
+  write_data("ur5", "pose", 30, 1, 2, "cal.csv");
+  poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "D"});
+  const Model calibrated = load_model_file(path("D/calibrated.json").string());
+  for (const std::string format : {"poe", "dh", "mdh"}) {
+    const ProcessResult r = poecal_ok({"export", "--model", "D/calibrated.json", "--format", format, "--out", format + ".json"});
+    const Model exported = load_model_file(path(format + ".json").string());
+    EXPECT_EQ(exported.dof(), 6);
+    if (format == "poe") {
+      Random rng(5);
+      const Eigen::MatrixXd q = random_joints(calibrated, 50, rng);
+      for (Eigen::Index k = 0; k < q.cols(); ++k)
+        EXPECT_LT((forward_kinematics(calibrated, q.col(k)).p - forward_kinematics(exported, q.col(k)).p).norm(), 1e-12);
+    } else {
+      EXPECT_NE(r.out.find("nearly parallel"), std::string::npos) << describe(r);  // ur5 joints 2-4
+    }
+  }
+  const ProcessResult bad = poecal({"export", "--model", "D/calibrated.json", "--format", "xyz", "--out", "x.json"});
+  EXPECT_EQ(bad.exit_code, 2) << describe(bad);
+}
+
+}  // namespace
+}  // namespace poecal::test

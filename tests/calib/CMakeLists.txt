@@ -6,6 +6,7 @@ poecal_add_test(calib_tests
     test_observability.cpp
     test_inverse_kinematics.cpp
     test_pose_plan.cpp
+    test_model_export.cpp
     test_simulation.cpp
     test_measurement_csv.cpp
     test_model_file.cpp

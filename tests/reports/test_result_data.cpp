@@ -48,6 +48,24 @@ TEST(ResultData, SingularJacobianHasNoConditionNumber) {
   EXPECT_FALSE(parse_result(j.dump()).identifiability.condition_number);
 }
 
+TEST(ResultData, ReadsObservabilityCorrelationsAndHints) {
+  nlohmann::json j = test::fixture();
+  EXPECT_FALSE(parse_result(j.dump()).identifiability.column_scaled);  // older files have none
+  j["identifiability"]["column_scaled"] = {{"singular_values", {1.2, 0.8}}, {"rank", 2}, {"condition_number", 1.5},
+                                           {"o1", 0.25}, {"o5", 0.5}, {"log_det", -0.08}};
+  j["identifiability"]["correlations"] = {{{"first", "joint 1 a"}, {"second", "tool t_x"}, {"rho", -0.97}}};
+  j["identifiability"]["unidentifiable"] = {
+      {{"singular_value", 1e-12}, {"terms", {{{"parameter", "joint 1 c"}, {"weight", 1.0}}}}, {"hint", "move joint 1"}}};
+  const Identifiability id = parse_result(j.dump()).identifiability;
+  ASSERT_TRUE(id.column_scaled);
+  EXPECT_EQ(id.column_scaled->o1, 0.25);
+  EXPECT_EQ(*id.column_scaled->condition_number, 1.5);
+  ASSERT_EQ(id.correlations.size(), 1u);
+  EXPECT_EQ(id.correlations[0].second, "tool t_x");
+  EXPECT_EQ(id.correlations[0].rho, -0.97);
+  EXPECT_EQ(id.unidentifiable[0].hint, "move joint 1");
+}
+
 TEST(ResultData, MessagesNameTheFileAndTheProblem) {
   EXPECT_EQ(message_of("{\"schema\": \"other/2\"}"),
             "out/result.json: expected schema \"poecal.result/1\", found \"other/2\"");

@@ -50,6 +50,18 @@ struct IterationRecord {
 struct UnidentifiableCombination {
   double singular_value = 0;
   std::vector<std::pair<std::string, double>> terms;  // parameter name, weight
+  std::string hint;                                   // which joints to move more; may be empty
+};
+
+/// Of the Jacobian with unit-norm columns: observability indices.
+struct ColumnScaled {
+  std::optional<double> condition_number;
+  double o1 = 0, o5 = 0;
+};
+
+struct ParameterCorrelation {
+  std::string first, second;
+  double rho = 0;
 };
 
 struct Identifiability {
@@ -57,6 +69,9 @@ struct Identifiability {
   std::optional<double> condition_number;  // null in the file when singular
   std::vector<double> singular_values;
   std::vector<UnidentifiableCombination> unidentifiable;
+  std::optional<ColumnScaled> column_scaled;          // newer than the rest: may be absent
+  std::vector<ParameterCorrelation> correlations;     // |rho| above the threshold, strongest first
+  double correlation_threshold = 0.95;
 };
 
 struct Parameters {
