@@ -43,7 +43,7 @@ Identifiability identifiability_from(const Json& j) {
   if (!j.at("condition_number").is_null()) id.condition_number = j.at("condition_number").get<double>();
   id.singular_values = j.at("singular_values").get<std::vector<double>>();
   for (const Json& u : j.value("unidentifiable", Json::array())) {
-    UnidentifiableCombination c{u.at("singular_value").get<double>(), {}};
+    UnidentifiableCombination c{u.at("singular_value").get<double>(), {}, {}};
     for (const Json& t : u.at("terms")) c.terms.emplace_back(t.at("parameter").get<std::string>(), t.at("weight").get<double>());
     c.hint = u.value("hint", "");
     id.unidentifiable.push_back(std::move(c));

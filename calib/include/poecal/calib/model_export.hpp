@@ -4,6 +4,7 @@
 
 #include "poecal/calib/model.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
