@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <sstream>
 
 namespace poecal::app {
@@ -121,11 +120,7 @@ int run_plan(const PlanCommandOptions& o) {
   const PoseSelection chosen = select_poses(set, o.select, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::vector<int> random(static_cast<std::size_t>(candidates.cols()));
-  std::iota(random.begin(), random.end(), 0);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(o.select); ++i)  // partial Fisher-Yates
-    std::swap(random[i], random[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(random.size() - i))]);
-  random.resize(static_cast<std::size_t>(o.select));
+  const std::vector<int> random = random_selection(set.size(), o.select, rng);
 
   const Eigen::MatrixXd verification = draw_configurations(model, kVerificationPoses, o.z_min, rng);
   const Eigen::VectorXd eta = Eigen::VectorXd::Zero(minimal.parameter_count());

@@ -95,16 +95,17 @@ double robot_size(const Model& model) {
 
 }  // namespace
 
-std::optional<ExportFormat> parse_export_format(std::string_view name) {
-  if (name == "dh") return ExportFormat::dh;
-  if (name == "mdh") return ExportFormat::mdh;
-  if (name == "poe") return ExportFormat::poe;
-  return std::nullopt;
-}
-
+/// In the order of ExportFormat.
 const std::vector<std::string_view>& export_format_names() {
   static const std::vector<std::string_view> names{"dh", "mdh", "poe"};
   return names;
+}
+
+std::optional<ExportFormat> parse_export_format(std::string_view name) {
+  const auto& names = export_format_names();
+  const auto found = std::find(names.begin(), names.end(), name);
+  if (found == names.end()) return std::nullopt;
+  return static_cast<ExportFormat>(found - names.begin());
 }
 
 DhFit nearest_dh(const Model& model, DhConvention convention) {

@@ -141,10 +141,18 @@ int exchange_pass(Information& info, std::vector<int>& selected, std::vector<cha
 }  // namespace
 
 std::optional<PlanCriterion> parse_plan_criterion(std::string_view name) {
-  if (name == "d") return PlanCriterion::d;
-  if (name == "o1") return PlanCriterion::o1;
-  if (name == "o5") return PlanCriterion::o5;
+  for (PlanCriterion c : {PlanCriterion::d, PlanCriterion::o1, PlanCriterion::o5})
+    if (plan_criterion_name(c) == name) return c;
   return std::nullopt;
+}
+
+std::string_view plan_criterion_name(PlanCriterion criterion) {
+  switch (criterion) {
+    case PlanCriterion::d: return "d";
+    case PlanCriterion::o1: return "o1";
+    case PlanCriterion::o5: return "o5";
+  }
+  return "?";
 }
 
 double criterion_value(const Observability& o, PlanCriterion criterion) {
@@ -218,6 +226,18 @@ PoseSelection select_poses(const CandidateSet& candidates, int count, const Plan
   }
   s.observability = candidates.observability(s.selected);
   return s;
+}
+
+std::vector<int> random_selection(int size, int count, Random& rng) {
+  std::vector<int> all(static_cast<std::size_t>(size));
+  std::iota(all.begin(), all.end(), 0);
+  count = std::min(count, size);
+  for (int i = 0; i < count; ++i) {  // partial Fisher-Yates
+    const auto j = i + std::min(size - i - 1, static_cast<int>(rng.uniform() * (size - i)));
+    std::swap(all[static_cast<std::size_t>(i)], all[static_cast<std::size_t>(j)]);
+  }
+  all.resize(static_cast<std::size_t>(count));
+  return all;
 }
 
 }  // namespace poecal

@@ -1060,7 +1060,13 @@ TEST_F(Cli, CompensateReachesTargetsAndNamesTheUnreachable) {
   }
   std::getline(rows, line);
   EXPECT_TRUE(line.starts_with(",,,,,,unreachable,")) << line;
-  const Eigen::MatrixXd solved = read_joints(path("joints.csv").string()).leftCols(5);
+  // The reached rows alone read back as joints (the unreachable row has no joint values).
+  std::istringstream all(read_text(path("joints.csv")));
+  std::string reached;
+  for (int k = 0; k < 6 && std::getline(all, line); ++k) reached += line + "\n";
+  std::istringstream reached_rows(reached);
+  const Eigen::MatrixXd solved = parse_joints(reached_rows, "joints.csv");
+  ASSERT_EQ(solved.cols(), 5);
   for (Eigen::Index k = 0; k < 5; ++k) {
     const SE3 target = forward_kinematics(calibrated, q.col(k));
     EXPECT_LT((forward_kinematics(calibrated, solved.col(k)).p - target.p).norm(), 1e-9) << k;
@@ -1068,7 +1074,15 @@ TEST_F(Cli, CompensateReachesTargetsAndNamesTheUnreachable) {
 }
 
 TEST_F(Cli, ExportRoundTripsAndReportsParallelAxes) {
-  write_data("ur5", "pose", 30, 1, 2, "cal.csv");
+  // An actual robot whose axes moved and turned freely (not through its DH
+  // table), so that the calibrated joints 2-4 are no longer parallel in DH's sense.
+  Model nominal = *builtin_robot("ur5");
+  nominal.dh.reset();
+  const Model actual = perturbed_robot(nominal, 3);
+  Random rng(4);
+  std::ostringstream data;
+  write_measurements(data, simulate_measurements(actual, random_joints(nominal, 30, rng), MeasurementKind::pose, {}, rng, "cal.csv"));
+  write_text(path("cal.csv"), data.str());
   poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "D"});
   const Model calibrated = load_model_file(path("D/calibrated.json").string());
   for (const std::string format : {"poe", "dh", "mdh"}) {

@@ -10,7 +10,7 @@
 #include <Eigen/SVD>
 
 #include <cmath>
-#include <numeric>
+#include <algorithm>
 #include <string>
 #include <tuple>
 
@@ -66,12 +66,16 @@ TEST(CandidateSet, ObservabilityOfASelectionIsOfItsStackedRows) {
 using PlanCase = std::tuple<std::string, PlanCriterion>;
 class GreedyPlan : public ::testing::TestWithParam<PlanCase> {};
 
+/// Candidate pose configurations drawn uniformly within the limits.
+CandidateSet random_candidates(const std::string& robot, int count, Random& rng) {
+  const Model nominal = builtin(robot);
+  return CandidateSet(MinimalModel(nominal), random_joints(nominal, count, rng), {});
+}
+
 TEST_P(GreedyPlan, BeatsEveryOfTwentyRandomSelections) {
   const auto& [robot, criterion] = GetParam();
-  const Model nominal = builtin(robot);
-  const MinimalModel model(nominal);
   Random rng(3);
-  const CandidateSet set(model, random_joints(nominal, 400, rng), {});
+  const CandidateSet set = random_candidates(robot, 400, rng);
   PlanOptions options;
   options.criterion = criterion;
   const int count = 15;
@@ -79,20 +83,15 @@ TEST_P(GreedyPlan, BeatsEveryOfTwentyRandomSelections) {
   ASSERT_EQ(chosen.selected.size(), static_cast<std::size_t>(count));
   const double planned = criterion_value(chosen.observability, criterion);
   for (int trial = 0; trial < 20; ++trial) {
-    std::vector<int> all(400);
-    std::iota(all.begin(), all.end(), 0);
-    for (int i = 0; i < count; ++i) std::swap(all[static_cast<std::size_t>(i)], all[static_cast<std::size_t>(i + rng.uniform() * (400 - i))]);
-    all.resize(count);
-    EXPECT_GT(planned, criterion_value(set.observability(all), criterion)) << "trial " << trial;
+    const std::vector<int> random = random_selection(set.size(), count, rng);
+    EXPECT_GT(planned, criterion_value(set.observability(random), criterion)) << "trial " << trial;
   }
 }
 
 TEST_P(GreedyPlan, ExchangesNeverLowerTheCriterion) {
   const auto& [robot, criterion] = GetParam();
-  const Model nominal = builtin(robot);
-  const MinimalModel model(nominal);
   Random rng(4);
-  const CandidateSet set(model, random_joints(nominal, 200, rng), {});
+  const CandidateSet set = random_candidates(robot, 200, rng);
   PlanOptions greedy_only;
   greedy_only.criterion = criterion;
   greedy_only.exchange_passes = 0;
@@ -104,14 +103,23 @@ TEST_P(GreedyPlan, ExchangesNeverLowerTheCriterion) {
 }
 
 std::string plan_case_name(const ::testing::TestParamInfo<PlanCase>& info) {
-  const char* names[] = {"d", "o1", "o5"};
-  return std::get<0>(info.param) + "_" + names[static_cast<int>(std::get<1>(info.param))];
+  return std::get<0>(info.param) + "_" + std::string(plan_criterion_name(std::get<1>(info.param)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, GreedyPlan,
                          ::testing::Combine(::testing::Values("ur5", "kr500"),
                                             ::testing::Values(PlanCriterion::d, PlanCriterion::o1, PlanCriterion::o5)),
                          plan_case_name);
+
+TEST(RandomSelection, DistinctCandidatesInRange) {
+  Random rng(6);
+  std::vector<int> s = random_selection(50, 20, rng);
+  ASSERT_EQ(s.size(), 20u);
+  std::sort(s.begin(), s.end());
+  EXPECT_TRUE(std::adjacent_find(s.begin(), s.end()) == s.end());
+  EXPECT_GE(s.front(), 0);
+  EXPECT_LT(s.back(), 50);
+}
 
 TEST(GreedyPlan, PointDataLeavesOutTheToolRotation) {
   const Model nominal = builtin("ur5");

@@ -7,6 +7,7 @@
 #include "poecal/calib/measurement.hpp"
 #include "poecal/calib/minimal_model.hpp"
 #include "poecal/calib/observability.hpp"
+#include "poecal/calib/random.hpp"
 
 #include <Eigen/Core>
 
@@ -20,6 +21,7 @@ namespace poecal {
 /// poses ranks selections exactly as d does; o5: sigma_min^2 / sigma_max.
 enum class PlanCriterion { d, o1, o5 };
 std::optional<PlanCriterion> parse_plan_criterion(std::string_view name);
+std::string_view plan_criterion_name(PlanCriterion criterion);
 double criterion_value(const Observability& o, PlanCriterion criterion);
 
 struct PlanOptions {
@@ -67,5 +69,8 @@ struct PoseSelection {
 /// pose in turn is replaced by the candidate that raises the criterion most,
 /// until a pass changes nothing or options.exchange_passes are done.
 PoseSelection select_poses(const CandidateSet& candidates, int count, const PlanOptions& options);
+
+/// `count` distinct candidates of `size`, drawn uniformly (the random baseline).
+std::vector<int> random_selection(int size, int count, Random& rng);
 
 }  // namespace poecal
