@@ -12,11 +12,19 @@ endif()
 option(POECAL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(POECAL_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 option(POECAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POECAL_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; preset fuzz)" OFF)
 
 add_library(poecal_warnings INTERFACE)
 target_compile_options(poecal_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(POECAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(POECAL_BUILD_FUZZERS)
+  # Everything is instrumented for coverage; only the fuzz binaries link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -34,4 +42,7 @@ if(POECAL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(POECAL_BUILD_TESTS OR POECAL_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

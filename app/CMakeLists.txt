@@ -13,6 +13,7 @@ add_executable(poecal
   demo_command.cpp
   simulate_command.cpp
   output.cpp
+  output_folder.cpp
   calibration_figures.cpp
   render_command.cpp
   report_command.cpp

@@ -2,16 +2,16 @@
 #include "calibration_figures.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "output_folder.hpp"
 #include "report_output.hpp"
 
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/model_file.hpp"
+#include "poecal/calib/numbers.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 
 namespace poecal::app {
 
@@ -24,10 +24,9 @@ std::optional<NoiseSigma> parse_sigma(std::string_view text) {
   double v[2];
   const std::string_view parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
   for (int i = 0; i < 2; ++i) {
-    const auto [end, ec] = std::from_chars(parts[i].data(), parts[i].data() + parts[i].size(), v[i]);
-    if (parts[i].empty() || ec != std::errc() || end != parts[i].data() + parts[i].size() || !std::isfinite(v[i]) ||
-        v[i] <= 0)
-      return std::nullopt;
+    const ParsedNumber n = parse_number(parts[i]);
+    if (!n || n.value <= 0) return std::nullopt;
+    v[i] = n.value;
   }
   return NoiseSigma{v[0], v[1]};
 }
@@ -54,6 +53,7 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
   c->add_flag("--no-render", o.no_render, "Do not render the robots (figures/robot_*.png)");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
+  c->add_flag("--force", o.force, std::string(kForceHelp));
 }
 
 IdentificationOptions identification_options(const CalibrateOptions& o) {
@@ -104,7 +104,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
                         const IdentificationOptions& options, const std::string& out, const OutputOptions& output) {
   CalibrationResult result = calibrate(nominal, calibration, verification, options);
-  OutputDir dir(out);
+  OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
   if (output.render) images = write_renders(dir, result, calibration, verification, output.actual);
   const std::string result_json = result_to_json(result);
@@ -129,7 +129,7 @@ int run_calibrate(const CalibrateOptions& o) {
   std::optional<Model> actual;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
   return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr, identification_options(o),
-                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr});
+                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr, o.force});
 }
 
 }  // namespace poecal::app

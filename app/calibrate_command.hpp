@@ -16,6 +16,7 @@ struct OutputOptions {
   bool report = true;             // report.pdf and figures/*.png
   bool render = true;             // figures/robot_*.png, also shown in the report
   const Model* actual = nullptr;  // the true robot, when known (simulated data)
+  bool force = false;             // write into a folder poecal did not write
 };
 
 /// Calibrates, writes result.json, calibrated.json, the renders and the

@@ -22,6 +22,7 @@ struct CalibrateOptions {
   bool no_report = false;
   bool no_render = false;
   std::string out = "poecal-out";
+  bool force = false;  // --force: write into a folder poecal did not write
 };
 
 struct SimulateOptions {
@@ -37,6 +38,7 @@ struct SimulateOptions {
 
 struct DemoOptions {
   std::string out = "poecal-demo";
+  bool force = false;
   bool no_report = false;
   bool no_render = false;
 };
@@ -46,6 +48,7 @@ struct ReportCommandOptions {
   std::string out;
   int dpi = 150;
   bool svg = false;
+  bool force = false;
 };
 
 void add_calibrate_command(CLI::App& app, CalibrateOptions& options);

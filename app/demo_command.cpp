@@ -1,6 +1,7 @@
 #include "calibrate_command.hpp"
 #include "commands.hpp"
 #include "demo_data.hpp"
+#include "output_folder.hpp"
 
 #include "poecal/calib/measurement.hpp"
 #include "poecal/calib/model.hpp"
@@ -16,6 +17,7 @@ namespace poecal::app {
 void add_demo_command(CLI::App& app, DemoOptions& o) {
   CLI::App* c = app.add_subcommand("demo", "Calibrate the bundled UR5 data set (assets/demo) and write the results");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
+  c->add_flag("--force", o.force, std::string(kForceHelp));
   c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
   c->add_flag("--no-render", o.no_render, "Do not render the robots (figures/robot_*.png)");
 }
@@ -37,7 +39,7 @@ int run_demo(const DemoOptions& o) {
   // The data set's truth (ur5_actual.json, made with it) is drawn beside the calibrated robot.
   const Model actual = parse_model_json(demo_actual_json(), std::string(kDemoActualName));
   return calibrate_and_write(*builtin_robot("ur5"), calibration, &verification, IdentificationOptions{}, o.out,
-                             {!o.no_report, !o.no_render, &actual});
+                             {!o.no_report, !o.no_render, &actual, o.force});
 }
 
 }  // namespace poecal::app

@@ -1,4 +1,5 @@
 #include "output.hpp"
+#include "output_folder.hpp"
 
 #include "poecal/calib/error.hpp"
 
@@ -6,7 +7,6 @@
 
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 namespace poecal::app {
 
@@ -21,21 +21,20 @@ void write_file(const fs::path& path, std::string_view content) {
   if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
 }
 
-fs::path sibling(const fs::path& target, std::string_view tag) {
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  return parent / fmt::format(".{}.{}-{}", target.filename().string(), tag, ::getpid());
-}
-
 }  // namespace
 
-OutputDir::OutputDir(fs::path target) : target_(std::move(target)) {
+OutputDir::OutputDir(fs::path target, bool force) : target_(std::move(target)) {
   if (target_.filename().empty()) target_ = target_.parent_path();  // "out/" names the folder "out"
   if (target_.empty()) throw InputError("--out: expected a folder name, got an empty one");
+  // The folder a link points to is the output: replacing the link would leave it stale.
+  if (fs::is_symlink(target_) && fs::is_directory(target_)) target_ = fs::canonical(target_);
   if (fs::exists(target_) && !fs::is_directory(target_))
     throw InputError(fmt::format("--out '{}': exists and is not a folder", target_.string()));
-  staging_ = sibling(target_, "poecal-staging");
+  check_writable_folder(target_, force);
+  staging_ = sibling_path(target_, "staging");
   try {
     if (target_.has_parent_path()) fs::create_directories(target_.parent_path());
+    clean_leftovers(target_);
     fs::remove_all(staging_);
     fs::create_directory(staging_);
   } catch (const fs::filesystem_error& e) {
@@ -56,47 +55,12 @@ void OutputDir::write(const std::string& name, std::string_view content) {
   files_.push_back(name);
 }
 
-namespace {
-
-/// Moves `from` to `to`, keeping what was at `to` as `backup` (empty: nothing was there).
-void replace_keeping(const fs::path& from, const fs::path& to, fs::path& backup) {
-  fs::create_directories(to.parent_path());
-  if (fs::exists(to)) {
-    backup = sibling(to, "poecal-old");
-    fs::rename(to, backup);
-  }
-  fs::rename(from, to);
-}
-
-}  // namespace
-
 void OutputDir::commit() {
-  // Check first what could make a move fail halfway: a folder where a file goes.
-  for (const std::string& name : files_)
-    if (fs::is_directory(target_ / name))
-      throw InputError(fmt::format("--out '{}': cannot write '{}': a folder of that name is in the way",
-                                   target_.string(), name));
-  // Then move every file in, keeping the old ones until all are in place, so
-  // that a failure puts the previous output back as it was.
-  std::vector<std::pair<fs::path, fs::path>> done;  // destination, backup
-  try {
-    for (const std::string& name : files_) {
-      fs::path backup;
-      replace_keeping(staging_ / name, target_ / name, backup);
-      done.emplace_back(target_ / name, backup);
-    }
-  } catch (...) {
-    std::error_code ignored;
-    for (auto it = done.rbegin(); it != done.rend(); ++it) {
-      fs::remove(it->first, ignored);
-      if (!it->second.empty()) fs::rename(it->second, it->first, ignored);
-    }
-    throw;
-  }
-  std::error_code ignored;
-  for (const auto& [destination, backup] : done)
-    if (!backup.empty()) fs::remove(backup, ignored);
-  fs::remove_all(staging_, ignored);
+  // The staging folder becomes the whole new output: the manifest, and the
+  // files of the old folder that are not poecal's, then one swap.
+  write_file(staging_ / kManifestName, manifest_text(files_));
+  carry_over_other_files(target_, staging_, files_);
+  swap_into_place(staging_, target_);
   committed_ = true;
 }
 
@@ -104,9 +68,10 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
   if (path.empty() || path.filename().empty())
     throw InputError(fmt::format("'{}': expected a file name", path.string()));
   if (fs::is_directory(path)) throw InputError(fmt::format("'{}': is a folder, expected a file name", path.string()));
-  const fs::path temporary = sibling(path, "tmp");
+  const fs::path temporary = sibling_path(path, "tmp");
   try {
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    clean_leftovers(path);
     write_file(temporary, content);
     fs::rename(temporary, path);
   } catch (const fs::filesystem_error& e) {

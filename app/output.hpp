@@ -12,12 +12,14 @@
 
 namespace poecal::app {
 
-/// Files are written into a staging folder beside the target and moved in by
-/// commit(), so a failed run leaves no half-written output and never replaces
-/// a good file with a broken one. An uncommitted staging folder is removed.
+/// Files are written into a staging folder beside the target, which commit()
+/// swaps in whole (output_folder.hpp), so a failed or killed run leaves no
+/// half-written output and never replaces a good file with a broken one. An
+/// uncommitted staging folder is removed. An existing folder poecal did not
+/// write (no manifest) is refused unless `force`.
 class OutputDir {
  public:
-  explicit OutputDir(std::filesystem::path target);
+  explicit OutputDir(std::filesystem::path target, bool force = false);
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;

@@ -4,6 +4,7 @@
 
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/model_file.hpp"
+#include "poecal/calib/numbers.hpp"
 #include "poecal/render/figures.hpp"
 #include "poecal/render/magnify.hpp"
 #include "poecal/render/renderer.hpp"
@@ -25,25 +26,8 @@ namespace {
 std::optional<double> parse_number(std::string_view text) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
-
-std::vector<double> parse_joint_list(std::string_view text) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string_view item = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
-    const auto value = parse_number(item);
-    if (!value) throw std::invalid_argument(fmt::format("'{}' is not a number (radians, or metres for prismatic joints)", item));
-    values.push_back(*value);
-    if (comma == std::string_view::npos) return values;
-    start = comma + 1;
-  }
+  const ParsedNumber n = poecal::parse_number(text);
+  return n ? std::optional<double>(n.value) : std::nullopt;
 }
 
 std::pair<int, int> parse_size(std::string_view text) {
@@ -68,6 +52,8 @@ CLI::Validator parses_as(Parse parse, std::string name) {
           parse(s);
           return std::string();
         } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        } catch (const InputError& e) {
           return std::string(e.what());
         }
       },

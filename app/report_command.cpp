@@ -1,6 +1,7 @@
 // `poecal report`: re-draws the report of an earlier run from its result.json.
 #include "commands.hpp"
 #include "output.hpp"
+#include "output_folder.hpp"
 #include "report_output.hpp"
 
 #include "poecal/calib/error.hpp"
@@ -27,6 +28,7 @@ void add_report_command(CLI::App& app, ReportCommandOptions& o) {
   c->add_option("--out", o.out, "Output folder")->required();
   c->add_option("--dpi", o.dpi, "Resolution of the PNG figures")->check(CLI::IsMember({150, 300}))->capture_default_str();
   c->add_flag("--svg", o.svg, "Also write each figure as SVG");
+  c->add_flag("--force", o.force, std::string(kForceHelp));
 }
 
 namespace {
@@ -61,7 +63,7 @@ std::vector<reports::ReportImage> read_renders(const std::string& result_path, s
 
 int run_report(const ReportCommandOptions& o) {
   const std::string json = read_text(o.result);
-  OutputDir dir(o.out);
+  OutputDir dir(o.out, o.force);
   std::size_t count = 0;
   try {
     const std::vector<reports::ReportImage> images = read_renders(o.result, json, dir);

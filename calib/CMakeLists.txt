@@ -8,6 +8,7 @@ add_library(poecal_calib
   src/minimal_model.cpp
   src/model.cpp
   src/model_file.cpp
+  src/numbers.cpp
   src/residual_rows.cpp
   src/statistical_floor.cpp
   src/result_json.cpp

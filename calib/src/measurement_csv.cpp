@@ -4,6 +4,7 @@
 
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/model.hpp"
+#include "poecal/calib/numbers.hpp"
 
 #include <fmt/format.h>
 
@@ -26,6 +27,10 @@ namespace {
 /// Lines are read into a buffer of this size, so a hostile file (one huge line)
 /// cannot exhaust memory; real rows are a few hundred characters.
 constexpr std::size_t kMaxLineLength = 64 * 1024;
+
+/// The widest row a robot's file has is q1..qn and nine SMR coordinates; a row
+/// with more fields than this is not a measurement file (or a hostile one).
+constexpr std::size_t kMaxFields = 256;
 
 /// A quaternion further than this from unit norm is a data error (wrong column,
 /// truncated digits), not rounding, so it is rejected rather than normalised.
@@ -73,9 +78,13 @@ std::string_view trim(std::string_view s) {
 }
 
 /// Fills `fields` (reused across rows) with the trimmed comma-separated fields.
-void split_fields(std::string_view line, std::vector<std::string_view>& fields) {
+void split_fields(std::string_view line, std::vector<std::string_view>& fields, std::string_view source,
+                  std::size_t line_number) {
   fields.clear();
   for (;;) {
+    if (fields.size() == kMaxFields)
+      throw_input_error(source, line_number, "", "more than {} fields; a measurement row has q1..qn and at most 9 more",
+                        kMaxFields);
     const std::size_t comma = line.find(',');
     fields.push_back(trim(line.substr(0, comma)));
     if (comma == std::string_view::npos) return;
@@ -245,29 +254,25 @@ struct Row {
   void check_field_count() const {
     const std::size_t expected = layout.field_count();
     if (fields.size() == expected) return;
-    const std::string_view hint =
-        fields.size() > expected ? " (a decimal comma splits a number in two: write 1.5, not 1,5)"
-                                 : "";
-    throw_input_error(source, line, "", "expected {} fields ({}), got {}{}", expected,
-                      layout.describe(), fields.size(), hint);
+    if (fields.size() > expected) check_no_decimal_comma(expected);
+    throw_input_error(source, line, "", "expected {} fields ({}), got {}", expected, layout.describe(),
+                      fields.size());
+  }
+
+  /// A row split into too many fields by decimal commas ("0,25" for 0.25) is
+  /// reported at the first such number, not as a bare field count.
+  void check_no_decimal_comma(std::size_t expected) const {
+    for (std::size_t i = 0; i + 1 < fields.size() && i < expected; ++i)
+      if (looks_like_decimal_comma(fields[i], fields[i + 1]))
+        fail(i, "expected {} fields ({}), got {}: '{},{}' looks like a number with a decimal comma; write {}.{}",
+             expected, layout.describe(), fields.size(), fields[i], fields[i + 1], fields[i], fields[i + 1]);
   }
 
   /// A finite double, read by from_chars: locale independent, the whole field.
   double number(std::size_t column) const {
-    const std::string_view text = fields[column];
-    if (text.empty()) fail(column, "expected a number, got an empty field");
-    std::string_view digits = text;
-    // from_chars rejects a leading '+', which some writers emit.
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+')
-      digits.remove_prefix(1);
-    double value = 0;
-    const char* end = digits.data() + digits.size();
-    const auto [ptr, ec] = std::from_chars(digits.data(), end, value);
-    if (ec == std::errc::result_out_of_range)
-      fail(column, "expected a number within the range of a double, got '{}'", text);
-    if (ec != std::errc() || ptr != end) fail(column, "expected a number, got '{}'", text);
-    if (!std::isfinite(value)) fail(column, "expected a finite number, got '{}'", text);
-    return value;
+    const ParsedNumber n = parse_number(fields[column]);
+    if (!n) fail(column, "{}", number_error_text(n.error, fields[column]));
+    return n.value;
   }
 
   Vec3 point(std::size_t first) const {
@@ -404,7 +409,7 @@ MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
                       "empty file: expected a header row of the joint columns q1..qn followed by "
                       "{}",
                       accepted_column_groups());
-  split_fields(line, fields);
+  split_fields(line, fields, source, reader.line_number());
   const std::size_t header_line = reader.line_number();
   const Layout layout = parse_header(fields, source, header_line);
 
@@ -414,7 +419,7 @@ MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
   set.header_line = header_line;
   std::vector<double> joints;  // pose-major, so it maps onto the dof x m matrix
   while (reader.next_content(line)) {
-    split_fields(line, fields);
+    split_fields(line, fields, source, reader.line_number());
     const Row row{layout, fields, source, reader.line_number()};
     row.check_field_count();
     append_row(row, set, joints);

@@ -12,6 +12,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -521,11 +522,19 @@ bool is_finite(const Model& model) {
   return finite;
 }
 
+/// A model file of a few dozen joints with meshes listed is a few kilobytes;
+/// this bounds the memory a wrong or hostile file can take.
+constexpr std::uintmax_t kMaxModelFileBytes = 16 * 1024 * 1024;
+
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw_input_error(path, 0, "", "no such model file");
   if (std::filesystem::is_directory(path, ec))
     throw_input_error(path, 0, "", "is a directory, expected a JSON model file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxModelFileBytes)
+    throw_input_error(path, 0, "", "{} bytes: larger than the {} bytes a model file may have", size,
+                      kMaxModelFileBytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, 0, "", "cannot open the model file");
   std::ostringstream text;

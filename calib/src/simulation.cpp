@@ -1,8 +1,8 @@
 #include "poecal/calib/simulation.hpp"
 
 #include "poecal/calib/error.hpp"
+#include "poecal/calib/numbers.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -10,6 +10,9 @@
 namespace poecal {
 
 namespace {
+
+/// No noise model takes more than two values; a longer list is malformed.
+constexpr std::size_t kMaxNoiseValues = 2;
 
 [[noreturn]] void bad_noise(std::string_view spec, std::string_view option) {
   throw InputError(fmt::format("{}invalid noise '{}': expected none, uniform:A,B, gauss:SP,SR or smr:S "
@@ -22,11 +25,9 @@ std::vector<double> parse_values(std::string_view list, std::string_view spec, s
   while (true) {
     const std::size_t comma = list.find(',');
     const std::string_view field = list.substr(0, comma);
-    double v = 0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (field.empty() || ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v) || v < 0)
-      bad_noise(spec, option);
-    values.push_back(v);
+    const ParsedNumber v = parse_number(field);
+    if (!v || v.value < 0 || values.size() == kMaxNoiseValues) bad_noise(spec, option);
+    values.push_back(v.value);
     if (comma == std::string_view::npos) return values;
     list.remove_prefix(comma + 1);
   }

@@ -6,4 +6,5 @@ poecal_add_test(calib_tests
     test_simulation.cpp
     test_measurement_csv.cpp
     test_model_file.cpp
+    test_numbers.cpp
   LIBS poecal::calib GTest::gmock)

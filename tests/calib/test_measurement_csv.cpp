@@ -6,6 +6,8 @@
 #include "poecal/calib/lie.hpp"
 #include "poecal/calib/model.hpp"
 
+#include "locale_guard.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -417,14 +419,16 @@ TEST(MeasurementErrors, TooFewFields) {
 }
 
 TEST(MeasurementErrors, TooManyFields) {
-  EXPECT_THAT(parse_error("q1,x,y,z\n1,2,3,4,5\n"),
-              StartsWith("cal.csv:2: expected 4 fields (q1,x,y,z), got 5"));
+  EXPECT_EQ(parse_error("q1,x,y,z\n1.5,2.5,3.5,4.5,5.5\n"), "cal.csv:2: expected 4 fields (q1,x,y,z), got 5");
 }
 
 TEST(MeasurementErrors, DecimalCommaIsNamed) {
-  EXPECT_THAT(parse_error("q1,x,y,z\n0,5,1,2,3\n"),
-              AllOf(StartsWith("cal.csv:2: expected 4 fields (q1,x,y,z), got 5"),
-                    HasSubstr("decimal comma")));
+  EXPECT_EQ(parse_error("q1,x,y,z\n0.5,1,25,2,3\n"),
+            "cal.csv:2: column 'x': expected 4 fields (q1,x,y,z), got 5: '1,25' looks like a number with a "
+            "decimal comma; write 1.25");
+  EXPECT_EQ(parse_error("q1,x,y,z\n-0,5,1,2,3,4,5\n"),
+            "cal.csv:2: column 'q1': expected 4 fields (q1,x,y,z), got 7: '-0,5' looks like a number with a "
+            "decimal comma; write -0.5");
 }
 
 TEST(MeasurementErrors, NonNumericValue) {
@@ -507,25 +511,6 @@ TEST(MeasurementErrors, JointCountNotMatchingTheRobot) {
 
 // ---------------------------------------------------------------- locale
 
-/// Sets the global C++ and C locale for one test and restores both.
-class GlobalLocale {
- public:
-  explicit GlobalLocale(const std::locale& locale)
-      : previous_(std::locale::global(locale)), previous_c_(std::setlocale(LC_ALL, nullptr)) {
-    std::setlocale(LC_ALL, locale.name().c_str());
-  }
-  ~GlobalLocale() {
-    std::locale::global(previous_);
-    std::setlocale(LC_ALL, previous_c_.c_str());
-  }
-  GlobalLocale(const GlobalLocale&) = delete;
-  GlobalLocale& operator=(const GlobalLocale&) = delete;
-
- private:
-  std::locale previous_;
-  std::string previous_c_;
-};
-
 TEST(MeasurementLocale, ParsingAndWritingIgnoreAGermanLocale) {
   const MeasurementSet set = random_set(MeasurementKind::pose, 6, 10, 4);
   std::ostringstream out;
@@ -536,13 +521,9 @@ TEST(MeasurementLocale, ParsingAndWritingIgnoreAGermanLocale) {
   std::ostringstream expected_rewrite;
   write_measurements(expected_rewrite, expected);
 
-  std::locale german;
-  try {
-    german = std::locale("de_DE.UTF-8");
-  } catch (const std::runtime_error&) {
-    GTEST_SKIP() << "locale de_DE.UTF-8 is not installed";
-  }
-  const GlobalLocale guard(german);
+  const std::optional<std::locale> german = test::german_locale();
+  if (!german) GTEST_SKIP() << "locale de_DE.UTF-8 is not installed";
+  const test::GlobalLocale guard(*german);
   // The locale really uses a decimal comma, so the test can tell.
   ASSERT_EQ(std::string(std::localeconv()->decimal_point), ",");
 

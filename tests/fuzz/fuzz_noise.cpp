@@ -1,0 +1,18 @@
+// Fuzz target: the `simulate --noise` specification.
+#include "fuzz_support.hpp"
+
+#include "poecal/calib/error.hpp"
+#include "poecal/calib/simulation.hpp"
+
+#include <cmath>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using poecal::fuzz::require;
+  try {
+    const poecal::NoiseModel noise = poecal::parse_noise(poecal::fuzz::as_text(data, size));
+    require(std::isfinite(noise.position) && noise.position >= 0, "bad position sigma accepted");
+    require(std::isfinite(noise.orientation) && noise.orientation >= 0, "bad orientation sigma accepted");
+  } catch (const poecal::InputError&) {
+  }
+  return 0;
+}
