@@ -9,6 +9,8 @@
 #include "poecal/calib/random.hpp"
 #include "poecal/calib/simulation.hpp"
 
+#include "cli_support.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -46,78 +48,6 @@ constexpr double kSummaryRounding = 1e-12;
 // round-trip digits and the quaternion's normalisation separate them (~1e-16).
 constexpr double kSameModel = 1e-12;
 
-// ---------------------------------------------------------------------------
-// Running the executable
-
-struct ProcessResult {
-  std::string command;  // for messages
-  int exit_code = -1;   // the exit status, or 128 + signal number
-  std::string out, err;
-};
-
-void drain(int& fd, std::string& into) {
-  char buffer[4096];
-  const ssize_t n = ::read(fd, buffer, sizeof buffer);
-  if (n > 0) {
-    into.append(buffer, static_cast<std::size_t>(n));
-  } else if (n == 0 || errno != EINTR) {
-    ::close(fd);
-    fd = -1;
-  }
-}
-
-/// Runs POECAL_EXE with `args` in `cwd`; stdout and stderr are captured through
-/// pipes (polled together, so neither can fill up and block the child).
-ProcessResult run_poecal(const fs::path& cwd, const std::vector<std::string>& args) {
-  std::vector<std::string> storage{POECAL_EXE};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : storage) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const std::string dir = cwd.string();
-
-  int out_pipe[2], err_pipe[2];
-  if (::pipe(out_pipe) != 0 || ::pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {  // child: only async-signal-safe calls until exec
-    ::dup2(out_pipe[1], STDOUT_FILENO);
-    ::dup2(err_pipe[1], STDERR_FILENO);
-    ::close(out_pipe[0]);
-    ::close(out_pipe[1]);
-    ::close(err_pipe[0]);
-    ::close(err_pipe[1]);
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(out_pipe[1]);
-  ::close(err_pipe[1]);
-  ProcessResult run;
-  for (const std::string& a : args) run.command += (run.command.empty() ? "poecal " : " ") + a;
-  int fds[2] = {out_pipe[0], err_pipe[0]};
-  while (fds[0] >= 0 || fds[1] >= 0) {
-    pollfd p[2];
-    nfds_t count = 0;
-    for (int fd : fds)
-      if (fd >= 0) p[count++] = {fd, POLLIN, 0};
-    if (::poll(p, count, -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("poll failed");
-    }
-    for (nfds_t i = 0; i < count; ++i) {
-      if ((p[i].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
-      const bool is_out = p[i].fd == fds[0];
-      drain(is_out ? fds[0] : fds[1], is_out ? run.out : run.err);
-    }
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed");
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return run;
-}
-
 /// `args` with --no-report --no-render added to calibrate and demo runs:
 /// these tests are about calibration and files, and the report and the renders
 /// take most of a run's time. The tests that want them run poecal_as_given.
@@ -127,79 +57,6 @@ std::vector<std::string> without_report(std::vector<std::string> args) {
     args.push_back("--no-render");
   }
   return args;
-}
-
-std::string describe(const ProcessResult& r) {
-  return fmt::format("{}\nexit code {}\n--- stdout ---\n{}--- stderr ---\n{}", r.command, r.exit_code, r.out, r.err);
-}
-
-// ---------------------------------------------------------------------------
-// Files
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-Json read_json(const fs::path& path) { return Json::parse(read_text(path)); }
-
-using Snapshot = std::map<std::string, std::string>;
-
-/// Every file and folder under `root` (hidden ones included), relative path ->
-/// content ("<dir>" for folders): two equal snapshots mean nothing changed.
-Snapshot snapshot(const fs::path& root) {
-  Snapshot files;
-  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
-    const std::string name = fs::relative(e.path(), root).string();
-    files[name] = e.is_directory() ? std::string("<dir>") : read_text(e.path());
-  }
-  return files;
-}
-
-/// The entries added, removed or changed between two snapshots ("+name",
-/// "-name", "~name"); empty when nothing changed.
-std::vector<std::string> changes(const Snapshot& before, const Snapshot& after) {
-  std::vector<std::string> found;
-  for (const auto& [name, content] : before) {
-    const auto it = after.find(name);
-    if (it == after.end()) found.push_back("-" + name);
-    else if (it->second != content) found.push_back("~" + name);
-  }
-  for (const auto& [name, content] : after)
-    if (!before.contains(name)) found.push_back("+" + name);
-  return found;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : " ") + x;
-  return s;
-}
-
-/// Nothing under `dir` changed since `before`.
-#define EXPECT_UNCHANGED(dir, before, context)                                             \
-  do {                                                                                     \
-    const std::vector<std::string> changed_ = changes((before), snapshot(dir));            \
-    EXPECT_TRUE(changed_.empty()) << "changed: " << joined(changed_) << "\n" << (context); \
-  } while (false)
-
-/// Entries of `dir` that look like OutputDir's staging folders.
-std::vector<std::string> staging_leftovers(const fs::path& dir) {
-  std::vector<std::string> found;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.starts_with('.') && name.find("poecal-staging") != std::string::npos) found.push_back(name);
-  }
-  return found;
 }
 
 /// Replaces field `column` (0-based) of line `line` (1-based) of a CSV text.
@@ -223,23 +80,8 @@ std::string replace_field(const std::string& csv, std::size_t line, std::size_t 
 // ---------------------------------------------------------------------------
 // The fixture: one fresh folder per test, removed at the end.
 
-class Cli : public ::testing::Test {
+class Cli : public CliFolder {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = fmt::format("poecal-cli-{}-{}.{}", ::getpid(), info->test_suite_name(), info->name());
-    for (char& c : name)
-      if (c == '/') c = '_';  // parameterised names
-    ASSERT_TRUE(fs::is_regular_file(POECAL_EXE)) << POECAL_EXE << " is missing";
-    dir_ = fs::temp_directory_path() / name;
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
   /// Runs poecal in the test's folder, without report (see without_report).
   ProcessResult poecal(const std::vector<std::string>& args) const { return run_poecal(dir_, without_report(args)); }
   /// Runs poecal in the test's folder exactly as given.
@@ -251,8 +93,6 @@ class Cli : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     return r;
   }
-
-  fs::path path(const std::string& name) const { return dir_ / name; }
 
   /// Noise-free simulated data of a built-in robot.
   void simulate(const std::string& robot, const std::string& kind, int poses, int seed, int actual_seed,
@@ -285,8 +125,6 @@ class Cli : public ::testing::Test {
     write_measurements(csv, set);
     write_text(path(out), csv.str());
   }
-
-  fs::path dir_;
 };
 
 void expect_summary(const Json& s, const std::string& where) {
