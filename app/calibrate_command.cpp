@@ -103,6 +103,8 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
 
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
                         const IdentificationOptions& options, const std::string& out, const OutputOptions& output) {
+  print_joint_limit_warnings(stderr, calibration, nominal);
+  if (verification) print_joint_limit_warnings(stderr, *verification, nominal);
   CalibrationResult result = calibrate(nominal, calibration, verification, options);
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;

@@ -1,10 +1,13 @@
 #include "output.hpp"
 #include "output_folder.hpp"
 
+#include "poecal/calib/joint_limits.hpp"
+
 #include "poecal/calib/error.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <system_error>
 
@@ -125,6 +128,20 @@ void print_warnings(std::FILE* out, const CalibrationResult& r) {
       terms += fmt::format("{}{:.3f} {}", terms.empty() ? "" : " ", w, r.parameter_names[static_cast<std::size_t>(k)]);
     fmt::print(out, "poecal: warning: the data does not determine the combination [{}]; it stays nominal\n", terms);
   }
+}
+
+void print_joint_limit_warnings(std::FILE* out, const MeasurementSet& set, const Model& model) {
+  // The first rows say what is wrong; a whole file in degrees would bury the rest of the output.
+  constexpr std::size_t kShown = 10;
+  const std::vector<JointLimitViolation> found = joint_limit_violations(set, model);
+  for (std::size_t i = 0; i < std::min(found.size(), kShown); ++i) {
+    const JointLimitViolation& v = found[i];
+    fmt::print(out, "poecal: warning: {}:{}: column 'q{}': {} is far outside the limits [{}, {}] of joint {} of '{}'\n",
+               set.source, v.line, v.joint + 1, v.value, v.limits.lower, v.limits.upper, v.joint + 1, model.name);
+  }
+  if (found.size() > kShown)
+    fmt::print(out, "poecal: warning: {}: {} more joint values far outside the limits\n", set.source,
+               found.size() - kShown);
 }
 
 }  // namespace poecal::app

@@ -44,4 +44,7 @@ void print_calibration_summary(std::FILE* out, const CalibrationResult& result);
 /// Warnings: not converged, and each parameter combination the data does not determine.
 void print_warnings(std::FILE* out, const CalibrationResult& result);
 
+/// A warning per row (the first few) whose joint values are far outside the model's limits.
+void print_joint_limit_warnings(std::FILE* out, const MeasurementSet& set, const Model& model);
+
 }  // namespace poecal::app

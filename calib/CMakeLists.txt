@@ -3,6 +3,7 @@ add_library(poecal_calib
   src/builtin_robots.cpp
   src/calibration.cpp
   src/identification.cpp
+  src/joint_limits.cpp
   src/least_squares.cpp
   src/measurement_csv.cpp
   src/minimal_model.cpp

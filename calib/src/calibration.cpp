@@ -1,6 +1,26 @@
 #include "poecal/calib/calibration.hpp"
 
+#include "poecal/calib/error.hpp"
+
+#include <cmath>
+
 namespace poecal {
+
+namespace {
+
+bool finite(const ErrorSummary& s) { return std::isfinite(s.mean) && std::isfinite(s.max) && std::isfinite(s.rms); }
+
+bool finite(const SetStatistics& s) { return finite(s.position) && (!s.orientation || finite(*s.orientation)); }
+
+/// A result never holds NaN or infinity (JSON cannot, and a report of them is
+/// no report): errors that overflow are the data's, reported as a failure.
+void check_finite(const SetReport& r) {
+  if (finite(r.before_stats) && finite(r.after_stats)) return;
+  throw NotIdentifiableError(fmt::format("{}: the pose errors are not finite; check the data's units and magnitudes",
+                                         r.file));
+}
+
+}  // namespace
 
 SetReport evaluate_set(const Model& nominal, const Model& calibrated, const MeasurementSet& data) {
   SetReport r;
@@ -26,6 +46,8 @@ CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibrat
   for (int k = 0; k < model.parameter_count(); ++k) r.parameter_names.push_back(model.parameter_label(k));
   r.calibration = evaluate_set(nominal, r.calibrated, calibration);
   if (verification) r.verification = evaluate_set(nominal, r.calibrated, *verification);
+  check_finite(r.calibration);
+  if (r.verification) check_finite(*r.verification);
   return r;
 }
 

@@ -168,6 +168,7 @@ class Identifier {
   Eigen::VectorXd step(Method method, std::vector<Accumulator>& acc);
   void apply(const Eigen::VectorXd& x, const std::vector<int>& columns);
   IterationRecord record(const ErrorSums& e, int index) const;
+  void check_finite(const IterationRecord& r) const;
   Identifiability identifiability(std::vector<Accumulator>* at_solution);
 
   const MinimalModel& model_;
@@ -211,7 +212,19 @@ IterationRecord Identifier::record(const ErrorSums& e, int index) const {
   return r;
 }
 
+/// Non-finite errors (coordinates so large that their squares overflow, or an
+/// update that blew up) would put NaN in every result: stop instead.
+void Identifier::check_finite(const IterationRecord& r) const {
+  if (std::isfinite(r.position_rms) && (!r.orientation_rms || std::isfinite(*r.orientation_rms))) return;
+  throw NotIdentifiableError(fmt::format(
+      "{}: the identification diverged: the errors at iteration {} are not finite (position RMS {} m); check the "
+      "data's units and magnitudes",
+      data_.source, r.index, r.position_rms));
+}
+
 void Identifier::apply(const Eigen::VectorXd& x, const std::vector<int>& columns) {
+  if (!x.allFinite())
+    throw NotIdentifiableError(fmt::format("{}: the identification diverged: the update is not finite", data_.source));
   for (std::size_t j = 0; j < columns.size(); ++j) eta_[columns[j]] += x[static_cast<Eigen::Index>(j)];
   if (!model_.valid(eta_))
     throw NotIdentifiableError(fmt::format("{}: the identification diverged (a joint direction left the unit disc)",
@@ -306,6 +319,7 @@ IdentificationResult Identifier::run() {
   for (int it = 0;; ++it) {
     const ErrorSums e = rows_.run(eta_, rows, &acc[0], rows == Rows::split ? &acc[1] : nullptr);
     result.iterations.push_back(record(e, it));
+    check_finite(result.iterations.back());
     if (step_small) {
       result.converged = true;
       result.stop_reason = StopReason::step_below_tolerance;

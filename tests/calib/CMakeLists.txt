@@ -7,4 +7,5 @@ poecal_add_test(calib_tests
     test_measurement_csv.cpp
     test_model_file.cpp
     test_numbers.cpp
+    test_joint_limits.cpp
   LIBS poecal::calib GTest::gmock)
