@@ -27,7 +27,7 @@ constexpr std::string_view kManifestHeader = "# poecal output folder: the files 
 
 /// The PID of a `.NAME.TAG-PID` sibling of `target`, or 0 when `entry` is not one.
 pid_t leftover_pid(const fs::path& target, const std::string& entry) {
-  const std::string prefix = "." + target.filename().string() + ".poecal-";
+  const std::string prefix = fmt::format(".{}.poecal-", target.filename().string());
   if (!entry.starts_with(prefix)) return 0;
   const std::size_t dash = entry.rfind('-');
   if (dash == std::string::npos || dash < prefix.size()) return 0;
