@@ -2,6 +2,7 @@
 #include "calibration_figures.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "output_folder.hpp"
 #include "report_output.hpp"
 #include "sigma_option.hpp"
 
@@ -39,6 +40,7 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
   c->add_flag("--no-render", o.no_render, "Do not render the robots (figures/robot_*.png)");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
+  c->add_flag("--force", o.force, std::string(kForceHelp));
 }
 
 IdentificationOptions identification_options(const CalibrateOptions& o) {
@@ -88,8 +90,10 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
 
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
                         const IdentificationOptions& options, const std::string& out, const OutputOptions& output) {
+  print_joint_limit_warnings(stderr, calibration, nominal);
+  if (verification) print_joint_limit_warnings(stderr, *verification, nominal);
   CalibrationResult result = calibrate(nominal, calibration, verification, options);
-  OutputDir dir(out);
+  OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
   if (output.render) images = write_renders(dir, result, calibration, verification, output.actual);
   const std::string result_json = result_to_json(result);
@@ -114,7 +118,7 @@ int run_calibrate(const CalibrateOptions& o) {
   std::optional<Model> actual;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
   return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr, identification_options(o),
-                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr});
+                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr, o.force});
 }
 
 }  // namespace poecal::app

@@ -1,7 +1,7 @@
 #include "sigma_option.hpp"
 
-#include <charconv>
-#include <cmath>
+#include "poecal/calib/numbers.hpp"
+
 #include <string>
 
 namespace poecal::app {
@@ -12,10 +12,9 @@ std::optional<NoiseSigma> parse_sigma(std::string_view text) {
   double v[2];
   const std::string_view parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
   for (int i = 0; i < 2; ++i) {
-    const auto [end, ec] = std::from_chars(parts[i].data(), parts[i].data() + parts[i].size(), v[i]);
-    if (parts[i].empty() || ec != std::errc() || end != parts[i].data() + parts[i].size() || !std::isfinite(v[i]) ||
-        v[i] <= 0)
-      return std::nullopt;
+    const ParsedNumber n = parse_number(parts[i]);
+    if (!n || n.value <= 0) return std::nullopt;
+    v[i] = n.value;
   }
   return NoiseSigma{v[0], v[1]};
 }

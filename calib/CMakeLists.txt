@@ -8,6 +8,7 @@ add_library(poecal_calib
   src/iteration_control.cpp
   src/identifiability_hint.cpp
   src/inverse_kinematics.cpp
+  src/joint_limits.cpp
   src/least_squares.cpp
   src/measurement_csv.cpp
   src/minimal_model.cpp
@@ -16,6 +17,7 @@ add_library(poecal_calib
   src/model_file.cpp
   src/observability.cpp
   src/pose_plan.cpp
+  src/numbers.cpp
   src/residual_rows.cpp
   src/statistical_floor.cpp
   src/result_json.cpp

@@ -201,6 +201,7 @@ class Identifier {
   bool step(Method method);
   bool descend_in(const std::vector<std::size_t>& groups, const std::vector<double>& sigma, const GroupSolve& gn);
   IterationRecord record(const Pass& pass, int index) const;
+  void check_finite(const IterationRecord& r) const;
   Identifiability identifiability(std::vector<Accumulator>* at_solution);
   void add_observability(Identifiability& id, const Eigen::MatrixXd& R, const std::vector<int>& columns) const;
 
@@ -263,6 +264,16 @@ IterationRecord Identifier::record(const Pass& pass, int index) const {
   return r;
 }
 
+/// Non-finite errors (coordinates so large that their squares overflow, or an
+/// update that blew up) would put NaN in every result: stop instead.
+void Identifier::check_finite(const IterationRecord& r) const {
+  if (std::isfinite(r.position_rms) && (!r.orientation_rms || std::isfinite(*r.orientation_rms))) return;
+  throw NotIdentifiableError(fmt::format(
+      "{}: the identification diverged: the errors at iteration {} are not finite (position RMS {} m); check the "
+      "data's units and magnitudes",
+      data_.source, r.index, r.position_rms));
+}
+
 /// The cost of some groups of a pass: their weighted sum of squared residuals.
 double group_cost(const std::vector<Accumulator>& acc, const std::vector<std::size_t>& groups,
                   const std::vector<double>& sigma) {
@@ -276,6 +287,8 @@ double group_cost(const std::vector<Accumulator>& acc, const std::vector<std::si
 /// new eta. False when no step lowers the cost.
 bool Identifier::descend_in(const std::vector<std::size_t>& groups, const std::vector<double>& sigma,
                             const GroupSolve& gn) {
+  if (!gn.x.allFinite())
+    throw NotIdentifiableError(fmt::format("{}: the identification diverged: the update is not finite", data_.source));
   const std::vector<int>& columns = current_.acc[groups.front()].columns();
   Eigen::MatrixXd A;
   Eigen::VectorXd b;
@@ -415,6 +428,7 @@ IdentificationResult Identifier::run() {
   result.method = method;
   run_pass(eta_, current_);
   result.iterations.push_back(record(current_, 0));
+  check_finite(result.iterations.back());
   for (int it = 1;; ++it) {
     if (it > options_.max_iterations) {
       result.stop_reason = StopReason::max_iterations;
@@ -426,6 +440,7 @@ IdentificationResult Identifier::run() {
       break;
     }
     result.iterations.push_back(record(current_, it));
+    check_finite(result.iterations.back());
     if (last_step_ < options_.step_tolerance) {
       result.converged = true;
       result.stop_reason = StopReason::step_below_tolerance;
