@@ -15,6 +15,7 @@ add_executable(poecal
   output.cpp
   calibration_figures.cpp
   render_command.cpp
+  robot_option.cpp
   report_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp)
 target_include_directories(poecal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

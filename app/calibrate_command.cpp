@@ -39,7 +39,8 @@ std::optional<NoiseSigma> parse_sigma(std::string_view text) {
 void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   CLI::App* c = app.add_subcommand("calibrate", "Identify the robot's minimal parameters from measurements; "
                                                 "write result.json and calibrated.json");
-  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara) or model file (JSON)")->required();
+  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
+  add_urdf_options(*c, o.urdf);
   c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3 or point)")->required();
   c->add_option("--verification", o.verification, "Measurement CSV to verify the result on");
   std::vector<std::string> methods;
@@ -60,6 +61,10 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   c->add_flag("--no-report", o.no_report, "Do not write report.pdf and figures/*.png");
   c->add_flag("--no-render", o.no_render, "Do not render the robots (figures/robot_*.png)");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
+  c->add_flag("--register", o.register_frames,
+              "Register the measurement frame and the tool frame before calibrating (automatic when the nominal "
+              "model is more than 10 mm or 10 mrad RMS from the data)");
+  c->add_flag("--no-register", o.no_register, "Never register the measurement and tool frames")->excludes("--register");
 }
 
 IdentificationOptions identification_options(const CalibrateOptions& o) {
@@ -105,11 +110,33 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
   return images;
 }
 
+void print_registration(std::FILE* out, const CalibrationResult& r) {
+  if (!r.registration) return;
+  const RegistrationReport& g = *r.registration;
+  const auto pose = [](const SE3& x) {
+    const Vec4 q = quaternion_from_rotation(x.R);
+    return fmt::format("p = ({:.6f}, {:.6f}, {:.6f}) m, q = ({:.6f}, {:.6f}, {:.6f}, {:.6f})", x.p.x(), x.p.y(), x.p.z(),
+                       q[0], q[1], q[2], q[3]);
+  };
+  fmt::print(out, "registration ({}, {} Gauss-Newton iterations):\n", g.requested ? "--register" : "automatic",
+             g.transforms.iterations);
+  fmt::print(out, "  {{S}} in the measurement frame: {}\n", pose(g.transforms.base));
+  if (r.calibration.kind == MeasurementKind::point)
+    fmt::print(out, "  measured point in {{T}}: ({:.6f}, {:.6f}, {:.6f}) m\n", g.transforms.tool.p.x(),
+               g.transforms.tool.p.y(), g.transforms.tool.p.z());
+  else
+    fmt::print(out, "  measured frame in {{T}}: {}\n", pose(g.transforms.tool));
+  fmt::print(out, "  position RMS without registration: calibration {:.3f} mm", 1e3 * g.calibration_unregistered.position.rms);
+  if (g.verification_unregistered) fmt::print(out, ", verification {:.3f} mm", 1e3 * g.verification_unregistered->position.rms);
+  fmt::print(out, "; 'before' below is with registration only\n");
+}
+
 }  // namespace
 
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
-                        const IdentificationOptions& options, const std::string& out, const OutputOptions& output) {
-  CalibrationResult result = calibrate(nominal, calibration, verification, options);
+                        const IdentificationOptions& options, const std::string& out, const OutputOptions& output,
+                        RegistrationMode registration) {
+  CalibrationResult result = calibrate_registered(nominal, calibration, verification, options, registration);
   OutputDir dir(out);
   std::vector<reports::ReportImage> images;
   if (output.render) images = write_renders(dir, result, calibration, verification, output.actual);
@@ -119,6 +146,7 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
   if (output.report) write_report(dir, result_json, images);
   dir.commit();
   print_warnings(stderr, result);
+  print_registration(stdout, result);
   print_calibration_summary(stdout, result);
   const std::string d = dir.target().string();
   fmt::print("wrote {}/result.json and {}/calibrated.json\n", d, d);
@@ -128,14 +156,17 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
 }
 
 int run_calibrate(const CalibrateOptions& o) {
-  const Model nominal = load_robot(o.robot);
+  const Model nominal = load_robot(o.robot, o.urdf);
   const MeasurementSet calibration = read_measurements(o.calibration);
   std::optional<MeasurementSet> verification;
   if (!o.verification.empty()) verification = read_measurements(o.verification);
   std::optional<Model> actual;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
   return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr, identification_options(o),
-                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr});
+                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr},
+                             o.register_frames ? RegistrationMode::always
+                             : o.no_register   ? RegistrationMode::never
+                                               : RegistrationMode::automatic);
 }
 
 }  // namespace poecal::app

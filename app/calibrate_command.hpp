@@ -22,6 +22,7 @@ struct OutputOptions {
 /// report into `out`, all or nothing; prints the before/after table; returns
 /// the exit code.
 int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
-                        const IdentificationOptions& options, const std::string& out, const OutputOptions& output);
+                        const IdentificationOptions& options, const std::string& out, const OutputOptions& output,
+                        RegistrationMode registration = RegistrationMode::automatic);
 
 }  // namespace poecal::app

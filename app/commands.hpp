@@ -2,6 +2,8 @@
 // returns the process exit code.
 #pragma once
 
+#include "robot_option.hpp"
+
 #include "poecal/calib/identification.hpp"
 
 #include <CLI/CLI.hpp>
@@ -13,6 +15,7 @@ namespace poecal::app {
 
 struct CalibrateOptions {
   std::string robot;
+  UrdfChainOptions urdf;
   std::string calibration;
   std::string verification;  // empty: none
   std::string method = "ml";
@@ -22,10 +25,13 @@ struct CalibrateOptions {
   bool no_report = false;
   bool no_render = false;
   std::string out = "poecal-out";
+  bool register_frames = false;     // --register
+  bool no_register = false;         // --no-register
 };
 
 struct SimulateOptions {
   std::string robot;
+  UrdfChainOptions urdf;
   std::string kind = "pose";
   int poses = 50;
   std::string noise = "none";
@@ -36,6 +42,8 @@ struct SimulateOptions {
 };
 
 struct DemoOptions {
+  std::string robot;  // empty: the bundled UR5 data; else simulated data of this robot
+  UrdfChainOptions urdf;
   std::string out = "poecal-demo";
   bool no_report = false;
   bool no_render = false;

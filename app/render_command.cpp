@@ -85,7 +85,8 @@ double parse_magnify(std::string_view text) {
 
 void add_render_command(CLI::App& app, RenderCommandOptions& o) {
   CLI::App* c = app.add_subcommand("render", "Draw the nominal robot, and the actual and calibrated models given, into a PNG");
-  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara) or model file (JSON): the nominal robot")->required();
+  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF: the nominal robot")->required();
+  add_urdf_options(*c, o.urdf);
   c->add_option("--actual", o.actual, "Model file of the actual robot (e.g. simulate --write-actual)");
   c->add_option("--calibrated", o.calibrated, "Model file of the calibrated robot (calibrate writes calibrated.json)");
   c->add_option("--joints", o.joints, "Joint values q1,...,qn (rad, m for prismatic joints); default all zero")
@@ -108,7 +109,7 @@ void add_render_command(CLI::App& app, RenderCommandOptions& o) {
 }
 
 int run_render(const RenderCommandOptions& o) {
-  const Model nominal = load_robot(o.robot);
+  const Model nominal = load_robot(o.robot, o.urdf);
   std::optional<Model> actual, calibrated;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
   if (!o.calibrated.empty()) calibrated = load_model_file(o.calibrated);

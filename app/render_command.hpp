@@ -2,6 +2,8 @@
 // joint values, into a PNG file.
 #pragma once
 
+#include "robot_option.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -10,6 +12,7 @@ namespace poecal::app {
 
 struct RenderCommandOptions {
   std::string robot;
+  UrdfChainOptions urdf;
   std::string actual;      // empty: none
   std::string calibrated;  // empty: none
   std::string joints;      // "q1,...,qn"; empty: all zero

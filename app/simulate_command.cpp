@@ -12,7 +12,8 @@ namespace poecal::app {
 
 void add_simulate_command(CLI::App& app, SimulateOptions& o) {
   CLI::App* c = app.add_subcommand("simulate", "Write synthetic measurements of a robot with random kinematic errors");
-  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara) or model file (JSON)")->required();
+  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
+  add_urdf_options(*c, o.urdf);
   c->add_option("--kind", o.kind, "pose, smr3 or point")->check(CLI::IsMember({"pose", "smr3", "point"}))->capture_default_str();
   c->add_option("--poses", o.poses, "Number of poses")->check(CLI::Range(1, 100000000))->capture_default_str();
   c->add_option("--noise", o.noise,
@@ -35,7 +36,7 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o) {
 }
 
 int run_simulate(const SimulateOptions& o) {
-  const Model nominal = load_robot(o.robot);
+  const Model nominal = load_robot(o.robot, o.urdf);
   const MeasurementKind kind = o.kind == "pose" ? MeasurementKind::pose
                                : o.kind == "smr3" ? MeasurementKind::smr3
                                                   : MeasurementKind::point;

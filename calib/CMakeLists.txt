@@ -11,14 +11,18 @@ add_library(poecal_calib
   src/minimal_model.cpp
   src/model.cpp
   src/model_file.cpp
+  src/registered_calibration.cpp
+  src/registration.cpp
   src/residual_rows.cpp
   src/statistical_floor.cpp
   src/result_json.cpp
   src/simulation.cpp
   src/statistics.cpp
+  src/urdf_meshes.cpp
+  src/urdf_model.cpp
 )
 add_library(poecal::calib ALIAS poecal_calib)
 target_include_directories(poecal_calib PUBLIC include)
 target_link_libraries(poecal_calib
   PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE nlohmann_json::nlohmann_json poecal_warnings)
+  PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model poecal_warnings)

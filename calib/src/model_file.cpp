@@ -1,6 +1,7 @@
 // JSON model files: reading with a JSON path in every error, writing the DH
 // table a model came from or its POE form.
 #include "poecal/calib/model_file.hpp"
+#include "poecal/calib/urdf_model.hpp"
 
 #include "poecal/calib/error.hpp"
 
@@ -534,13 +535,6 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-bool has_extension(const std::string& path, std::string_view extension) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == extension;
-}
-
 }  // namespace
 
 Model parse_model_json(std::string_view text, const std::string& source) {
@@ -565,11 +559,7 @@ std::string model_to_json(const Model& model) {
 
 Model load_robot(const std::string& name_or_path) {
   if (auto model = builtin_robot(name_or_path)) return *std::move(model);
-  if (has_extension(name_or_path, ".urdf"))
-    throw_input_error(name_or_path, 0, "",
-                      "URDF model files are not supported yet; give a JSON model file "
-                      "(convention dh, mdh or poe) or a built-in robot ({})",
-                      fmt::join(builtin_robot_names(), ", "));
+  if (is_urdf_path(name_or_path)) return load_urdf(name_or_path, {}).model;
   std::error_code ec;
   if (!std::filesystem::exists(name_or_path, ec))
     throw InputError(fmt::format("unknown robot '{}': not a built-in robot ({}) and no such file",

@@ -94,6 +94,21 @@ Json axes_json(const Model& nominal, const Model& calibrated) {
   return axes;
 }
 
+Json pose_json(const SE3& g) {
+  const Vec4 q = quaternion_from_rotation(g.R);
+  return {{"position_m", vec3_json(g.p)}, {"quaternion_wxyz", {q[0], q[1], q[2], q[3]}}};
+}
+
+/// base: {S} in the measurement frame; tool: the measured frame in the model's {T}.
+Json registration_json(const RegistrationReport& r, MeasurementKind kind) {
+  Json tool = pose_json(r.transforms.tool);
+  if (kind == MeasurementKind::point) tool = {{"position_m", vec3_json(r.transforms.tool.p)}};
+  return {{"requested", r.requested},
+          {"iterations", r.transforms.iterations},
+          {"base", pose_json(r.transforms.base)},
+          {"tool", tool}};
+}
+
 }  // namespace
 
 std::string result_to_json(const CalibrationResult& r) {
@@ -122,6 +137,12 @@ std::string result_to_json(const CalibrationResult& r) {
                      {"names", r.parameter_names},
                      {"identified", identified}};
   j["axes"] = axes_json(r.nominal, r.calibrated);
+  if (r.registration) {
+    j["registration"] = registration_json(*r.registration, r.calibration.kind);
+    j["calibration"]["before_unregistered"] = stats_json(r.registration->calibration_unregistered);
+    if (r.verification && r.registration->verification_unregistered)
+      j["verification"]["before_unregistered"] = stats_json(*r.registration->verification_unregistered);
+  }
   if (!r.renders.empty()) {
     Json renders = Json::array();
     for (const RenderRecord& f : r.renders) {

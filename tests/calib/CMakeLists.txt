@@ -8,6 +8,8 @@ poecal_add_test(calib_tests
     test_simulation.cpp
     test_measurement_csv.cpp
     test_model_file.cpp
+    test_urdf_model.cpp
+    test_registration.cpp
   LIBS poecal::calib GTest::gmock)
 # The baselines' models are internal to the library; their tests read them directly.
 target_include_directories(calib_tests PRIVATE ${PROJECT_SOURCE_DIR}/calib/src)

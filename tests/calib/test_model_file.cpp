@@ -388,12 +388,12 @@ TEST(ModelFile, LoadRobotRejectsAnUnknownName) {
   }
 }
 
-TEST(ModelFile, LoadRobotRejectsUrdf) {
+TEST(ModelFile, LoadRobotReadsUrdfFiles) {
   try {
     load_robot("/somewhere/robot.URDF");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("/somewhere/robot.URDF: URDF model files are not supported yet"));
+    EXPECT_THAT(e.what(), HasSubstr("/somewhere/robot.URDF: cannot open the URDF file"));
   }
 }
 

@@ -6,6 +6,7 @@
 #include "poecal/calib/measurement.hpp"
 #include "poecal/calib/minimal_model.hpp"
 #include "poecal/calib/model.hpp"
+#include "poecal/calib/registration.hpp"
 #include "poecal/calib/statistics.hpp"
 
 #include <optional>
@@ -39,20 +40,40 @@ struct RenderRecord {
   std::vector<ColorKey> legend;
 };
 
+/// Registration of the measurement and tool frames, when it was applied: the
+/// sets' `before` errors are then those of the registered nominal model (what
+/// calibration starts from and is compared with), these of the model as given.
+struct RegistrationReport {
+  Registration transforms;
+  bool requested = false;  // --register; else automatic (needs_registration)
+  SetStatistics calibration_unregistered;
+  std::optional<SetStatistics> verification_unregistered;
+};
+
+enum class RegistrationMode { automatic, always, never };
+
 struct CalibrationResult {
-  Model nominal;
+  Model nominal;  // registered, when `registration` is set
   Model calibrated;
   std::vector<std::string> parameter_names;  // "joint 1 a", ..., "tool t_z"
   IdentificationResult identification;
   SetReport calibration;
   std::optional<SetReport> verification;
   std::vector<RenderRecord> renders;
+  std::optional<RegistrationReport> registration;
 };
 
 /// Identifies eta from `calibration` and evaluates both sets. The verification
 /// set may be of any kind.
 CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration,
                             const MeasurementSet* verification, const IdentificationOptions& options);
+
+/// `calibrate` from the nominal model registered to the calibration set
+/// (register_frames) when `mode` asks for it or, automatically, when the
+/// nominal model is far from the data (needs_registration).
+CalibrationResult calibrate_registered(const Model& nominal, const MeasurementSet& calibration,
+                                       const MeasurementSet* verification, const IdentificationOptions& options,
+                                       RegistrationMode mode);
 
 SetReport evaluate_set(const Model& nominal, const Model& calibrated, const MeasurementSet& data);
 
