@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace poecal::reports {
@@ -36,6 +37,23 @@ std::string noise_description(const Noise& n) {
   return s + (n.estimated ? " (estimated from the residuals)" : " (given with --sigma)");
 }
 
+std::string position_mm(const std::array<double, 3>& p) {
+  return fmt::format("({}, {}, {}) mm", format_mm(p[0]), format_mm(p[1]), format_mm(p[2]));
+}
+
+std::string registration_description(const ResultData& r) {
+  if (!r.registration) return "none (the data are in the robot's base frame)";
+  const RegistrationInfo& g = *r.registration;
+  const auto angle = [](const std::array<double, 4>& q) { return 2 * std::atan2(std::hypot(q[1], q[2], q[3]), q[0]); };
+  std::string s = fmt::format("{}: {{S}} at {} in the measurement frame, turned {} mrad; ",
+                              g.requested ? "requested (--register)" : "automatic (nominal model far from the data)",
+                              position_mm(g.base_position), format_mrad(angle(g.base_quaternion)));
+  s += g.tool_quaternion ? fmt::format("measured frame at {} in {{T}}, turned {} mrad", position_mm(g.tool_position),
+                                       format_mrad(angle(*g.tool_quaternion)))
+                         : fmt::format("measured point at {} in {{T}}", position_mm(g.tool_position));
+  return s + ". 'before' is the registered nominal model";
+}
+
 std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) {
   const auto identified = std::count(r.parameters.identified.begin(), r.parameters.identified.end(), true);
   const std::size_t updates = r.iterations.empty() ? 0 : r.iterations.size() - 1;
@@ -50,6 +68,7 @@ std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) 
       {"Solver", fmt::format("{} after {} iterations{}", r.converged ? "converged" : "NOT converged", updates,
                              r.stop_reason.empty() ? "" : fmt::format(" ({})", r.stop_reason))},
       {"Noise sigma", noise_description(r.noise)},
+      {"Registration", registration_description(r)},
       {"Identifiability", fmt::format("rank {}, condition number {}", id.rank,
                                       id.condition_number ? format_general(*id.condition_number) : "infinite")},
   };
@@ -74,7 +93,12 @@ void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
       cells.push_back(st.orientation_rad ? format_mrad((*st.orientation_rad).*m) : "\u2013");
     t.rows.push_back(std::move(cells));
   };
-  row(name, fmt::format("{}", s.poses), "before", s.before);
+  if (s.before_unregistered) {
+    row(name, fmt::format("{}", s.poses), "nominal", *s.before_unregistered);
+    row("", "", "before", s.before);
+  } else {
+    row(name, fmt::format("{}", s.poses), "before", s.before);
+  }
   row("", "", "after", s.after);
 }
 
@@ -85,7 +109,7 @@ Table error_table(const ResultData& r) {
   t.spans = {{3, 3, "position (mm)"}, {6, 3, "orientation (mrad)"}};
   add_set_rows(t, "calibration", r.calibration);
   if (r.verification) add_set_rows(t, "verification", *r.verification);
-  t.rules_after = {1};
+  t.rules_after = {r.calibration.before_unregistered ? std::size_t{2} : std::size_t{1}};
   return t;
 }
 

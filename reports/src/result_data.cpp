@@ -34,6 +34,7 @@ SetResult set_from(const Json& j) {
   s.after = stats_from(j.at("after"));
   s.per_pose_before = pose_errors_from(j.at("per_pose").at("before"));
   s.per_pose_after = pose_errors_from(j.at("per_pose").at("after"));
+  if (j.contains("before_unregistered")) s.before_unregistered = stats_from(j.at("before_unregistered"));
   return s;
 }
 
@@ -84,6 +85,17 @@ Noise noise_from(const Json& j) {
   return n;
 }
 
+RegistrationInfo registration_from(const Json& j) {
+  RegistrationInfo g;
+  g.requested = j.value("requested", false);
+  g.base_position = j.at("base").at("position_m").get<std::array<double, 3>>();
+  g.base_quaternion = j.at("base").at("quaternion_wxyz").get<std::array<double, 4>>();
+  g.tool_position = j.at("tool").at("position_m").get<std::array<double, 3>>();
+  if (j.at("tool").contains("quaternion_wxyz"))
+    g.tool_quaternion = j.at("tool").at("quaternion_wxyz").get<std::array<double, 4>>();
+  return g;
+}
+
 ResultData result_from(const Json& j) {
   ResultData r;
   const Json& robot = j.at("robot");
@@ -111,6 +123,7 @@ ResultData result_from(const Json& j) {
       render.legend.push_back({e.at("label").get<std::string>(), e.at("color").get<std::string>()});
     r.renders.push_back(std::move(render));
   }
+  if (j.contains("registration")) r.registration = registration_from(j.at("registration"));
   return r;
 }
 

@@ -38,6 +38,7 @@ struct SetResult {
   int poses = 0;
   SetStatistics before, after;
   PoseErrors per_pose_before, per_pose_after;
+  std::optional<SetStatistics> before_unregistered;  // when the frames were registered
   bool has_orientation() const { return before.orientation_rad.has_value(); }
 };
 
@@ -79,6 +80,15 @@ struct Noise {
   std::optional<double> position_m, orientation_rad;
 };
 
+/// result.json's "registration": {S} in the measurement frame (base) and the
+/// measured frame or point in the model's {T} (tool; no quaternion for points).
+struct RegistrationInfo {
+  bool requested = false;
+  std::array<double, 3> base_position{}, tool_position{};
+  std::array<double, 4> base_quaternion{};
+  std::optional<std::array<double, 4>> tool_quaternion;
+};
+
 struct RobotInfo {
   std::string name;
   int dof = 0, revolute = 0, prismatic = 0;
@@ -112,6 +122,7 @@ struct ResultData {
   Parameters parameters;
   std::vector<JointAxisPair> axes;
   std::vector<RenderRecord> renders;
+  std::optional<RegistrationInfo> registration;
 };
 
 /// Parses result.json text; throws ResultFormatError naming the missing or
