@@ -1,0 +1,161 @@
+// End-to-end runs of `poecal` with URDF robots and registration: a small
+// hand-written URDF simulated and calibrated, the URDF options' defects by exit
+// code and message, and the real TIAGo case (skipped without ../shared/data/real).
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+/// Three revolute joints and a prismatic one, a fixed tool; no meshes.
+constexpr const char* kArm = R"(<?xml version="1.0"?>
+<robot name="arm4">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="l4"/><link name="tool"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.3"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0.1 0.2" rpy="1.5707963 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="j3" type="prismatic"><parent link="l2"/><child link="l3"/><origin xyz="0.4 0 0"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="0.2" effort="1" velocity="1"/></joint>
+  <joint name="j4" type="revolute"><parent link="l3"/><child link="l4"/><origin xyz="0.1 0 0" rpy="0 1.5707963 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="tool_joint" type="fixed"><parent link="l4"/><child link="tool"/><origin xyz="0.05 0.02 0.1"/></joint>
+</robot>
+)";
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+class CliUrdf : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / fmt::format("poecal-cli-urdf-{}-{}", ::getpid(), info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "arm.urdf") << kArm;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult poecal(const std::vector<std::string>& args) const {
+    std::string command = fmt::format("cd '{}' && '{}'", dir_.string(), POECAL_EXE);
+    for (const std::string& a : args) command += " '" + a + "'";
+    command += " 2>&1";
+    RunResult r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    std::array<char, 4096> buffer;
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) r.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return r;
+  }
+
+  nlohmann::json result(const std::string& out) const {
+    std::ifstream in(dir_ / out / "result.json");
+    return nlohmann::json::parse(in);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliUrdf, SimulatedUrdfRobotCalibratesToItsActualRobot) {
+  for (const auto& [file, seed] : {std::pair{"cal.csv", "1"}, std::pair{"ver.csv", "2"}}) {
+    const RunResult s = poecal({"simulate", "--robot", "arm.urdf", "--tip-link", "tool", "--kind", "pose", "--poses", "30",
+                          "--seed", seed, "--actual-seed", "5", "--out", file});
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+  }
+  const RunResult c = poecal({"calibrate", "--robot", "arm.urdf", "--calibration", "cal.csv", "--verification", "ver.csv",
+                        "--no-render", "--no-report", "--out", "out"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const nlohmann::json j = result("out");
+  EXPECT_EQ(j["robot"]["name"], "arm4");
+  EXPECT_EQ(j["robot"]["prismatic"], 1);
+  EXPECT_FALSE(j.contains("registration"));  // millimetres from the data: no registration
+  EXPECT_LT(j["verification"]["after"]["position_m"]["rms"].get<double>(), 1e-9);
+}
+
+TEST_F(CliUrdf, RegisterReportsBothTransformsAndTheErrorsWithout) {
+  ASSERT_EQ(poecal({"simulate", "--robot", "arm.urdf", "--kind", "point", "--poses", "40", "--out", "cal.csv"}).exit_code, 0);
+  const RunResult c = poecal({"calibrate", "--robot", "arm.urdf", "--calibration", "cal.csv", "--register", "--no-render",
+                        "--no-report", "--out", "out"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_THAT(c.output, HasSubstr("registration (--register,"));
+  const nlohmann::json j = result("out");
+  ASSERT_TRUE(j.contains("registration"));
+  EXPECT_TRUE(j["registration"]["requested"].get<bool>());
+  EXPECT_TRUE(j["registration"]["base"].contains("quaternion_wxyz"));
+  EXPECT_FALSE(j["registration"]["tool"].contains("quaternion_wxyz"));  // point data: a point
+  EXPECT_TRUE(j["calibration"].contains("before_unregistered"));
+}
+
+TEST_F(CliUrdf, DemoTakesAUrdfRobot) {
+  const RunResult d = poecal({"demo", "--robot", "arm.urdf", "--no-render", "--no-report", "--out", "demo"});
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_THAT(d.output, HasSubstr("poecal demo: arm4 (4 joints)"));
+  EXPECT_TRUE(fs::exists(dir_ / "demo/calibrated.json"));
+}
+
+TEST_F(CliUrdf, Defects) {
+  const auto expect = [&](const std::vector<std::string>& args, int code, const std::string& message) {
+    const RunResult r = poecal(args);
+    EXPECT_EQ(r.exit_code, code) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message));
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+  };
+  expect({"calibrate", "--robot", "none.urdf", "--calibration", "x.csv", "--out", "out"}, 3,
+         "none.urdf: cannot open the URDF file");
+  expect({"simulate", "--robot", "arm.urdf", "--tip-link", "hand", "--out", "out"}, 3,
+         "arm.urdf: --tip-link 'hand': no such link; the links are base, l1, l2, l3, l4, tool");
+  expect({"simulate", "--robot", "ur5", "--base-link", "base", "--out", "out"}, 3,
+         "--base-link, --tip-link and --package-path apply to URDF robots, not to 'ur5'");
+  expect({"render", "--robot", "arm.urdf", "--package-path", "nowhere", "--out", "out"}, 3,
+         "--package-path: 'nowhere' is not a folder");
+  std::ofstream(dir_ / "bad.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='revolute'>";
+  expect({"render", "--robot", "bad.urdf", "--out", "out"}, 3, "bad.urdf: cannot read the URDF");
+  // a SCARA's joints all turn about z: the rotation about z between the frames is not determined
+  ASSERT_EQ(poecal({"simulate", "--robot", "scara", "--poses", "30", "--out", "scara.csv"}).exit_code, 0);
+  expect({"calibrate", "--robot", "scara", "--calibration", "scara.csv", "--register", "--out", "out"}, 4,
+         "registration: the 30 poses do not determine the frame");
+}
+
+/// FIGAROH's joint-offset calibration on the same files (issue 6): 4.23 mm
+/// held-out position RMSE on the 11-26 session.
+constexpr double kFigarohHeldOut = 4.23e-3;
+
+TEST_F(CliUrdf, TiagoTrainingSessionVerifiedOnTheNextOne) {
+  const fs::path tiago = fs::path(POECAL_SHARED_DIR) / "data/real/tiago";
+  if (!fs::exists(tiago / "urdf/tiago_48_schunk.urdf")) GTEST_SKIP() << "no " << tiago;
+  const fs::path data = tiago / "poecal";
+  const RunResult c = poecal({"calibrate", "--robot", (tiago / "urdf/tiago_48_schunk.urdf").string(), "--tip-link",
+                        "wrist_ft_tool_link", "--calibration", (data / "qualisys_2021-11-30_static_postures_pose.csv").string(),
+                        "--verification", (data / "qualisys_2021-11-26_static_postures_pose.csv").string(), "--no-render",
+                        "--no-report", "--out", "out"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const nlohmann::json j = result("out");
+  ASSERT_TRUE(j.contains("registration"));  // the mocap frame is 0.4 m from base_footprint
+  EXPECT_GT(j["calibration"]["before_unregistered"]["position_m"]["rms"].get<double>(), 0.1);
+  const double registered = j["verification"]["before"]["position_m"]["rms"].get<double>();
+  const double calibrated = j["verification"]["after"]["position_m"]["rms"].get<double>();
+  // SOURCE.md: registration alone leaves 4.88 mm on this session (point T1)
+  EXPECT_GT(registered, 4e-3);
+  EXPECT_LT(registered, 6e-3);
+  EXPECT_LT(calibrated, kFigarohHeldOut);
+}
+
+}  // namespace
