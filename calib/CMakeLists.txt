@@ -18,6 +18,7 @@ add_library(poecal_calib
   src/result_json.cpp
   src/simulation.cpp
   src/statistics.cpp
+  src/urdf_export.cpp
   src/urdf_meshes.cpp
   src/urdf_model.cpp
 )

@@ -9,6 +9,7 @@ poecal_add_test(calib_tests
     test_measurement_csv.cpp
     test_model_file.cpp
     test_urdf_model.cpp
+    test_urdf_export.cpp
     test_registration.cpp
   LIBS poecal::calib GTest::gmock)
 # The baselines' models are internal to the library; their tests read them directly.
