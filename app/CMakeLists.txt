@@ -11,6 +11,7 @@ add_executable(poecal
   main.cpp
   calibrate_command.cpp
   demo_command.cpp
+  export_command.cpp
   simulate_command.cpp
   output.cpp
   calibration_figures.cpp

@@ -143,6 +143,10 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
   const std::string result_json = result_to_json(result);
   dir.write("result.json", result_json);
   dir.write("calibrated.json", model_to_json(result.calibrated));
+  // calibrated.json is in the measurement frame; this one in the robot's own base frame
+  if (result.registration)
+    dir.write("calibrated_base_frame.json",
+              model_to_json(registered_model(result.calibrated, {result.registration->transforms.base.inverse(), {}})));
   if (output.report) write_report(dir, result_json, images);
   dir.commit();
   print_warnings(stderr, result);

@@ -2,6 +2,7 @@
 // main parses the command line and maps failures to exit codes (DESIGN.md):
 // 0 ok, 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
 #include "commands.hpp"
+#include "export_command.hpp"
 #include "render_command.hpp"
 
 #include "poecal/calib/error.hpp"
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   RenderCommandOptions render;
   add_render_command(app, render);
   add_report_command(app, report);
+  ExportCommandOptions export_options;
+  add_export_command(app, export_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("demo")) return run_demo(demo);
     if (app.got_subcommand("render")) return run_render(render);
     if (app.got_subcommand("report")) return run_report(report);
+    if (app.got_subcommand("export")) return run_export(export_options);
   } catch (const poecal::UsageError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kUsage;

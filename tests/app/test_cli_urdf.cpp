@@ -88,6 +88,14 @@ TEST_F(CliUrdf, SimulatedUrdfRobotCalibratesToItsActualRobot) {
   EXPECT_EQ(j["robot"]["prismatic"], 1);
   EXPECT_FALSE(j.contains("registration"));  // millimetres from the data: no registration
   EXPECT_LT(j["verification"]["after"]["position_m"]["rms"].get<double>(), 1e-9);
+
+  // the calibrated model as a URDF: before calibration it already fits the data
+  const RunResult e = poecal({"export", "--robot", "out/calibrated.json", "--format", "urdf", "--out", "calibrated.urdf"});
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  const RunResult again = poecal({"calibrate", "--robot", "calibrated.urdf", "--calibration", "ver.csv", "--no-render",
+                                  "--no-report", "--out", "again"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_LT(result("again")["calibration"]["before"]["position_m"]["rms"].get<double>(), 1e-9);
 }
 
 TEST_F(CliUrdf, RegisterReportsBothTransformsAndTheErrorsWithout) {
@@ -102,6 +110,7 @@ TEST_F(CliUrdf, RegisterReportsBothTransformsAndTheErrorsWithout) {
   EXPECT_TRUE(j["registration"]["base"].contains("quaternion_wxyz"));
   EXPECT_FALSE(j["registration"]["tool"].contains("quaternion_wxyz"));  // point data: a point
   EXPECT_TRUE(j["calibration"].contains("before_unregistered"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/calibrated_base_frame.json"));
 }
 
 TEST_F(CliUrdf, DemoTakesAUrdfRobot) {
