@@ -837,7 +837,7 @@ INSTANTIATE_TEST_SUITE_P(
         UsageCase{"SigmaInfinite", cal_with({"--sigma", "inf,1e-3"}), "--sigma"},
         UsageCase{"SigmaTrailingText", cal_with({"--sigma", "1e-3,1e-3mm"}), "--sigma"},
         UsageCase{"MaxIterationsZero", cal_with({"--max-iterations", "0"}), "--max-iterations"},
-        UsageCase{"DemoUnknownOption", {"demo", "--robot", "ur5"}, "--robot"}),
+        UsageCase{"DemoUnknownOption", {"demo", "--calibration", "cal.csv"}, "--calibration"}),
     [](const ::testing::TestParamInfo<UsageCase>& info) { return info.param.name; });
 
 TEST_F(Cli, HelpOnEverySubcommandExitsZero) {
