@@ -15,11 +15,13 @@ add_executable(poecal
   plan_command.cpp
   sigma_option.cpp
   demo_command.cpp
+  export_command.cpp
   simulate_command.cpp
   output.cpp
   output_folder.cpp
   calibration_figures.cpp
   render_command.cpp
+  robot_option.cpp
   report_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp)
 target_include_directories(poecal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 
 #include "poecal/calib/model_export.hpp"
 #include "poecal/calib/model_file.hpp"
+#include "poecal/calib/urdf_model.hpp"
 
 #include <fmt/format.h>
 
@@ -18,23 +19,33 @@ namespace {
 /// Random configurations the written file is compared on.
 constexpr int kCheckConfigurations = 1000;
 
+/// The written text read back as the model it describes.
+Model read_back(const std::string& text, ExportFormat format, const std::string& out) {
+  if (format != ExportFormat::urdf) return parse_model_json(text, out);
+  return parse_urdf(text, out, {.base_link = "link_0", .tip_link = "tool", .package_path = {}}).model;
+}
+
 }  // namespace
 
 void add_export_command(CLI::App& app, ExportCommandOptions& o) {
-  CLI::App* c = app.add_subcommand("export", "Write a model (calibrated.json) as a DH or MDH table or as POE screw axes");
-  c->add_option("--model", o.model, "Model file (calibrated.json) or built-in robot")->required();
+  CLI::App* c = app.add_subcommand("export", "Write a model (calibrated.json) as a DH or MDH table, POE screw axes or a URDF");
+  c->add_option("--model,--robot", o.model, "Model file (calibrated.json), URDF or built-in robot")->required();
+  add_urdf_options(*c, o.urdf);
   const auto& names = export_format_names();
-  c->add_option("--format", o.format, "dh, mdh (nearest table; what it cannot represent is reported) or poe")
+  c->add_option("--format", o.format,
+                "dh, mdh (nearest table; what it cannot represent is reported), poe, or urdf (joint origins and axes "
+                "that reproduce the model's kinematics; base link link_0, tip link tool)")
       ->check(CLI::IsMember(std::vector<std::string>(names.begin(), names.end())))
       ->capture_default_str();
-  c->add_option("--out", o.out, "Model file (JSON) to write")->required();
+  c->add_option("--out", o.out, "File to write (JSON model, or URDF)")->required();
 }
 
 int run_export(const ExportCommandOptions& o) {
-  const Model model = load_robot(o.model);
-  const ModelExport e = export_model(model, *parse_export_format(o.format));
+  const Model model = load_robot(o.model, o.urdf);
+  const ExportFormat format = *parse_export_format(o.format);
+  const ModelExport e = export_model(model, format);
   // The check reads what is written, not the table in memory.
-  const ExportResidual r = compare_models(model, parse_model_json(e.text, o.out), kCheckConfigurations, 1);
+  const ExportResidual r = compare_models(model, read_back(e.text, format, o.out), kCheckConfigurations, 1);
   for (std::size_t i = 0; i < e.unrepresented_angle.size(); ++i)
     if (std::abs(e.unrepresented_angle[i]) > 0)
       fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2, o.format,

@@ -1,6 +1,8 @@
-// `poecal export`: a (calibrated) model as a DH or MDH table or as POE screw
-// axes, checked by loading the written file back.
+// `poecal export`: a (calibrated) model as a DH or MDH table, as POE screw
+// axes or as a URDF, checked by loading the written file back.
 #pragma once
+
+#include "robot_option.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -9,7 +11,8 @@
 namespace poecal::app {
 
 struct ExportCommandOptions {
-  std::string model;  // calibrated.json, any model file or a built-in robot
+  std::string model;  // calibrated.json, any model file, a URDF or a built-in robot
+  UrdfChainOptions urdf;
   std::string format = "poe";
   std::string out;
 };

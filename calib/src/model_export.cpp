@@ -3,6 +3,7 @@
 #include "poecal/calib/model_file.hpp"
 #include "poecal/calib/random.hpp"
 #include "poecal/calib/simulation.hpp"
+#include "poecal/calib/urdf_export.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -97,7 +98,7 @@ double robot_size(const Model& model) {
 
 /// In the order of ExportFormat.
 const std::vector<std::string_view>& export_format_names() {
-  static const std::vector<std::string_view> names{"dh", "mdh", "poe"};
+  static const std::vector<std::string_view> names{"dh", "mdh", "poe", "urdf"};
   return names;
 }
 
@@ -176,6 +177,7 @@ ModelExport export_model(const Model& model, ExportFormat format) {
   ModelExport out;
   Model written = model;
   switch (format) {
+    case ExportFormat::urdf: out.text = model_to_urdf(model); return out;
     case ExportFormat::poe: written.dh.reset(); break;
     case ExportFormat::dh:
     case ExportFormat::mdh: {

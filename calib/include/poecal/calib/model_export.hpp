@@ -14,7 +14,7 @@ namespace poecal {
 
 /// The formats of `poecal export`; further formats (URDF) add an entry here
 /// and a case in export_model.
-enum class ExportFormat { dh, mdh, poe };
+enum class ExportFormat { dh, mdh, poe, urdf };
 std::optional<ExportFormat> parse_export_format(std::string_view name);
 const std::vector<std::string_view>& export_format_names();
 
@@ -44,7 +44,8 @@ struct ExportResidual {
 
 ExportResidual compare_models(const Model& original, const Model& exported, int configurations, std::uint64_t seed);
 
-/// The model as a JSON model file of the format (DESIGN.md, Robots).
+/// The model as a JSON model file of the format (DESIGN.md, Robots), or as a
+/// URDF (urdf_export.hpp).
 struct ModelExport {
   std::string text;
   std::vector<double> unrepresented_angle;  // dh, mdh: as in DhFit; empty for poe
