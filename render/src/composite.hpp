@@ -9,7 +9,7 @@
 #include "poecal/render/renderer.hpp"
 
 #include <cstdint>
-#include <memory>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -49,24 +49,34 @@ class TileMask {
   std::vector<std::uint8_t> marked_;
 };
 
-/// Storage that is not zeroed: a frame-sized layer is written and read only in
-/// its marked tiles, and zeroing (then faulting in) all of it cost more than
+/// Frame-sized storage that is not zeroed and sits in huge pages where the
+/// kernel has them: a layer is written and read only in its marked tiles, and
+/// zeroing all of it, then taking a page fault per 4 KiB, cost more than
 /// drawing on these virtual machines.
+class LargeBuffer {
+ public:
+  LargeBuffer() = default;
+  LargeBuffer(LargeBuffer&& o) noexcept : data_(std::exchange(o.data_, nullptr)), bytes_(std::exchange(o.bytes_, 0)) {}
+  LargeBuffer& operator=(LargeBuffer&& o) noexcept;
+  ~LargeBuffer();
+  void reserve(std::size_t bytes);
+  void* data() { return data_; }
+  const void* data() const { return data_; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
+
 template <class T>
 class UninitializedBuffer {
  public:
-  void reserve(std::size_t n) {
-    if (n > capacity_) {
-      data_.reset(new T[n]);  // default-initialised: not zeroed
-      capacity_ = n;
-    }
-  }
-  T* data() { return data_.get(); }
-  const T* data() const { return data_.get(); }
+  void reserve(std::size_t n) { storage_.reserve(n * sizeof(T)); }
+  T* data() { return static_cast<T*>(storage_.data()); }
+  const T* data() const { return static_cast<const T*>(storage_.data()); }
 
  private:
-  std::unique_ptr<T[]> data_;
-  std::size_t capacity_ = 0;
+  LargeBuffer storage_;
 };
 
 /// One resolved layer: premultiplied RGBA and window depth over the whole

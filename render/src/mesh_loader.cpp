@@ -78,9 +78,15 @@ TriangleMesh load_mesh(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) throw_input_error(path.string(), 0, "", "no such mesh file");
   if (std::filesystem::is_directory(path, ec)) throw_input_error(path.string(), 0, "", "is a directory, expected a mesh file");
 
-  Assimp::Importer importer;
+  // One importer per thread: making one registers every format's reader and
+  // every post-processing step, which cost more than reading a robot's meshes.
+  static thread_local Assimp::Importer importer;
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kSmoothingAngleDegrees);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  struct FreeScene {
+    Assimp::Importer& importer;
+    ~FreeScene() { importer.FreeScene(); }
+  } free_scene{importer};
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                          aiProcess_PreTransformVertices | aiProcess_SortByPType | aiProcess_FindDegenerates);
