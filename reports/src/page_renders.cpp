@@ -7,7 +7,6 @@
 #include "theme.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 namespace poecal::reports {
 
@@ -18,26 +17,10 @@ constexpr double kTitleRoom = 15;
 constexpr double kLegendRoom = 14;
 constexpr double kCaptionRoom = 34;
 constexpr double kAspect = 0.75;  // the renders' 1280 x 960
-constexpr double kSwatch = 7;
-
-/// "#rrggbb" to a colour; grey when it is not one.
-Color parse_hex(const std::string& hex) {
-  if (hex.size() != 7 || hex[0] != '#') return theme::kMuted;
-  const long v = std::strtol(hex.c_str() + 1, nullptr, 16);
-  return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0};
-}
 
 double wide_height() { return kTitleRoom + theme::kFigureWidth * kAspect + kLegendRoom + kCaptionRoom; }
 double half_width() { return (theme::kFigureWidth - kGap) / 2; }
 double half_height() { return kTitleRoom + half_width() * kAspect; }
-
-void draw_legend(Canvas& canvas, Point at, const std::vector<ColorKey>& legend) {
-  for (const ColorKey& e : legend) {
-    canvas.fill_rect({at.x, at.y + 1.5, kSwatch, kSwatch}, parse_hex(e.color));
-    const Size s = canvas.text({at.x + kSwatch + 3, at.y}, e.label, {.size = theme::kCaptionFont});
-    at.x += kSwatch + 3 + s.w + 12;
-  }
-}
 
 /// The image at `width` from the top left of `cell`, then legend and caption
 /// below it (`beside` false) or to its right.
@@ -45,7 +28,7 @@ void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, co
   canvas.text({cell.x, cell.y}, image.title, {.size = theme::kPanelTitleFont, .bold = true});
   const Rect used = canvas.image({cell.x, cell.y + kTitleRoom, width, width * kAspect}, image.png);
   const Point text = beside ? Point{used.right() + kGap, used.y} : Point{cell.x, used.bottom() + 3};
-  draw_legend(canvas, text, image.legend);
+  draw_color_keys(canvas, text, image.legend);
   canvas.text({text.x, text.y + kLegendRoom}, image.caption,
               {.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = cell.right() - text.x});
 }

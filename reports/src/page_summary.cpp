@@ -118,7 +118,8 @@ void draw_section(Canvas& canvas, double y, const std::string& text) {
 }
 
 void draw_overlay(Canvas& canvas, const std::vector<ReportImage>& images, double top) {
-  const Rect box{0, top, theme::kFigureWidth, kHeight - top - 24};
+  constexpr double kLegendRoom = 14;
+  const Rect box{0, top, theme::kFigureWidth, kHeight - top - 24 - kLegendRoom};
   if (images.empty()) {
     draw_note(canvas, box, "No render: the renders of the nominal, actual and calibrated robot appear here "
                            "when the render step supplies them.");
@@ -127,8 +128,9 @@ void draw_overlay(Canvas& canvas, const std::vector<ReportImage>& images, double
   const Rect used = canvas.image(box, images.front().png);
   const TextStyle caption{.size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center,
                           .wrap_width = theme::kFigureWidth};
-  canvas.text({theme::kFigureWidth / 2, used.bottom() + 4}, images.front().title + ". " + images.front().caption,
-              caption);
+  draw_color_keys(canvas, {used.x, used.bottom() + 3}, images.front().legend);
+  canvas.text({theme::kFigureWidth / 2, used.bottom() + 3 + kLegendRoom},
+              images.front().title + ". " + images.front().caption, caption);
 }
 
 }  // namespace

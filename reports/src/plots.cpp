@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace poecal::reports {
 
@@ -131,6 +132,25 @@ void draw_note(Canvas& canvas, const Rect& area, const std::string& text) {
   const TextStyle style{.size = theme::kBodyFont, .italic = true, .color = theme::kMuted, .h = Align::center,
                         .v = Align::center, .wrap_width = area.w - 20};
   canvas.text({area.x + area.w / 2, area.y + area.h / 2}, text, style);
+}
+
+namespace {
+
+Color parse_hex(const std::string& hex) {
+  if (hex.size() != 7 || hex[0] != '#') return theme::kMuted;
+  const long v = std::strtol(hex.c_str() + 1, nullptr, 16);
+  return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0};
+}
+
+}  // namespace
+
+void draw_color_keys(Canvas& canvas, Point at, const std::vector<ColorKey>& keys) {
+  constexpr double kSwatch = 7;
+  for (const ColorKey& k : keys) {
+    canvas.fill_rect({at.x, at.y + 1.5, kSwatch, kSwatch}, parse_hex(k.color));
+    const Size s = canvas.text({at.x + kSwatch + 3, at.y}, k.label, {.size = theme::kCaptionFont});
+    at.x += kSwatch + 3 + s.w + 12;
+  }
 }
 
 }  // namespace poecal::reports

@@ -4,6 +4,7 @@
 
 #include "axes.hpp"
 #include "canvas.hpp"
+#include "poecal/reports/result_data.hpp"
 
 #include <string>
 #include <vector>
@@ -54,6 +55,10 @@ enum class Corner { top_left, top_right, bottom_right, above };  // above: one r
 
 /// A framed legend in a corner of the plot rectangle, or a row above it.
 void draw_legend(Canvas& canvas, const Rect& plot, Corner corner, const std::vector<LegendEntry>& entries);
+
+/// A row of colour swatches with their labels from `at` (a render's legend,
+/// colours as "#rrggbb"; grey for one that is not).
+void draw_color_keys(Canvas& canvas, Point at, const std::vector<ColorKey>& keys);
 
 /// A centred grey note where a plot would be (no data for it).
 void draw_note(Canvas& canvas, const Rect& area, const std::string& text);
