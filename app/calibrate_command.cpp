@@ -68,12 +68,14 @@ std::string hex_color(render::Role role) {
 /// A render that fails costs the figures, not the calibration.
 std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResult& result,
                                                 const MeasurementSet& calibration, const MeasurementSet* verification,
-                                                const Model* actual) {
+                                                const Model* actual,
+                                                std::future<std::unique_ptr<render::Renderer>>& prepared) {
   std::vector<reports::ReportImage> images;
   try {
     const MeasurementSet& shown = verification ? *verification : calibration;
     const SetReport& errors = verification ? *result.verification : result.calibration;
-    for (const render::RenderedFigure& f : render_result_figures(result, shown, errors, actual)) {
+    const std::unique_ptr<render::Renderer> renderer = prepared.get();
+    for (const render::RenderedFigure& f : render_result_figures(result, shown, errors, actual, renderer.get())) {
       const std::string file = "figures/" + f.name + ".png";
       dir.write(file, f.png);
       std::vector<ColorKey> legend;
@@ -119,10 +121,13 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
                         RegistrationMode registration) {
   print_joint_limit_warnings(stderr, calibration, nominal);
   if (verification) print_joint_limit_warnings(stderr, *verification, nominal);
+  // the renderer gets ready on the other core while the calibration runs
+  std::future<std::unique_ptr<render::Renderer>> renderer;
+  if (output.render) renderer = prepare_renderer(nominal);
   CalibrationResult result = calibrate_registered(nominal, calibration, verification, options, registration);
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
-  if (output.render) images = write_renders(dir, result, calibration, verification, output.actual);
+  if (output.render) images = write_renders(dir, result, calibration, verification, output.actual, renderer);
   const std::string result_json = result_to_json(result);
   dir.write("result.json", result_json);
   dir.write("calibrated.json", model_to_json(result.calibrated));

@@ -15,17 +15,27 @@ std::size_t representative_pose(const SetReport& set) {
 }
 
 std::vector<render::RenderedFigure> render_result_figures(const CalibrationResult& result, const MeasurementSet& shown,
-                                                          const SetReport& shown_errors, const Model* actual) {
+                                                          const SetReport& shown_errors, const Model* actual,
+                                                          render::Renderer* renderer) {
   const std::size_t k = representative_pose(shown_errors);
   const Eigen::VectorXd q = shown.joints.col(static_cast<Eigen::Index>(k));
   render::FigureOptions options;
   options.calibrated_eta = &result.identification.eta;
   options.side_by_side = false;  // a frame less: the overlay already shows all three
+  options.renderer = renderer;
   if (!actual) {
     options.measured_position = shown.poses[k].p;
     if (shown.has_orientation()) options.measured_orientation = shown.poses[k].R;
   }
   return render::render_calibration_figures(result.nominal, actual, result.calibrated, q, 0.0, options);
+}
+
+std::future<std::unique_ptr<render::Renderer>> prepare_renderer(Model nominal) {
+  return std::async(std::launch::async, [nominal = std::move(nominal)] {
+    auto renderer = std::make_unique<render::Renderer>();
+    render::prepare_calibration_figures(*renderer, nominal);
+    return renderer;
+  });
 }
 
 }  // namespace poecal::app

@@ -111,15 +111,17 @@ std::uint32_t to_argb(const std::array<float, 4>& c) {
 }
 
 /// One tile's pixels, blending the given layers.
-void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile, int width, int height,
-                    const Linearize& distance, float bg, Image& image) {
+void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile, const Linearize& distance, float bg,
+                    Image& image) {
+  const int width = image.width, height = image.height;
   std::array<Fragment, kMaxLayers> fragments{};
   for (int y = tile.y0; y < tile.y1; ++y) {
     std::uint32_t* row = image.pixels.data() + static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width);
     for (int x = tile.x0; x < tile.x1; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
       std::size_t n = 0;
       for (const LayerPixels* layer : layers) {
+        const std::size_t i =
+            static_cast<std::size_t>(y - layer->row0) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
         const std::uint8_t* rgba = layer->rgba.data() + 4 * i;
         if (rgba[3] == 0) continue;
         const Fragment f{distance(layer->depth.data()[i]), rgba};
@@ -142,25 +144,36 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
 
 }  // namespace
 
-Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,
-                       Background background) {
-  const Linearize distance(range);
+Image background_image(int width, int height, Background background) {
   const float bg = background == Background::white ? 1.0f : 0.0f;
   Image image(width, height);
   std::fill(image.pixels.begin(), image.pixels.end(), to_argb({bg, bg, bg, bg}));
-  if (layers.empty()) return image;
+  return image;
+}
+
+void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
+                    Image& image) {
+  if (layers.empty()) return;
+  const Linearize distance(range);
+  const float bg = background == Background::white ? 1.0f : 0.0f;
   const TileMask& grid = layers.front().tiles;
   std::array<const LayerPixels*, kMaxLayers> present{};
-  for (int ty = 0; ty < grid.tiles_y(); ++ty)
+  for (int ty = y0 / TileMask::kTile; ty < std::min(grid.tiles_y(), (y1 + TileMask::kTile - 1) / TileMask::kTile); ++ty)
     for (int tx = 0; tx < grid.tiles_x(); ++tx) {
       std::size_t n = 0;
       for (const LayerPixels& layer : layers)
         if (n < present.size() && layer.tiles.marked(tx, ty)) present[n++] = &layer;
       if (n == 0) continue;
-      const Rect tile{tx * TileMask::kTile, ty * TileMask::kTile, std::min((tx + 1) * TileMask::kTile, width),
-                      std::min((ty + 1) * TileMask::kTile, height)};
-      composite_tile({present.data(), n}, tile, width, height, distance, bg, image);
+      const Rect tile{tx * TileMask::kTile, ty * TileMask::kTile, std::min((tx + 1) * TileMask::kTile, image.width),
+                      std::min((ty + 1) * TileMask::kTile, std::min(y1, image.height))};
+      composite_tile({present.data(), n}, tile, distance, bg, image);
     }
+}
+
+Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,
+                       Background background) {
+  Image image = background_image(width, height, background);
+  composite_rows(layers, 0, height, range, background, image);
   return image;
 }
 

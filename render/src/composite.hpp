@@ -79,10 +79,13 @@ class UninitializedBuffer {
   LargeBuffer storage_;
 };
 
-/// One resolved layer: premultiplied RGBA and window depth over the whole
-/// frame, rows bottom up as glReadPixels gives them, valid in marked tiles.
+/// One resolved layer: premultiplied RGBA and window depth of frame rows
+/// from `row0` on (a band of the frame, or all of it), rows bottom up as
+/// glReadPixels gives them, valid in the marked tiles of those rows. The
+/// mask covers the whole frame.
 struct LayerPixels {
   TileMask tiles;
+  int row0 = 0;
   UninitializedBuffer<std::uint8_t> rgba;
   UninitializedBuffer<float> depth;
 };
@@ -97,9 +100,17 @@ struct DepthRange {
 /// tiny depth differences would otherwise stripe them pixel by pixel.
 inline constexpr double kCoincidentDepth = 3e-3;
 
-/// Per pixel, the layers sorted by distance, nearest first, a later layer in
-/// front of an earlier one that it coincides with; blended front to back over
-/// the background.
+/// A frame of the background alone.
+Image background_image(int width, int height, Background background);
+
+/// Per pixel of frame rows [y0, y1) (whole tile rows, y up), the layers sorted
+/// by distance, nearest first, a later layer in front of an earlier one that
+/// it coincides with; blended front to back over the background, into `image`
+/// (a background_image). The layers hold those rows.
+void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
+                    Image& image);
+
+/// composite_rows over the whole frame.
 Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,
                        Background background);
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace poecal::render {
 
@@ -118,6 +119,20 @@ std::string comparison_caption(const Model& nominal, const Comparison& c, const 
   return text;
 }
 
+void prepare_calibration_figures(Renderer& renderer, const Model& nominal, const FigureOptions& options) {
+  // the nominal twice, see-through, and a measured marker: every mesh, the
+  // triads, the sphere and the overlay's state
+  Comparison c;
+  c.calibrated = &nominal;
+  c.measured_position = forward_kinematics(nominal, Eigen::VectorXd::Zero(nominal.dof())).p;
+  c.measured_orientation = Mat3::Identity();
+  RenderOptions ro;
+  ro.width = options.width;
+  ro.height = options.height;
+  ro.background = options.background;
+  renderer.prepare(comparison_scene(nominal, c, Eigen::VectorXd::Zero(nominal.dof()), 1), ro);
+}
+
 std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, const Model* actual,
                                                        const Model& calibrated, const Eigen::VectorXd& q,
                                                        double magnify, const FigureOptions& options) {
@@ -141,7 +156,8 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
   const std::array<Spec, 3> specs{{{"robot_overlay_iso", "Nominal, actual and calibrated robot", View::iso, Layout::overlay},
                                    {"robot_overlay_tool", "Tool close-up", View::tool, Layout::overlay},
                                    {"robot_side_by_side", "Side by side", View::iso, Layout::side_by_side}}};
-  Renderer renderer;
+  std::optional<Renderer> own;
+  Renderer& renderer = options.renderer ? *options.renderer : own.emplace();
   std::vector<RenderedFigure> figures;
   for (const Spec& s : specs) {
     if (s.layout == Layout::side_by_side && !options.side_by_side) continue;

@@ -70,6 +70,8 @@ OsMesaContext::~OsMesaContext() {
   if (context_) osmesa().destroy(context_);
 }
 
+void OsMesaContext::release() { osmesa().make_current(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
+
 void OsMesaContext::make_current() {
   if (!osmesa().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
     throw RenderError("cannot make the OSMesa OpenGL context current");

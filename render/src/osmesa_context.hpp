@@ -18,6 +18,8 @@ class OsMesaContext {
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
   void make_current();
+  /// No context is current on the calling thread afterwards.
+  static void release();
   std::string description() const { return description_; }
 
  private:

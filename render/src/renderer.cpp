@@ -1,9 +1,12 @@
-// One frame: each layer (a robot; the triads and markers) is drawn opaque
-// into a multisampled colour + depth target, resolved and read back; then
-// the layers are sorted per pixel by depth and blended front to back
-// (composite.hpp). Robots are thus see-through against each other in the
-// right depth order, yet never show their own hidden faces, and the result
-// does not depend on the drawing order.
+// One frame, in bands of rows: each layer (a robot; the triads and markers)
+// is drawn opaque into a band-sized multisampled colour + depth target,
+// resolved and read back; then the band's layers are sorted per pixel by depth
+// and blended front to back (composite.hpp). Robots are thus see-through
+// against each other in the right depth order, yet never show their own
+// hidden faces, and the result does not depend on the drawing order. Bands
+// keep the targets at a quarter of a frame: llvmpipe zeroes every target it
+// allocates, and at 4 samples a whole 1280x960 frame's took a fifth of the
+// first frame's time.
 #include "poecal/render/renderer.hpp"
 
 #include "composite.hpp"
@@ -24,6 +27,13 @@ namespace poecal::render {
 namespace {
 
 constexpr int kWantedSamples = 4;
+/// Rows per band: whole tiles, so that a band's tiles are the frame's.
+constexpr int kDefaultBandRows = 8 * TileMask::kTile;
+
+int band_rows(int wanted) {
+  if (wanted <= 0) return kDefaultBandRows;
+  return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
+}
 
 Eigen::Matrix4d look_at(const Camera& c) {
   const Vec3 f = (c.target - c.eye).normalized();
@@ -76,8 +86,9 @@ void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_
   }
 }
 
-/// A multisampled colour + depth target that every layer is drawn into, and
-/// its resolved single-sample copy that is read back; kept while the size stays.
+/// A multisampled colour + depth target of one band that every layer is drawn
+/// into, and its resolved single-sample copy that is read back; kept while the
+/// size stays.
 struct Targets {
   int width = 0, height = 0, samples = 0;
   GlRenderbuffer ms_color, ms_depth, color, depth;
@@ -98,7 +109,7 @@ struct Targets {
 
   /// Averages the samples of colour (premultiplied, so edges keep their
   /// coverage) and keeps one sample of depth, which only orders the layers;
-  /// then reads both back, in the layer's marked tiles only.
+  /// then reads both back, in the layer's marked tiles only (in band rows).
   void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles) {
     const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     layer.rgba.reserve(4 * pixels);
@@ -139,8 +150,6 @@ struct Targets {
   }
 };
 
-/// llvmpipe clears a whole target as a cheap tile operation, but a scissored
-/// clear is drawn pixel by pixel: worth it only for small rectangles.
 constexpr double kScissoredClearFraction = 0.25;
 
 }  // namespace
@@ -172,8 +181,10 @@ struct Renderer::Impl {
     max_size = size;
   }
 
-  Image render_panel(const DrawList& list, const Camera& camera, int width, int height, Background background);
+  Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
   void draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
+  void draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
+                       const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
 };
 
 void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
@@ -206,47 +217,86 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
   }
 }
 
+namespace {
+
+/// The rectangles that fall in rows [y0, y1), moved down by y0.
+std::vector<Rect> band_rectangles(const std::vector<Rect>& frame, int y0, int y1) {
+  std::vector<Rect> band;
+  for (const Rect& r : frame)
+    if (r.y1 > y0 && r.y0 < y1) band.push_back({r.x0, std::max(r.y0, y0) - y0, r.x1, std::min(r.y1, y1) - y0});
+  return band;
+}
+
+}  // namespace
+
 Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, int width, int height,
-                                   Background background) {
+                                   const RenderOptions& options) {
   const std::size_t layers = list.layers.size();
   if (layers > static_cast<std::size_t>(kMaxLayers))
     throw InputError(fmt::format("a render shows at most {} robots, not {}", kMaxLayers - 1, layers - 1));
-  targets.ensure(width, height, samples);
+  const int band = std::min(height, band_rows(options.band_rows));
+  const Background background = options.background;
+  targets.ensure(width, band, samples);
   const Eigen::Matrix4d view = look_at(camera);
   const Eigen::Matrix4d projection = perspective(camera, static_cast<double>(width) / height);
+  const DepthRange range{camera.near, camera.far};
 
-  glViewport(0, 0, width, height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glEnable(GL_MULTISAMPLE);
-  const GLfloat clear_color[] = {0, 0, 0, 0};
-  const GLfloat clear_depth = 1;
   layer_pixels.resize(layers);
+  std::vector<std::vector<Rect>> rectangles(layers);
   for (std::size_t l = 0; l < layers; ++l) {
-    LayerPixels& pixels = layer_pixels[l];
-    mark_tiles(list.layers[l], projection * view, width, height, pixels.tiles);
-    const std::vector<Rect> rectangles = pixels.tiles.rectangles();
-    if (rectangles.empty()) continue;
-    const Rect r = bounding(rectangles);
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.ms_fbo.get());
-    glScissor(r.x0, r.y0, r.width(), r.height());
-    if (static_cast<double>(r.width()) * r.height() < kScissoredClearFraction * width * height) glEnable(GL_SCISSOR_TEST);
-    glClearBufferfv(GL_COLOR, 0, clear_color);
-    glClearBufferfv(GL_DEPTH, 0, &clear_depth);
-    glEnable(GL_SCISSOR_TEST);
-    draw_layer(list.layers[l], view, projection);
-    glDisable(GL_SCISSOR_TEST);
-    targets.resolve_into(pixels, rectangles);
+    mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles);
+    rectangles[l] = layer_pixels[l].tiles.rectangles();
+  }
+  Image image = background_image(width, height, background);
+  for (int y0 = 0; y0 < height; y0 += band) {
+    const int y1 = std::min(height, y0 + band);
+    glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
+    for (std::size_t l = 0; l < layers; ++l) {
+      LayerPixels& pixels = layer_pixels[l];
+      pixels.row0 = y0;
+      const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
+      if (in_band.empty()) continue;
+      draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
+      targets.resolve_into(pixels, in_band);
+    }
+    composite_rows(layer_pixels, y0, y1, range, background, image);
   }
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
-  return composite_layers(layer_pixels, width, height, {camera.near, camera.far}, background);
+  return image;
+}
+
+/// Clears the band's target (llvmpipe clears a whole target as a cheap tile
+/// operation, but a scissored clear pixel by pixel: scissored only when the
+/// rectangle is small) and draws the layer into `r`.
+void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
+                                     const Eigen::Matrix4d& projection, const Rect& r, int band_pixels) {
+  const GLfloat clear_color[] = {0, 0, 0, 0};
+  const GLfloat clear_depth = 1;
+  glBindFramebuffer(GL_FRAMEBUFFER, targets.ms_fbo.get());
+  glScissor(r.x0, r.y0, r.width(), r.height());
+  if (static_cast<double>(r.width()) * r.height() < kScissoredClearFraction * band_pixels) glEnable(GL_SCISSOR_TEST);
+  glClearBufferfv(GL_COLOR, 0, clear_color);
+  glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+  glEnable(GL_SCISSOR_TEST);
+  draw_layer(items, view, projection);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
+
+void Renderer::prepare(const Scene& scene, const RenderOptions& options) {
+  RenderOptions band = options;
+  band.height = std::min(options.height, band_rows(options.band_rows));
+  render(scene, band);
+  OsMesaContext::release();
+}
 
 std::string Renderer::description() const { return impl_->context.description(); }
 
@@ -263,7 +313,7 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
 
   if (options.layout == Layout::overlay || scene.robots.size() < 2) {
     const Camera camera = frame_points(framed, options.view, static_cast<double>(width) / height);
-    return impl_->render_panel(all, camera, width, height, options.background);
+    return impl_->render_panel(all, camera, width, height, options);
   }
 
   // Side by side: one opaque robot per panel, every panel with the same camera.
@@ -283,7 +333,7 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
     const DrawList list = build_draw_list(one, impl_->meshes);
     const int x0 = i * panel_width;
     const int w = i + 1 == panels ? width - x0 : panel_width;
-    const Image panel = impl_->render_panel(list, camera, w, height, options.background);
+    const Image panel = impl_->render_panel(list, camera, w, height, options);
     for (int y = 0; y < height; ++y)
       std::copy_n(panel.pixels.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
                   image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * width + x0);

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace poecal::render {
@@ -193,6 +194,20 @@ TEST(Images, SameSceneGivesTheSameBytes) {
   EXPECT_EQ(encode_png(shared_renderer().render(scene, test_options())), first);
 }
 
+// A frame is drawn in bands of rows; where they meet, nothing may show.
+TEST(Images, BandsDoNotChangeTheImage) {
+  const Scene scene = three_robot_scene();
+  RenderOptions whole = test_options();
+  whole.height = 2 * test::kTestHeight;
+  whole.band_rows = whole.height;
+  RenderOptions bands = whole;
+  bands.band_rows = 40;  // 64 rows: 8 bands, the last one short
+  const Image a = shared_renderer().render(scene, whole), b = shared_renderer().render(scene, bands);
+  EXPECT_LT(test::image_difference(a, b), 1e-4);
+  bands.layout = whole.layout = Layout::side_by_side;
+  EXPECT_LT(test::image_difference(shared_renderer().render(scene, whole), shared_renderer().render(scene, bands)), 1e-4);
+}
+
 TEST(Images, SizeAndBackgroundAreAsAsked) {
   RenderOptions o = test_options(View::front);
   o.width = 123;
@@ -241,6 +256,23 @@ TEST(Images, CalibrationFiguresArePngsWithTheFactorInTheCaption) {
     EXPECT_THAT(f.caption, HasSubstr("50 times larger"));
     EXPECT_EQ(f.magnification, 50);
   }
+}
+
+// prepared on one thread, drawn on another: the same figures, byte for byte
+TEST(Images, PreparedRendererDrawsTheSameFigures) {
+  const Model nominal = *builtin_robot("ur5");
+  const Model actual = load_model_file(kDemoActual);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.5);
+  FigureOptions o;
+  o.width = 160;
+  o.height = 300;  // two bands
+  const auto fresh = render_calibration_figures(nominal, &actual, actual, q, 50, o);
+  Renderer prepared;
+  std::thread([&] { prepare_calibration_figures(prepared, nominal, o); }).join();
+  o.renderer = &prepared;
+  const auto figures = render_calibration_figures(nominal, &actual, actual, q, 50, o);
+  ASSERT_EQ(figures.size(), fresh.size());
+  for (std::size_t i = 0; i < figures.size(); ++i) EXPECT_EQ(figures[i].png, fresh[i].png) << figures[i].name;
 }
 
 }  // namespace

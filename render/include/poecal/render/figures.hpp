@@ -62,7 +62,15 @@ struct FigureOptions {
   std::optional<Vec3> measured_position;
   std::optional<Mat3> measured_orientation;
   bool side_by_side = true;  // also the robots side by side (one more frame)
+  /// A renderer to draw with, prepared by prepare_calibration_figures; null:
+  /// a new one.
+  Renderer* renderer = nullptr;
 };
+
+/// What render_calibration_figures will need of `renderer` for robots drawn
+/// with the meshes of `nominal` (Renderer::prepare), while the calibration
+/// that they show is still running: on a thread of its own.
+void prepare_calibration_figures(Renderer& renderer, const Model& nominal, const FigureOptions& options = {});
 
 /// The report's renders at joint values q: the overlay in the iso view, the
 /// tool close-up, and the robots side by side. magnify <= 0 picks

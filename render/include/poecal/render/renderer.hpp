@@ -24,6 +24,9 @@ struct RenderOptions {
   View view = View::iso;
   Background background = Background::white;
   Layout layout = Layout::overlay;
+  /// Frame rows drawn per pass, rounded up to whole 32-pixel tiles; 0: 256.
+  /// Fewer rows, less memory, more passes; the image is the same.
+  int band_rows = 0;
 };
 
 /// Renders scenes. Creating one makes the GL context (a RenderError when
@@ -39,6 +42,14 @@ class Renderer {
   /// The same scene and options give the same pixels. Meshes that are missing
   /// or unreadable are an InputError naming the file.
   Image render(const Scene& scene, const RenderOptions& options);
+
+  /// Draws `scene` once, at the width of `options` and one band of its rows,
+  /// and keeps nothing of the picture: the meshes are then loaded, the
+  /// shaders compiled and the targets allocated, so that the first frame of
+  /// that width costs what the others do. Then leaves the context current on
+  /// no thread: this is meant for a thread of its own while there is other
+  /// work, and render() may follow on any thread.
+  void prepare(const Scene& scene, const RenderOptions& options);
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
   std::string description() const;
