@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <future>
 #include <optional>
 
 namespace poecal::render {
@@ -159,6 +160,8 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
   std::optional<Renderer> own;
   Renderer& renderer = options.renderer ? *options.renderer : own.emplace();
   std::vector<RenderedFigure> figures;
+  // each frame is encoded on another thread while the next one is drawn
+  std::vector<std::future<std::string>> pngs;
   for (const Spec& s : specs) {
     if (s.layout == Layout::side_by_side && !options.side_by_side) continue;
     RenderOptions ro;
@@ -177,9 +180,10 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
     f.legend = comparison_roles(c);
     f.width = ro.width;
     f.height = ro.height;
-    f.png = encode_png(renderer.render(scene, ro));
+    pngs.push_back(std::async(std::launch::async, [image = renderer.render(scene, ro)] { return encode_png(image); }));
     figures.push_back(std::move(f));
   }
+  for (std::size_t i = 0; i < figures.size(); ++i) figures[i].png = pngs[i].get();
   return figures;
 }
 
