@@ -10,10 +10,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_executable(poecal
   main.cpp
   calibrate_command.cpp
+  compare_command.cpp
   compensate_command.cpp
   export_command.cpp
   plan_command.cpp
   sigma_option.cpp
+  noise_option.cpp
+  study_progress.cpp
   demo_command.cpp
   export_command.cpp
   simulate_command.cpp

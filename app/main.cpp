@@ -2,6 +2,7 @@
 // main parses the command line and maps failures to exit codes (DESIGN.md):
 // 0 ok, 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
 #include "commands.hpp"
+#include "compare_command.hpp"
 #include "compensate_command.hpp"
 #include "export_command.hpp"
 #include "plan_command.hpp"
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   add_plan_command(app, plan);
   ExportCommandOptions export_options;
   add_export_command(app, export_options);
+  CompareOptions compare;
+  add_compare_command(app, compare);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("compensate")) return run_compensate(compensate);
     if (app.got_subcommand("plan")) return run_plan(plan);
     if (app.got_subcommand("export")) return run_export(export_options);
+    if (app.got_subcommand("compare")) return run_compare(compare);
   } catch (const poecal::UsageError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kUsage;

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "noise_option.hpp"
 #include "output.hpp"
 
 #include "poecal/calib/model_file.hpp"
@@ -16,18 +17,8 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o) {
   add_urdf_options(*c, o.urdf);
   c->add_option("--kind", o.kind, "pose, smr3 or point")->check(CLI::IsMember({"pose", "smr3", "point"}))->capture_default_str();
   c->add_option("--poses", o.poses, "Number of poses")->check(CLI::Range(1, 100000000))->capture_default_str();
-  c->add_option("--noise", o.noise,
-                "none, uniform:A,B (+-A m, +-B rad per axis), gauss:SP,SR (sigmas) or smr:S (per SMR coordinate)")
-      ->check(CLI::Validator(
-          [](std::string& s) {
-            try {
-              parse_noise(s, "");
-              return std::string();
-            } catch (const std::exception& e) {
-              return std::string(e.what());
-            }
-          },
-          "SPEC"))
+  c->add_option("--noise", o.noise, kNoiseHelp)
+      ->check(noise_validator())
       ->capture_default_str();
   c->add_option("--seed", o.seed, "Seed of the joint values and the noise")->capture_default_str();
   c->add_option("--actual-seed", o.actual_seed, "Seed of the actual robot's kinematic errors")->capture_default_str();

@@ -11,6 +11,9 @@ add_library(poecal_calib
   src/joint_limits.cpp
   src/least_squares.cpp
   src/measurement_csv.cpp
+  src/method_study.cpp
+  src/method_study_json.cpp
+  src/method_study_summary.cpp
   src/minimal_model.cpp
   src/model.cpp
   src/model_export.cpp

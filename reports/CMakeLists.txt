@@ -10,6 +10,11 @@ pkg_check_modules(POECAL_PNG REQUIRED IMPORTED_TARGET libpng zlib)
 add_library(poecal_reports
   src/axes.cpp
   src/canvas.cpp
+  src/compare_data.cpp
+  src/compare_figures.cpp
+  src/compare_plots.cpp
+  src/compare_report.cpp
+  src/compare_summary.cpp
   src/figures.cpp
   src/format.cpp
   src/page_convergence.cpp

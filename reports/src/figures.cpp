@@ -14,6 +14,34 @@ std::vector<Figure> report_figures(const ResultData& r, const std::vector<Report
           identifiability_figure(r),   renders_figure(images)};
 }
 
+void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f, int number, int pages) {
+  using namespace theme;
+  constexpr double kHeaderY = 34, kTitleY = 56, kFigureY = 92;
+  canvas.text({kMargin, kHeaderY}, header, {.size = 7.5, .color = kMuted});
+  canvas.line({kMargin, kHeaderY + 12}, {kPage.w - kMargin, kHeaderY + 12}, {kGrid, 0.6, {}});
+  canvas.text({kMargin, kTitleY}, fmt::format("{}. {}", number, f.title), {.size = 15, .bold = true});
+
+  canvas.save();
+  cairo_translate(canvas.cr(), kMargin, kFigureY);
+  f.draw(canvas);
+  canvas.restore();
+
+  if (!f.caption.empty())
+    canvas.text({kMargin, kFigureY + f.height + 12}, fmt::format("<b>Figure {}.</b> {}", number, f.caption),
+                {.size = kCaptionFont, .color = kText, .wrap_width = kFigureWidth, .markup = true});
+  canvas.text({kPage.w / 2, kPage.h - 30}, fmt::format("{} / {}", number, pages),
+              {.size = 7.5, .color = kMuted, .h = Align::center});
+}
+
+void add_figure_files(std::vector<ReportFile>& files, const std::vector<Figure>& figures, const ReportOptions& options) {
+  for (const Figure& f : figures) {
+    if (!f.write_file) continue;
+    const Size size{theme::kFigureWidth, f.height};
+    if (options.png) files.push_back({"figures/" + f.name + ".png", render_png(size, options.dpi, f.draw)});
+    if (options.svg) files.push_back({"figures/" + f.name + ".svg", render_svg(size, f.draw)});
+  }
+}
+
 std::vector<double> scaled(const std::vector<double>& values, double factor) {
   std::vector<double> out(values.size());
   std::transform(values.begin(), values.end(), out.begin(), [factor](double v) { return v * factor; });

@@ -32,6 +32,13 @@ Figure parameters_figure(const ResultData& r);
 Figure identifiability_figure(const ResultData& r);
 Figure renders_figure(const std::vector<ReportImage>& images);
 
+/// A report page: running header, numbered title, the figure, its caption
+/// ("Figure N."), the page number "N / pages".
+void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& figure, int number, int pages);
+
+/// figures/NAME.png (and .svg) of each figure that has a file.
+void add_figure_files(std::vector<ReportFile>& files, const std::vector<Figure>& figures, const ReportOptions& options);
+
 /// The eight pages in order.
 std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportImage>& images);
 

@@ -18,3 +18,10 @@ poecal_add_test(app_cli_urdf_tests
   LIBS fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
 target_compile_definitions(app_cli_urdf_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
 add_dependencies(app_cli_urdf_tests poecal)
+
+# `poecal compare`: files, agreement with simulate + calibrate, reruns, bad input.
+poecal_add_test(app_compare_tests
+  SOURCES test_compare.cpp cli_support.cpp
+  LIBS fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
+target_compile_definitions(app_compare_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
+add_dependencies(app_compare_tests poecal)

@@ -17,6 +17,7 @@ poecal_add_test(calib_tests
     test_urdf_model.cpp
     test_urdf_export.cpp
     test_registration.cpp
-  LIBS poecal::calib GTest::gmock)
+    test_method_study.cpp
+  LIBS poecal::calib GTest::gmock nlohmann_json::nlohmann_json)
 # The baselines' models are internal to the library; their tests read them directly.
 target_include_directories(calib_tests PRIVATE ${PROJECT_SOURCE_DIR}/calib/src)
