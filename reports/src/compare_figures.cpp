@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace poecal::reports {
@@ -25,40 +26,85 @@ void add_range(std::vector<double>& values, const SpreadData& s) {
   values.push_back(s.max);
 }
 
-/// One line per method: the median over the trials after each iteration, its
-/// quartiles as a band.
+/// The iterations the convergence figure shows: up to the largest upper
+/// quartile of the methods' iteration counts (a few slow trials would
+/// otherwise stretch the axis with flat lines).
+int shown_iterations(const CompareData& c) {
+  double last = 1;
+  for (const MethodData& m : c.methods) last = std::max(last, std::ceil(m.iterations.q3));
+  return static_cast<int>(last);
+}
+
+/// Methods whose median histories agree to 1% at every shown iteration
+/// draw one line, labelled "tim = cm2 = ...": the baselines reach TIM's minimum.
+struct LineGroup {
+  const MethodData* first;
+  std::string label;
+};
+
+bool same_history(const std::vector<SpreadData>& a, const std::vector<SpreadData>& b, int last) {
+  constexpr double kSame = 1e-2;  // a line width at the panel's scale
+  for (int k = 0; k <= last; ++k) {
+    const auto at = [k](const std::vector<SpreadData>& h) { return h[std::min<std::size_t>(k, h.size() - 1)].median; };
+    if (a.empty() || b.empty() || std::abs(at(a) - at(b)) > kSame * std::abs(at(a))) return false;
+  }
+  return true;
+}
+
+std::vector<LineGroup> line_groups(const CompareData& c, int last) {
+  std::vector<LineGroup> groups;
+  for (const MethodData& m : c.methods) {
+    if (m.convergence_position.empty()) continue;  // failed in every trial
+    const auto same = [&](const LineGroup& g) {
+      return same_history(g.first->convergence_position, m.convergence_position, last) &&
+             (!c.has_orientation() || same_history(g.first->convergence_orientation, m.convergence_orientation, last));
+    };
+    const auto g = std::find_if(groups.begin(), groups.end(), same);
+    if (g == groups.end()) groups.push_back({&m, m.name});
+    else g->label += " = " + m.name;
+  }
+  return groups;
+}
+
+/// One line per group of methods: the median over the trials after each
+/// iteration, its quartiles as a band.
 void draw_convergence_panel(Canvas& canvas, const Rect& panel, const CompareData& c, bool orientation,
                             const std::string& title, const std::string& axis_title) {
   draw_panel_title(canvas, panel, title);
-  std::size_t longest = 1;
+  const int last = shown_iterations(c);
+  const std::vector<LineGroup> groups = line_groups(c, last);
+  const auto history_of = [orientation](const MethodData& m) -> const std::vector<SpreadData>& {
+    return orientation ? m.convergence_orientation : m.convergence_position;
+  };
+  if (groups.empty()) return draw_note(canvas, plot_area(panel), "Every method failed in every trial.");
   std::vector<double> all;
-  for (const MethodData& m : c.methods) {
-    const auto& history = orientation ? m.convergence_orientation : m.convergence_position;
-    longest = std::max(longest, history.size());
-    for (const SpreadData& s : history) all.insert(all.end(), {s.q1 * kToMilli, s.q3 * kToMilli});
-  }
-  const int last = static_cast<int>(longest) - 1;
+  for (const LineGroup& g : groups)
+    for (const SpreadData& s : history_of(*g.first)) all.insert(all.end(), {s.q1 * kToMilli, s.q3 * kToMilli});
+  const auto [lo, hi] = std::minmax_element(all.begin(), all.end());
+  constexpr double kLogRatio = 10;
+  const Scale y = *hi / *lo > kLogRatio ? Scale::nice_log(*lo, *hi) : Scale::nice_linear(*lo, *hi, false);
   const Axes axes(plot_area(panel),
                   {Scale::linear(-0.3, last + 0.3), "iteration (0: nominal model)", integer_ticks(0, last), false},
-                  {Scale::for_values(all, 10), axis_title, std::nullopt, true});
+                  {y, axis_title, std::nullopt, true});
   axes.draw_grid(canvas);
   std::vector<LegendEntry> legend;
-  for (const MethodData& m : c.methods) {
-    const auto& history = orientation ? m.convergence_orientation : m.convergence_position;
-    std::vector<double> x, lo, median, hi;
-    for (std::size_t k = 0; k < history.size(); ++k) {
-      x.push_back(static_cast<double>(k));
-      lo.push_back(history[k].q1 * kToMilli);
-      median.push_back(history[k].median * kToMilli);
-      hi.push_back(history[k].q3 * kToMilli);
+  for (const LineGroup& g : groups) {
+    const std::vector<SpreadData>& history = history_of(*g.first);
+    std::vector<double> x, q1, median, q3;
+    for (int k = 0; k <= last; ++k) {
+      const SpreadData& s = history[std::min<std::size_t>(static_cast<std::size_t>(k), history.size() - 1)];
+      x.push_back(k);
+      q1.push_back(s.q1 * kToMilli);
+      median.push_back(s.median * kToMilli);
+      q3.push_back(s.q3 * kToMilli);
     }
-    const Color color = method_color(m.name);
-    draw_band(canvas, axes, x, lo, hi, color);
-    draw_line_series(canvas, axes, {x, median, {color, 1.2, {}}, Marker::circle, 3.5});
-    legend.push_back({m.name, {color, 1.2, {}}, Marker::circle});
+    const Color color = method_color(g.first->name);
+    draw_band(canvas, axes, x, q1, q3, color);
+    draw_line_series(canvas, axes, {x, median, {color, 1.3, {}}, Marker::circle, 3.5});
+    legend.push_back({g.label, {color, 1.3, {}}, Marker::circle});
   }
   axes.draw_frame(canvas);
-  draw_legend(canvas, axes.plot(), Corner::top_right, legend);
+  if (!orientation) draw_legend(canvas, axes.plot(), Corner::top_right, legend);
 }
 
 /// Box plots per category; `reference` is drawn as a dashed line with its label.
@@ -124,8 +170,9 @@ std::optional<SpreadData> scaled_spread(const std::optional<SpreadData>& s, doub
 Figure compare_convergence_figure(const CompareData& c) {
   Figure f{"convergence", "Convergence", "", 2 * kPanelHeight + 10, {}, !c.methods.empty()};
   f.caption = fmt::format("RMS of the calibration set's errors after each update of the parameters: median over the "
-                          "{} trials (line) and quartiles (band); a trial that stopped earlier keeps its last value. "
-                          "Iteration 0 is the nominal model (the paper's Fig. 8).",
+                          "{} trials (line) and quartiles (band), up to the largest upper quartile of the iteration counts; "
+                          "a trial that stopped earlier keeps its last value. Methods whose medians agree to 1% share "
+                          "a line (\"tim = cm2\"). Iteration 0 is the nominal model (the paper's Fig. 8).",
                           c.trials);
   f.draw = [&c](Canvas& canvas) {
     const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
