@@ -18,7 +18,6 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kHeight = 340;
 constexpr const char* kDash = "\u2013";
 
 std::string noise_description(const CompareData& c) {
@@ -37,9 +36,15 @@ std::string ranking(const CompareData& c) {
     if (m.position_rms.count > 0) order.push_back(&m);
   std::stable_sort(order.begin(), order.end(),
                    [](auto* a, auto* b) { return a->position_rms.median < b->position_rms.median; });
+  // Methods equal to the digits shown are one entry: "tim = cm2 4.7531 mm".
+  std::vector<std::pair<std::string, std::string>> entries;  // names, value
+  for (const MethodData* m : order) {
+    const std::string value = format_mm(m->position_rms.median);
+    if (!entries.empty() && entries.back().second == value) entries.back().first += " = " + m->name;
+    else entries.emplace_back(m->name, value);
+  }
   std::string s;
-  for (const MethodData* m : order)
-    s += fmt::format("{}{} {} mm", s.empty() ? "" : ", ", m->name, format_mm(m->position_rms.median));
+  for (const auto& [names, value] : entries) s += fmt::format("{}{} {} mm", s.empty() ? "" : ", ", names, value);
   return s.empty() ? "no method succeeded" : s;
 }
 
@@ -102,7 +107,9 @@ Table method_table(const CompareData& c) {
 }  // namespace
 
 Figure compare_summary_figure(const CompareData& c) {
-  Figure f{"summary", "Summary", "", kHeight, {}, false};
+  // Room for the settings (a wrapped line now and then) and the table's rows.
+  const double height = 15.0 * static_cast<double>(info_rows(c).size() + 1) + 32 + 13.5 * static_cast<double>(c.methods.size() + 5);
+  Figure f{"summary", "Summary", "", height, {}, false};
   f.caption = fmt::format(
       "Verification RMS errors over the {} trials: median and quartiles; nominal is the uncalibrated model, floor "
       "the statistical floor (METHOD.md). / floor: median over the trials of the verification position RMS divided "
