@@ -62,16 +62,7 @@ std::vector<std::pair<std::string, std::string>> info_rows(const CompareData& c)
   return rows;
 }
 
-double draw_info(Canvas& canvas, const CompareData& c) {
-  const TextStyle key{.size = theme::kBodyFont, .color = theme::kMuted};
-  const TextStyle value{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth - 110};
-  double y = 0;
-  for (const auto& [k, v] : info_rows(c)) {
-    canvas.text({0, y}, k, key);
-    y += std::max(canvas.text({110, y}, v, value).h, 11.0) + 3;
-  }
-  return y;
-}
+double draw_info(Canvas& canvas, const CompareData& c) { return draw_key_values(canvas, info_rows(c)); }
 
 std::string median_cell(const std::optional<SpreadData>& s, double scale) {
   return s && s->count > 0 ? fmt::format("{:.4f}", s->median * scale) : kDash;

@@ -55,6 +55,17 @@ void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& text
   canvas.text({panel.x + 50, panel.y + 3}, text, style);
 }
 
+double draw_key_values(Canvas& canvas, const std::vector<std::pair<std::string, std::string>>& rows) {
+  const TextStyle key{.size = theme::kBodyFont, .color = theme::kMuted};
+  const TextStyle value{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth - 110};
+  double y = 0;
+  for (const auto& [k, v] : rows) {
+    canvas.text({0, y}, k, key);
+    y += std::max(canvas.text({110, y}, v, value).h, 11.0) + 3;
+  }
+  return y;
+}
+
 std::vector<Tick> integer_ticks(int first, int last, int offset_label) {
   const int span = std::max(1, last - first);
   int step = 1;

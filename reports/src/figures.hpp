@@ -11,6 +11,7 @@
 #include "poecal/reports/result_data.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace poecal::reports {
@@ -51,6 +52,8 @@ std::vector<double> scaled(const std::vector<double>& values, double factor);
 Rect panel_rect(double top, double height);
 /// "(a) Position error" above a panel's plot.
 void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& text);
+/// "Robot   kr500" rows: keys in grey, values wrapped beside them; returns the height used.
+double draw_key_values(Canvas& canvas, const std::vector<std::pair<std::string, std::string>>& rows);
 /// Integer ticks for iteration numbers or indices first..last, thinned to ~10.
 std::vector<Tick> integer_ticks(int first, int last, int offset_label = 0);
 

@@ -74,16 +74,7 @@ std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) 
   };
 }
 
-double draw_info(Canvas& canvas, const ResultData& r) {
-  const TextStyle key{.size = theme::kBodyFont, .color = theme::kMuted};
-  const TextStyle value{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth - 110};
-  double y = 0;
-  for (const auto& [k, v] : info_rows(r)) {
-    canvas.text({0, y}, k, key);
-    y += std::max(canvas.text({110, y}, v, value).h, 11.0) + 3;
-  }
-  return y;
-}
+double draw_info(Canvas& canvas, const ResultData& r) { return draw_key_values(canvas, info_rows(r)); }
 
 void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
   const auto row = [&](const std::string& label, const std::string& poses, const char* when, const SetStatistics& st) {
