@@ -48,7 +48,7 @@ void run(const char* name, const NoiseModel& noise, int trials) {
   double floor2 = 0;
   for (const TrialResult& t : study.trials) {
     before.add(t.verification_before);
-    floor2 += std::pow(t.floor->position_rms, 2) / trials;
+    if (t.floor) floor2 += std::pow(t.floor->position_rms, 2) / trials;  // absent only if ML diverged
     for (std::size_t i = 0; i < t.runs.size(); ++i) {
       const MethodRun& r = t.runs[i];
       if (r.failure) continue;
@@ -62,15 +62,16 @@ void run(const char* name, const NoiseModel& noise, int trials) {
              name, trials, wall, study.threads);
   fmt::print("  {:<8} {:>10} {:>10} {:>12} {:>12} {:>10} {:>8} {:>8} {:>6} {:>8}\n", "", "mean mm", "max mm", "mean mrad",
              "max mrad", "RMS mm", "/floor", "median/", "iter", "ms");
-  const auto row = [&](std::string_view label, const Figures& f, double median_ratio) {
+  // median/: the median over the trials of each trial's RMS over its own floor.
+  const auto row = [&](std::string_view label, const Figures& f, std::string_view median_ratio) {
     const double n = std::max(f.count, 1);
-    fmt::print("  {:<8} {:>10.4f} {:>10.4f} {:>12.4f} {:>12.4f} {:>10.4f} {:>8.2f} {:>8.2f} {:>6.1f} {:>8.2f}\n", label,
+    fmt::print("  {:<8} {:>10.4f} {:>10.4f} {:>12.4f} {:>12.4f} {:>10.4f} {:>8.2f} {:>8} {:>6.1f} {:>8.2f}\n", label,
                f.mean_p / n * 1e3, f.max_p * 1e3, f.mean_r / n * 1e3, f.max_r * 1e3, f.rms_p() * 1e3,
                f.rms_p() / std::sqrt(floor2), median_ratio, f.iterations / n, f.seconds / n * 1e3);
   };
-  row("before", before, NAN);
+  row("before", before, "-");
   for (std::size_t i = 0; i < methods.size(); ++i)
-    row(method_name(study.methods[i]), methods[i], summarize_method(study, i).floor_ratio->median);
+    row(method_name(study.methods[i]), methods[i], fmt::format("{:.2f}", summarize_method(study, i).floor_ratio->median));
   fmt::print("  statistical floor (RMS): {:.4f} mm\n\n", std::sqrt(floor2) * 1e3);
 }
 
