@@ -6,6 +6,7 @@ poecal_add_test(reports_tests
   SOURCES
     test_plots.cpp
     test_report.cpp
+    test_compare_report.cpp
     test_result_data.cpp
   LIBS poecal::reports PkgConfig::POECAL_CAIRO nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(reports_tests PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)

@@ -1,6 +1,7 @@
 // Whole reports: page count and printed numbers (pdftotext), figure files,
 // byte-identical output, and the cases without verification set, without
 // orientation, and with a thousand poses.
+#include "pdf_text.hpp"
 #include "png_support.hpp"
 #include "result_fixture.hpp"
 
@@ -23,6 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::DecodedPng;
 using test::FixtureOptions;
+using test::page_count;
+using test::pdf_text;
 
 constexpr ReportOptions kPdfOnly{.dpi = 150, .png = false, .svg = false};
 
@@ -32,22 +35,6 @@ std::map<std::string, std::string> report_of(const FixtureOptions& o, const Repo
     files[f.name] = std::move(f.content);
   return files;
 }
-
-/// The PDF's text as pdftotext (poppler) extracts it; pages end in '\f'.
-std::string pdf_text(const std::string& pdf) {
-  const fs::path path = fs::temp_directory_path() / fmt::format("poecal-report-test-{}.pdf", ::getpid());
-  std::ofstream(path, std::ios::binary) << pdf;
-  std::string text;
-  if (std::FILE* p = ::popen(fmt::format("'{}' -q '{}' -", POECAL_PDFTOTEXT, path.string()).c_str(), "r")) {
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) text.append(buffer, n);
-    ::pclose(p);
-  }
-  fs::remove(path);
-  return text;
-}
-
-int page_count(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\f')); }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
