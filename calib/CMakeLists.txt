@@ -21,6 +21,7 @@ add_library(poecal_calib
   src/registered_calibration.cpp
   src/registration.cpp
   src/residual_rows.cpp
+  src/robust_weights.cpp
   src/statistical_floor.cpp
   src/result_json.cpp
   src/simulation.cpp

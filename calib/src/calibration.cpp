@@ -20,6 +20,14 @@ void check_finite(const SetReport& r) {
                                          r.file));
 }
 
+FloorReport result_floor(const MinimalModel& model, const IdentificationResult& id, const MeasurementSet& calibration,
+                         const MeasurementSet* verification) {
+  const NoiseSigma sigma{id.sigma_position, id.sigma_orientation.value_or(0.0)};
+  const MeasurementSet& at = verification ? *verification : calibration;
+  return {statistical_floor(model, id.eta, calibration, sigma, at.joints), verification ? "verification" : "calibration",
+          at.size()};
+}
+
 }  // namespace
 
 SetReport evaluate_set(const Model& nominal, const Model& calibrated, const MeasurementSet& data) {
@@ -46,6 +54,7 @@ CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibrat
   for (int k = 0; k < model.parameter_count(); ++k) r.parameter_names.push_back(model.parameter_label(k));
   r.calibration = evaluate_set(nominal, r.calibrated, calibration);
   if (verification) r.verification = evaluate_set(nominal, r.calibrated, *verification);
+  r.floor = result_floor(model, r.identification, calibration, verification);
   check_finite(r.calibration);
   if (r.verification) check_finite(*r.verification);
   return r;

@@ -6,6 +6,7 @@
 #include "baseline_identification.hpp"
 #include "iteration_control.hpp"
 #include "residual_rows.hpp"
+#include "robust_weights.hpp"
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -27,12 +28,13 @@ std::string_view method_name(Method method) {
     case Method::cm3: return "cm3";
     case Method::cm4: return "cm4";
     case Method::dh: return "dh";
+    case Method::robust: return "robust";
   }
   return "?";
 }
 
 const std::vector<Method>& all_methods() {
-  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml,
+  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml,  Method::robust,
                                            Method::cm2, Method::cm3, Method::cm4, Method::dh};
   return methods;
 }
@@ -191,6 +193,7 @@ class Identifier {
   struct Pass {
     std::vector<Accumulator> acc;
     ErrorSums errors;
+    detail::PerBlock squares;  // robust: each block's |y|^2
   };
 
   Rows rows_of(Method method) const;
@@ -198,7 +201,11 @@ class Identifier {
   Pass make_pass() const;
   void run_pass(const Eigen::VectorXd& eta, Pass& pass);
   void check_equation_count() const;
+  void iterate(Method method, IdentificationResult& result);
   bool step(Method method);
+  bool robust_step();
+  void reweight(bool rescale);
+  RobustWeights robust_weights() const;
   bool descend_in(const std::vector<std::size_t>& groups, const std::vector<double>& sigma, const GroupSolve& gn);
   IterationRecord record(const Pass& pass, int index) const;
   void check_finite(const IterationRecord& r) const;
@@ -214,12 +221,15 @@ class Identifier {
   std::vector<double> sigma_{1.0, 1.0};  // position, rotation: an unweighted first pass
   Pass current_, trial_;
   double last_step_ = 0;  // |delta eta|_inf of the last accepted update
+  detail::PerBlock weights_;     // robust: Huber's weight of each block; empty: all 1
+  std::vector<double> scratch_;  // robust: for the medians
+  int robust_steps_ = 0;
 };
 
 Rows Identifier::rows_of(Method method) const {
   if (data_.kind == MeasurementKind::point) return Rows::position;
   if (method == Method::mim) return Rows::rotation;
-  if (method == Method::ml) return detail::ml_rows(data_.kind);
+  if (method == Method::ml || method == Method::robust) return detail::ml_rows(data_.kind);
   return Rows::twist;  // TIM, and the baselines' error (the same y)
 }
 
@@ -233,11 +243,13 @@ Identifier::Pass Identifier::make_pass() const {
   const Rows rows = rows_of(options_.method);
   if (rows == Rows::rotation) p.acc = {Accumulator(rows_.position()), Accumulator(rows_.orientation())};
   else p.acc.assign(rows == Rows::split ? 2 : 1, Accumulator(active_));
+  if (options_.method == Method::robust) p.squares.assign(data_.size(), {0.0, 0.0});
   return p;
 }
 
 void Identifier::run_pass(const Eigen::VectorXd& eta, Pass& pass) {
-  pass.errors = rows_.run(eta, pass_rows(), &pass.acc[0], pass.acc.size() > 1 ? &pass.acc[1] : nullptr);
+  pass.errors = rows_.run(eta, pass_rows(), &pass.acc[0], pass.acc.size() > 1 ? &pass.acc[1] : nullptr,
+                          weights_.empty() ? nullptr : &weights_, pass.squares.empty() ? nullptr : &pass.squares);
 }
 
 void Identifier::check_equation_count() const {
@@ -334,6 +346,7 @@ bool Identifier::step(Method method) {
   const double tol = options_.rank_tolerance;
   const Rows rows = rows_of(method);
   last_step_ = 0;
+  if (method == Method::robust) return robust_step();
   if (rows == Rows::split) {
     std::vector<double> sigma = sigma_;
     const std::vector<const StackedQr*> qr{&current_.acc[0].qr(), &current_.acc[1].qr()};
@@ -346,6 +359,49 @@ bool Identifier::step(Method method) {
     return descend_in({0}, {1.0}, solve_groups({&current_.acc[0].qr()}, {1.0}, tol, false));
   }
   return descend_in({0}, {1.0}, solve_groups({&current_.acc[0].qr()}, {1.0}, tol, false));
+}
+
+/// Robust: Huber's weights from the current pass's residual blocks, and with
+/// `rescale` the scale of each unit group: robust (MAD of the blocks) unless given.
+void Identifier::reweight(bool rescale) {
+  const std::array<int, 2> d = detail::block_rows(rows_of(Method::robust));
+  const auto equations = static_cast<double>((d[0] + d[1]) * static_cast<int>(data_.size()));
+  const double redundancy = std::sqrt(equations / std::max(1.0, equations - static_cast<double>(active_.size())));
+  std::array<double, 2> scale{sigma_[0], sigma_[1]};
+  for (int g = 0; g < 2 && rescale; ++g) {
+    if (d[static_cast<std::size_t>(g)] == 0) continue;
+    scale[static_cast<std::size_t>(g)] =
+        options_.sigma ? (g == 0 ? options_.sigma->position : options_.sigma->orientation)
+                       : detail::robust_scale(current_.squares, g, d[static_cast<std::size_t>(g)], redundancy,
+                                              kSigmaFloor, scratch_);
+  }
+  detail::huber_weights(current_.squares, d, scale, weights_);
+  sigma_ = {scale[0], scale[1]};
+}
+
+/// One IRLS update: the weights at eta, then a damped Gauss-Newton step of the
+/// cost they weight. The scale follows the residuals for the first steps only:
+/// a median jumps between blocks, and with it frozen the IRLS converges.
+bool Identifier::robust_step() {
+  constexpr int kScaleSteps = 5;
+  reweight(robust_steps_++ < kScaleSteps);
+  run_pass(eta_, current_);
+  std::vector<const StackedQr*> qr{&current_.acc[0].qr()};
+  std::vector<std::size_t> groups{0};
+  if (current_.acc.size() > 1) qr.push_back(&current_.acc[1].qr()), groups.push_back(1);
+  const std::vector<double> sigma(sigma_.begin(), sigma_.begin() + static_cast<std::ptrdiff_t>(qr.size()));
+  return descend_in(groups, sigma, solve_groups(qr, sigma, options_.rank_tolerance, false));
+}
+
+RobustWeights Identifier::robust_weights() const {
+  RobustWeights r;
+  r.threshold = detail::huber_threshold(detail::block_rows(rows_of(Method::robust))[0]);
+  for (std::size_t k = 0; k < weights_.size(); ++k) {
+    const double w = std::min(weights_[k][0], weights_[k][1]);
+    if (w < 1) r.downweighted.push_back({k + 1, k < data_.lines.size() ? data_.lines[k] : 0, w});
+  }
+  std::stable_sort(r.downweighted.begin(), r.downweighted.end(), [](auto& a, auto& b) { return a.weight < b.weight; });
+  return r;
 }
 
 /// The column-scaled indices and the covariance of the weighted factor R.
@@ -373,7 +429,8 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
   std::vector<const StackedQr*> groups{&acc[0].qr()};
   if (rows == Rows::split) groups.push_back(&acc[1].qr());
   std::vector<double> sigma(groups.size(), 1.0);
-  if (options_.sigma && rows == Rows::split) sigma = {options_.sigma->position, options_.sigma->orientation};
+  if (options_.method == Method::robust) sigma.assign(sigma_.begin(), sigma_.begin() + static_cast<std::ptrdiff_t>(groups.size()));
+  else if (options_.sigma && rows == Rows::split) sigma = {options_.sigma->position, options_.sigma->orientation};
   else if (options_.sigma) sigma = {options_.sigma->position};
   else solve_variance_components(groups, sigma, options_.rank_tolerance);
   sigma_ = sigma;
@@ -417,6 +474,35 @@ IdentificationResult Identifier::describe(IdentificationResult r) {
   return r;
 }
 
+/// Steps with `method` until the stopping rule holds or after
+/// options.max_iterations steps, recording each iterate.
+void Identifier::iterate(Method method, IdentificationResult& result) {
+  for (int it = 1;; ++it) {
+    result.converged = false;
+    if (it > options_.max_iterations) {
+      result.stop_reason = StopReason::max_iterations;
+      return;
+    }
+    if (!step(method)) {  // no step lowers the cost: a minimum to rounding
+      result.converged = true;
+      result.stop_reason = StopReason::no_descent;
+      return;
+    }
+    result.iterations.push_back(record(current_, result.iterations.back().index + 1));
+    check_finite(result.iterations.back());
+    result.converged = true;
+    if (last_step_ < options_.step_tolerance) {
+      result.stop_reason = StopReason::step_below_tolerance;
+      return;
+    }
+    if (detail::rms_settled(result.iterations[result.iterations.size() - 2], result.iterations.back(),
+                            options_.rms_tolerance)) {
+      result.stop_reason = StopReason::rms_settled;
+      return;
+    }
+  }
+}
+
 IdentificationResult Identifier::run() {
   check();
   if (options_.sigma) sigma_ = {options_.sigma->position, options_.sigma->orientation};
@@ -429,34 +515,19 @@ IdentificationResult Identifier::run() {
   run_pass(eta_, current_);
   result.iterations.push_back(record(current_, 0));
   check_finite(result.iterations.back());
-  for (int it = 1;; ++it) {
-    if (it > options_.max_iterations) {
-      result.stop_reason = StopReason::max_iterations;
-      break;
-    }
-    if (!step(method)) {  // no step lowers the cost: a minimum to rounding
-      result.converged = true;
-      result.stop_reason = StopReason::no_descent;
-      break;
-    }
-    result.iterations.push_back(record(current_, it));
-    check_finite(result.iterations.back());
-    if (last_step_ < options_.step_tolerance) {
-      result.converged = true;
-      result.stop_reason = StopReason::step_below_tolerance;
-      break;
-    }
-    if (detail::rms_settled(result.iterations[result.iterations.size() - 2], result.iterations.back(),
-                            options_.rms_tolerance)) {
-      result.converged = true;
-      result.stop_reason = StopReason::rms_settled;
-      break;
-    }
+  // Robust: ML to convergence first, then as many reweighted steps again.
+  iterate(method == Method::robust ? Method::ml : method, result);
+  if (method == Method::robust) {
+    iterate(Method::robust, result);
+    reweight(false);  // the weights of the final residuals, and the rows under them
+    run_pass(eta_, current_);
+    result.robust = robust_weights();
   }
 
   // The loop ends right after a pass at the final eta: ML's rows are there already.
   const Rows rows = rows_of(method);
-  result.identifiability = identifiability(method == Method::ml || rows == Rows::position ? &current_.acc : nullptr);
+  const bool ml_rows_at_solution = method == Method::ml || method == Method::robust || rows == Rows::position;
+  result.identifiability = identifiability(ml_rows_at_solution ? &current_.acc : nullptr);
   result.eta = eta_;
   result.identified = active_;
   result.sigma_position = sigma_[0];

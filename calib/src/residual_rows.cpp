@@ -42,15 +42,17 @@ RowPass::RowPass(const MinimalModel& model, const MeasurementSet& data)
   }
 }
 
-void RowPass::add_point_rows(Accumulator& acc, const Vec3& model_point, const Vec3& measured) {
+double RowPass::add_point_rows(Accumulator& acc, const Vec3& model_point, const Vec3& measured, double scale) {
   // d(f c) = dv + dw x (f c): rows J_v - hat(x) J_w.
   Jp_ = J_.bottomRows<3>();
   Jp_.noalias() -= hat(model_point) * J_.topRows<3>();  // in place: no temporary per pose
   const Vec3 y = measured - model_point;
-  for (int r = 0; r < 3; ++r) acc.add(Jp_.row(r), y[r]);
+  for (int r = 0; r < 3; ++r) acc.add(Jp_.row(r), y[r], scale);
+  return y.squaredNorm();
 }
 
-ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first, Accumulator* second) {
+ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first, Accumulator* second,
+                       const PerBlock* weights, PerBlock* squares) {
   if (first) first->reset();
   if (second) second->reset();
   ErrorSums e;
@@ -61,27 +63,33 @@ ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first
     e.position += (meas.p - f.p).squaredNorm();
     if (data_.has_orientation()) e.orientation += std::pow(rotation_angle_between(f.R, meas.R), 2);
     ++e.poses;
+    const double sp = weights ? std::sqrt((*weights)[k][0]) : 1.0;
+    const double sr = weights ? std::sqrt((*weights)[k][1]) : 1.0;
+    std::array<double, 2> y2{0, 0};
     switch (rows) {
       case Rows::none: break;
       case Rows::twist: {
         const Vec6 y = log_se3(meas * f.inverse());
-        for (int r = 0; r < 6; ++r) first->add(J_.row(r), y[r]);
+        for (int r = 0; r < 6; ++r) first->add(J_.row(r), y[r], sp);
+        y2[0] = y.squaredNorm();
         break;
       }
       case Rows::split:
-        add_point_rows(*first, f.p, meas.p);
+        y2[0] = add_point_rows(*first, f.p, meas.p, sp);
         [[fallthrough]];
       case Rows::rotation: {
         Accumulator& rot = rows == Rows::split ? *second : *first;
         const Vec3 y = log_so3(meas.R * f.R.transpose());
-        for (int r = 0; r < 3; ++r) rot.add(J_.row(r), y[r]);
+        for (int r = 0; r < 3; ++r) rot.add(J_.row(r), y[r], sr);
+        y2[1] = y.squaredNorm();
         break;
       }
-      case Rows::position: add_point_rows(*first, f.p, meas.p); break;
+      case Rows::position: y2[0] = add_point_rows(*first, f.p, meas.p, sp); break;
       case Rows::smr_points:
-        for (std::size_t i = 0; i < 3; ++i) add_point_rows(*first, f * layout_[i], data_.smr[k][i]);
+        for (std::size_t i = 0; i < 3; ++i) y2[0] += add_point_rows(*first, f * layout_[i], data_.smr[k][i], sp);
         break;
     }
+    if (squares) (*squares)[k] = y2;
   }
   if (first) first->finish();
   if (second) second->finish();

@@ -21,6 +21,11 @@ enum class Rows {
   smr_points,  // P_k,meas - f c_k, ML on smr3 data
 };
 
+/// Per pose, one number for each unit group of its rows: [0] the
+/// position-unit rows (all rows of twist, smr3 and point residuals), [1] the
+/// rotation rows (of split and rotation residuals).
+using PerBlock = std::vector<std::array<double, 2>>;
+
 /// The rows ML uses for a kind of data.
 Rows ml_rows(MeasurementKind kind);
 int rows_per_pose(Rows rows);
@@ -30,10 +35,11 @@ class Accumulator {
  public:
   explicit Accumulator(std::vector<int> columns);
 
+  /// Adds `scale` times the row [row, y] (the square root of a row weight).
   template <typename FullRow>
-  void add(const FullRow& row, double y) {
-    for (std::size_t j = 0; j < columns_.size(); ++j) row_[static_cast<Eigen::Index>(j)] = row(columns_[j]);
-    qr_.add_row(row_.transpose(), y);
+  void add(const FullRow& row, double y, double scale = 1.0) {
+    for (std::size_t j = 0; j < columns_.size(); ++j) row_[static_cast<Eigen::Index>(j)] = scale * row(columns_[j]);
+    qr_.add_row(row_.transpose(), scale * y);
   }
   void reset() { qr_.reset(); }
   void finish() { qr_.finish(); }
@@ -59,8 +65,11 @@ class RowPass {
   RowPass(const MinimalModel& model, const MeasurementSet& data);
 
   /// `first` takes the position-unit rows (or all rows for twist, rotation),
-  /// `second` the rotation rows of a split residual.
-  ErrorSums run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first, Accumulator* second);
+  /// `second` the rotation rows of a split residual. With `weights`, the rows
+  /// of each pose's group g are weighted by weights[k][g] (robust); `squares`,
+  /// sized to the data, receives each block's unweighted |y|^2.
+  ErrorSums run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first, Accumulator* second,
+                const PerBlock* weights = nullptr, PerBlock* squares = nullptr);
 
   /// The columns the data can move: all of eta but phi for point data.
   const std::vector<int>& active() const { return active_; }
@@ -68,7 +77,8 @@ class RowPass {
   const std::vector<int>& position() const { return position_; }
 
  private:
-  void add_point_rows(Accumulator& acc, const Vec3& model_point, const Vec3& measured);
+  /// Returns |y|^2 of the three rows.
+  double add_point_rows(Accumulator& acc, const Vec3& model_point, const Vec3& measured, double scale);
 
   const MinimalModel& model_;
   const MeasurementSet& data_;

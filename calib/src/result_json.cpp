@@ -137,6 +137,20 @@ Json registration_json(const RegistrationReport& r, MeasurementKind kind) {
           {"tool", tool}};
 }
 
+/// The robust method's Huber threshold and the poses it down-weighted, lowest weight first.
+Json robust_json(const RobustWeights& r) {
+  Json down = Json::array();
+  for (const RobustWeights::Pose& p : r.downweighted) down.push_back({{"pose", p.pose}, {"line", p.line}, {"weight", p.weight}});
+  return {{"threshold", r.threshold}, {"downweighted", down}};
+}
+
+/// The predicted verification error (METHOD.md, The statistical floor).
+Json floor_json(const FloorReport& f) {
+  Json j{{"configurations", f.configurations}, {"poses", f.poses}, {"position_rms_m", f.floor.position_rms}};
+  if (f.floor.orientation_rms) j["orientation_rms_rad"] = *f.floor.orientation_rms;
+  return j;
+}
+
 }  // namespace
 
 std::string result_to_json(const CalibrationResult& r) {
@@ -161,6 +175,8 @@ std::string result_to_json(const CalibrationResult& r) {
   if (r.verification) j["verification"] = set_json(*r.verification);
   j["identifiability"] = identifiability_json(id.identifiability, id.identified, r.parameter_names);
   j["noise"] = noise;
+  if (id.robust) j["robust"] = robust_json(*id.robust);
+  if (r.floor) j["floor"] = floor_json(*r.floor);
   j["parameters"] = {{"eta", std::vector<double>(id.eta.begin(), id.eta.end())},
                      {"names", r.parameter_names},
                      {"identified", identified}};

@@ -5,6 +5,8 @@ poecal_add_test(calib_tests
     test_identification.cpp
     test_baselines.cpp
     test_damping.cpp
+    test_robust.cpp
+    test_floor.cpp
     test_observability.cpp
     test_inverse_kinematics.cpp
     test_pose_plan.cpp
@@ -20,3 +22,4 @@ poecal_add_test(calib_tests
   LIBS poecal::calib GTest::gmock)
 # The baselines' models are internal to the library; their tests read them directly.
 target_include_directories(calib_tests PRIVATE ${PROJECT_SOURCE_DIR}/calib/src)
+target_link_libraries(calib_tests PRIVATE nlohmann_json::nlohmann_json)

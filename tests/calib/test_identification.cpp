@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(AllRobotsKindsMethods, NoiseFree,
                          ::testing::Combine(::testing::Values("ur5", "kr500", "scara"),
                                             ::testing::Values(MeasurementKind::pose, MeasurementKind::smr3,
                                                               MeasurementKind::point),
-                                            ::testing::Values(Method::ml, Method::mim, Method::tim)),
+                                            ::testing::Values(Method::ml, Method::mim, Method::tim, Method::robust)),
                          test::noise_free_name);
 
 TEST(Identification, RecordsNominalAsIterationZero) {

@@ -7,6 +7,7 @@
 #include "poecal/calib/minimal_model.hpp"
 #include "poecal/calib/model.hpp"
 #include "poecal/calib/registration.hpp"
+#include "poecal/calib/statistical_floor.hpp"
 #include "poecal/calib/statistics.hpp"
 
 #include <optional>
@@ -52,6 +53,15 @@ struct RegistrationReport {
 
 enum class RegistrationMode { automatic, always, never };
 
+/// The statistical floor of the result, with the sigmas the identification
+/// used (or estimated), at the verification configurations or, without a
+/// verification set, at the calibration ones.
+struct FloorReport {
+  StatisticalFloor floor;
+  std::string configurations;  // "verification" or "calibration"
+  std::size_t poses = 0;
+};
+
 struct CalibrationResult {
   Model nominal;  // registered, when `registration` is set
   Model calibrated;
@@ -61,6 +71,7 @@ struct CalibrationResult {
   std::optional<SetReport> verification;
   std::vector<RenderRecord> renders;
   std::optional<RegistrationReport> registration;
+  std::optional<FloorReport> floor;
 };
 
 /// Identifies eta from `calibration` and evaluates both sets. The verification

@@ -1,6 +1,6 @@
 // Identification of eta from measurements (METHOD.md, Identification): the
 // paper's traditional (TIM) and modified (MIM) methods, maximum likelihood
-// (ML, the default), and the baselines of METHOD.md (cm2, cm3, cm4, dh), whose
+// (ML, the default), Huber's robust reweighting of ML, and the baselines of METHOD.md (cm2, cm3, cm4, dh), whose
 // results are carried over into eta.
 #pragma once
 
@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,7 +18,7 @@
 
 namespace poecal {
 
-enum class Method { ml, mim, tim, cm2, cm3, cm4, dh };
+enum class Method { ml, mim, tim, cm2, cm3, cm4, dh, robust };
 
 /// Every method, in the order comparisons list them.
 const std::vector<Method>& all_methods();
@@ -101,6 +102,18 @@ inline constexpr double kStrongCorrelation = 0.95;
 /// for more varied tool orientations (joints 4 to n of a wrist).
 std::string unidentifiable_hint(const MinimalModel& model, const UnidentifiableCombination& combination);
 
+/// The robust method's Huber weights at the solution: a pose's weight is the
+/// smaller of its blocks' (position-unit rows; rotation rows of pose data).
+struct RobustWeights {
+  double threshold = 0;  // Huber's c on a block's residual norm over its (robust) scale
+  struct Pose {
+    std::size_t pose = 0;  // 1 = the file's first pose
+    std::size_t line = 0;  // in the measurement file
+    double weight = 1;
+  };
+  std::vector<Pose> downweighted;  // weight below 1, lowest first
+};
+
 struct IdentificationResult {
   Method method = Method::ml;
   Eigen::VectorXd eta;          // all 4r + 2p + 6 entries
@@ -116,6 +129,8 @@ struct IdentificationResult {
   bool sigma_estimated = true;
   /// Baselines only.
   std::optional<ModelJacobian> own_jacobian;
+  /// Robust only.
+  std::optional<RobustWeights> robust;
 };
 
 /// Iterates from eta = 0 until converged or options.max_iterations. Throws
