@@ -23,6 +23,7 @@ std::string method_description(const std::string& method) {
   if (method == "ml") return "ml (maximum likelihood)";
   if (method == "mim") return "mim (modified identification method)";
   if (method == "tim") return "tim (traditional identification method)";
+  if (method == "robust") return "robust (maximum likelihood with Huber weights)";
   return method;
 }
 
@@ -54,11 +55,23 @@ std::string registration_description(const ResultData& r) {
   return s + ". 'before' is the registered nominal model";
 }
 
+/// The poses the robust method down-weighted, lowest weight first.
+std::string robust_description(const RobustInfo& w) {
+  constexpr std::size_t kListed = 8;
+  std::string s = fmt::format("Huber threshold {}; {} poses down-weighted", format_general(w.threshold), w.downweighted.size());
+  for (std::size_t i = 0; i < w.downweighted.size() && i < kListed; ++i) {
+    const RobustInfo::Pose& p = w.downweighted[i];
+    s += fmt::format("{} pose {} (line {}) weight {:.3f}", i == 0 ? ": " : ", ", p.pose, p.line, p.weight);
+  }
+  if (w.downweighted.size() > kListed) s += fmt::format(", and {} more", w.downweighted.size() - kListed);
+  return s;
+}
+
 std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) {
   const auto identified = std::count(r.parameters.identified.begin(), r.parameters.identified.end(), true);
   const std::size_t updates = r.iterations.empty() ? 0 : r.iterations.size() - 1;
   const Identifiability& id = r.identifiability;
-  return {
+  std::vector<std::pair<std::string, std::string>> rows{
       {"Robot", fmt::format("{}: {} joints ({} revolute, {} prismatic)", r.robot.name, r.robot.dof, r.robot.revolute,
                             r.robot.prismatic)},
       {"Calibration data", data_description(r.calibration)},
@@ -72,6 +85,8 @@ std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) 
       {"Identifiability", fmt::format("rank {}, condition number {}", id.rank,
                                       id.condition_number ? format_general(*id.condition_number) : "infinite")},
   };
+  if (r.robust) rows.emplace_back("Robust weights", robust_description(*r.robust));
+  return rows;
 }
 
 double draw_info(Canvas& canvas, const ResultData& r) {
@@ -102,14 +117,31 @@ void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
   row("", "", "after", s.after);
 }
 
+/// The statistical floor under the set it was computed for, and the achieved
+/// RMS over it.
+void add_floor_rows(Table& t, const FloorInfo& f, const SetResult& s) {
+  const std::string dash = "\u2013";
+  const auto ratio = [&](double achieved, double floor) { return floor > 0 ? fmt::format("{:.2f}", achieved / floor) : dash; };
+  const bool orientation = f.orientation_rms_rad && s.after.orientation_rad;
+  t.rows.push_back({"", "", "floor", dash, dash, format_mm(f.position_rms_m), dash, dash,
+                    f.orientation_rms_rad ? format_mrad(*f.orientation_rms_rad) : dash});
+  t.rows.push_back({"", "", "after/floor", dash, dash, ratio(s.after.position_m.rms, f.position_rms_m), dash, dash,
+                    orientation ? ratio(s.after.orientation_rad->rms, *f.orientation_rms_rad) : dash});
+}
+
 Table error_table(const ResultData& r) {
   Table t;
   t.columns = {{"Set", 78, Align::start}, {"Poses", 40}, {"", 50, Align::start}, {"mean", 52}, {"max", 52},
                {"rms", 52},           {"mean", 52},   {"max", 52},                {"rms", 52}};
   t.spans = {{3, 3, "position (mm)"}, {6, 3, "orientation (mrad)"}};
+  const auto floor_of = [&](const char* configurations) {
+    return r.floor && r.floor->configurations == configurations ? &*r.floor : nullptr;
+  };
   add_set_rows(t, "calibration", r.calibration);
+  if (const FloorInfo* f = floor_of("calibration")) add_floor_rows(t, *f, r.calibration);
+  t.rules_after = {t.rows.size() - 1};
   if (r.verification) add_set_rows(t, "verification", *r.verification);
-  t.rules_after = {r.calibration.before_unregistered ? std::size_t{2} : std::size_t{1}};
+  if (const FloorInfo* f = floor_of("verification"); f && r.verification) add_floor_rows(t, *f, *r.verification);
   return t;
 }
 
@@ -139,6 +171,14 @@ Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& image
   Figure f{"summary", "Summary", "", kHeight, {}, true};
   f.caption = "Errors are the distances between measured and modelled tool positions (mm) and the angles between "
               "measured and modelled tool orientations (mrad), before calibration (nominal model) and after it.";
+  if (r.floor)
+    f.caption += fmt::format(" 'floor' is the statistical floor (Cramer-Rao): the RMS model error that the calibration "
+                             "data allow at the {} configurations with the noise sigmas above; 'after/floor' is the "
+                             "achieved RMS over it{}.",
+                             r.floor->configurations,
+                             r.floor->configurations == "calibration"
+                                 ? " (there the measured errors include the measurement noise, which the floor does not)"
+                                 : "");
   f.draw = [&r, &images](Canvas& canvas) {
     double y = draw_info(canvas, r) + 14;
     draw_section(canvas, y, "Pose errors before and after calibration");

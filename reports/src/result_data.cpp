@@ -106,6 +106,20 @@ RegistrationInfo registration_from(const Json& j) {
   return g;
 }
 
+FloorInfo floor_from(const Json& j) {
+  FloorInfo f{j.at("configurations").get<std::string>(), j.value("poses", 0), j.at("position_rms_m").get<double>(),
+              std::nullopt};
+  if (j.contains("orientation_rms_rad")) f.orientation_rms_rad = j.at("orientation_rms_rad").get<double>();
+  return f;
+}
+
+RobustInfo robust_from(const Json& j) {
+  RobustInfo r{j.at("threshold").get<double>(), {}};
+  for (const Json& p : j.at("downweighted"))
+    r.downweighted.push_back({p.at("pose").get<int>(), p.value("line", 0), p.at("weight").get<double>()});
+  return r;
+}
+
 ResultData result_from(const Json& j) {
   ResultData r;
   const Json& robot = j.at("robot");
@@ -134,6 +148,8 @@ ResultData result_from(const Json& j) {
     r.renders.push_back(std::move(render));
   }
   if (j.contains("registration")) r.registration = registration_from(j.at("registration"));
+  if (j.contains("floor")) r.floor = floor_from(j.at("floor"));
+  if (j.contains("robust")) r.robust = robust_from(j.at("robust"));
   return r;
 }
 

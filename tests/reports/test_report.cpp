@@ -117,6 +117,37 @@ TEST(Report, PointDataHasNoOrientation) {
   EXPECT_FALSE(contains(text, "nan"));
 }
 
+/// The fixture with a floor of 0.04 mm and 0.038 mrad: the verification set's
+/// after RMS (0.0625 mm, 0.095 mrad) is 1.56 and 2.50 times that.
+std::string summary_with_floor(const char* configurations, int verification_poses) {
+  nlohmann::json j = test::fixture({.verification_poses = verification_poses});
+  j["floor"] = {{"configurations", configurations}, {"poses", 6}, {"position_rms_m", 4e-5}, {"orientation_rms_rad", 3.8e-5}};
+  j["method"] = "robust";
+  j["robust"] = {{"threshold", 1.345}, {"downweighted", {{{"pose", 7}, {"line", 8}, {"weight", 0.0213}}}}};
+  auto files = make_report(parse_result(j.dump()), {}, kPdfOnly);
+  const auto pdf = std::find_if(files.begin(), files.end(), [](const ReportFile& f) { return f.name == "report.pdf"; });
+  const std::string text = pdf_text(pdf->content);
+  std::string page = text.substr(0, text.find('\f'));  // the summary page, its lines joined
+  std::replace(page.begin(), page.end(), '\n', ' ');
+  return page;
+}
+
+TEST(Report, SummaryShowsTheFloorAndTheRatioToIt) {
+  const std::string page = summary_with_floor("verification", 6);
+  EXPECT_TRUE(contains(page, "floor"));
+  EXPECT_TRUE(contains(page, "0.0400"));
+  EXPECT_TRUE(contains(page, "0.0380"));
+  EXPECT_TRUE(contains(page, "1.56"));
+  EXPECT_TRUE(contains(page, "2.50"));
+  EXPECT_TRUE(contains(page, "at the verification configurations"));
+  EXPECT_TRUE(contains(page, "pose 7 (line 8) weight 0.021"));
+  EXPECT_TRUE(contains(page, "Huber threshold 1.345"));
+  // Without a verification set the floor sits under the calibration set (after RMS 0.05 mm: 1.25).
+  const std::string calibration_only = summary_with_floor("calibration", 0);
+  EXPECT_TRUE(contains(calibration_only, "1.25"));
+  EXPECT_TRUE(contains(calibration_only, "at the calibration configurations"));
+}
+
 TEST(Report, AThousandPosesStillDraw) {
   const auto files = report_of({.calibration_poses = 1000, .verification_poses = 1000});
   const DecodedPng image(files.at("figures/per_pose_calibration.png"));

@@ -75,6 +75,32 @@ TEST(ResultData, MessagesNameTheFileAndTheProblem) {
   EXPECT_NE(message_of(j.dump()).find("per_pose"), std::string::npos) << message_of(j.dump());
 }
 
+TEST(ResultData, ReadsTheFloorAndTheRobustWeights) {
+  nlohmann::json j = test::fixture();
+  EXPECT_FALSE(parse_result(j.dump()).floor);  // files older than the key stay readable
+  EXPECT_FALSE(parse_result(j.dump()).robust);
+  j["floor"] = {{"configurations", "verification"}, {"poses", 6}, {"position_rms_m", 4e-5}, {"orientation_rms_rad", 3.8e-5}};
+  j["robust"] = {{"threshold", 1.345},
+                 {"downweighted", {{{"pose", 7}, {"line", 8}, {"weight", 0.02}}, {{"pose", 2}, {"line", 3}, {"weight", 0.9}}}}};
+  const ResultData r = parse_result(j.dump());
+  ASSERT_TRUE(r.floor);
+  EXPECT_EQ(r.floor->configurations, "verification");
+  EXPECT_EQ(r.floor->poses, 6);
+  EXPECT_EQ(r.floor->position_rms_m, 4e-5);
+  EXPECT_EQ(*r.floor->orientation_rms_rad, 3.8e-5);
+  ASSERT_TRUE(r.robust);
+  EXPECT_EQ(r.robust->threshold, 1.345);
+  ASSERT_EQ(r.robust->downweighted.size(), 2u);
+  EXPECT_EQ(r.robust->downweighted[0].pose, 7);
+  EXPECT_EQ(r.robust->downweighted[0].line, 8);
+  EXPECT_EQ(r.robust->downweighted[1].weight, 0.9);
+
+  j["floor"].erase("orientation_rms_rad");  // point data
+  EXPECT_FALSE(parse_result(j.dump()).floor->orientation_rms_rad);
+  j["floor"].erase("position_rms_m");
+  EXPECT_NE(message_of(j.dump()).find("position_rms_m"), std::string::npos) << message_of(j.dump());
+}
+
 TEST(Format, MillimetresAndMilliradiansWithFourDecimals) {
   EXPECT_EQ(format_mm(0.0044611), "4.4611");
   EXPECT_EQ(format_mrad(5.678e-4), "0.5678");

@@ -123,6 +123,26 @@ struct RenderRecord {
   std::vector<ColorKey> legend;
 };
 
+/// result.json's "floor": the statistical floor (Cramer-Rao) of the data, the
+/// RMS model error predicted at `configurations` ("verification" or "calibration").
+struct FloorInfo {
+  std::string configurations;
+  int poses = 0;
+  double position_rms_m = 0;
+  std::optional<double> orientation_rms_rad;  // absent for point data
+};
+
+/// result.json's "robust": Huber's threshold and the poses the robust method
+/// down-weighted, lowest weight first.
+struct RobustInfo {
+  struct Pose {
+    int pose = 0, line = 0;
+    double weight = 1;
+  };
+  double threshold = 0;
+  std::vector<Pose> downweighted;
+};
+
 struct ResultData {
   RobotInfo robot;
   std::string method;
@@ -138,6 +158,8 @@ struct ResultData {
   std::vector<JointAxisPair> axes;
   std::vector<RenderRecord> renders;
   std::optional<RegistrationInfo> registration;
+  std::optional<FloorInfo> floor;    // newer than the rest: may be absent
+  std::optional<RobustInfo> robust;  // robust method only
 };
 
 /// Parses result.json text; throws ResultFormatError naming the missing or
