@@ -28,8 +28,8 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
   std::vector<std::string> methods;
   for (Method m : all_methods()) methods.emplace_back(method_name(m));
   c->add_option("--method", o.method,
-                "ml (maximum likelihood), mim (the paper's modified method), tim, or a baseline: cm2 (adjoint "
-                "error model), cm3 / cm4 (local POE with / without redundancy), dh (DH with Hayati's beta)")
+                "ml (maximum likelihood), mim (the paper's modified method), tim, robust (ML with Huber weights), or a "
+                "baseline: cm2 (adjoint error model), cm3 / cm4 (local POE with / without redundancy), dh (DH with Hayati's beta)")
       ->check(CLI::IsMember(methods))
       ->capture_default_str();
   c->add_option("--sigma", o.sigma, "SP,SR: noise sigmas (m, rad) that fix ML's weights instead of estimating them")
