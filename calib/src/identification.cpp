@@ -34,7 +34,7 @@ std::string_view method_name(Method method) {
 }
 
 const std::vector<Method>& all_methods() {
-  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml,  Method::robust,
+  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml, Method::robust,
                                            Method::cm2, Method::cm3, Method::cm4, Method::dh};
   return methods;
 }
@@ -429,7 +429,8 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
   std::vector<const StackedQr*> groups{&acc[0].qr()};
   if (rows == Rows::split) groups.push_back(&acc[1].qr());
   std::vector<double> sigma(groups.size(), 1.0);
-  if (options_.method == Method::robust) sigma.assign(sigma_.begin(), sigma_.begin() + static_cast<std::ptrdiff_t>(groups.size()));
+  if (options_.method == Method::robust)  // its scales, which the weights were made with
+    sigma.assign(sigma_.begin(), sigma_.begin() + static_cast<std::ptrdiff_t>(groups.size()));
   else if (options_.sigma && rows == Rows::split) sigma = {options_.sigma->position, options_.sigma->orientation};
   else if (options_.sigma) sigma = {options_.sigma->position};
   else solve_variance_components(groups, sigma, options_.rank_tolerance);

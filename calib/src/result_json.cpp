@@ -140,7 +140,8 @@ Json registration_json(const RegistrationReport& r, MeasurementKind kind) {
 /// The robust method's Huber threshold and the poses it down-weighted, lowest weight first.
 Json robust_json(const RobustWeights& r) {
   Json down = Json::array();
-  for (const RobustWeights::Pose& p : r.downweighted) down.push_back({{"pose", p.pose}, {"line", p.line}, {"weight", p.weight}});
+  for (const RobustWeights::Pose& p : r.downweighted)
+    down.push_back({{"pose", p.pose}, {"line", p.line}, {"weight", p.weight}});
   return {{"threshold", r.threshold}, {"downweighted", down}};
 }
 

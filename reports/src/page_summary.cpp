@@ -58,7 +58,8 @@ std::string registration_description(const ResultData& r) {
 /// The poses the robust method down-weighted, lowest weight first.
 std::string robust_description(const RobustInfo& w) {
   constexpr std::size_t kListed = 8;
-  std::string s = fmt::format("Huber threshold {}; {} poses down-weighted", format_general(w.threshold), w.downweighted.size());
+  std::string s =
+      fmt::format("Huber threshold {}; {} poses down-weighted", format_general(w.threshold), w.downweighted.size());
   for (std::size_t i = 0; i < w.downweighted.size() && i < kListed; ++i) {
     const RobustInfo::Pose& p = w.downweighted[i];
     s += fmt::format("{} pose {} (line {}) weight {:.3f}", i == 0 ? ": " : ", ", p.pose, p.line, p.weight);
@@ -121,7 +122,9 @@ void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
 /// RMS over it.
 void add_floor_rows(Table& t, const FloorInfo& f, const SetResult& s) {
   const std::string dash = "\u2013";
-  const auto ratio = [&](double achieved, double floor) { return floor > 0 ? fmt::format("{:.2f}", achieved / floor) : dash; };
+  const auto ratio = [&](double achieved, double floor) {
+    return floor > 0 ? fmt::format("{:.2f}", achieved / floor) : dash;
+  };
   const bool orientation = f.orientation_rms_rad && s.after.orientation_rad;
   t.rows.push_back({"", "", "floor", dash, dash, format_mm(f.position_rms_m), dash, dash,
                     f.orientation_rms_rad ? format_mrad(*f.orientation_rms_rad) : dash});
