@@ -81,7 +81,8 @@ struct Identifiability {
   /// Of the same Jacobian with unit-norm columns (observability.hpp).
   Observability scaled;
   /// sqrt(C_jj) per identified parameter (order of IdentificationResult::identified),
-  /// C = (A^T A)^+ with the rows weighted by the sigmas estimated per unit block.
+  /// C = (A^T A)^+ with the rows weighted by the sigmas estimated per unit block
+  /// (robust: by its scales and Huber weights).
   Eigen::VectorXd standard_deviations;
   /// Pairs of identified parameters (indices into eta) with |rho| > kStrongCorrelation.
   std::vector<Correlation> correlations;
