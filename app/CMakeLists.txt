@@ -17,6 +17,7 @@ add_executable(poecal
   sigma_option.cpp
   noise_option.cpp
   study_progress.cpp
+  reference_option.cpp
   demo_command.cpp
   export_command.cpp
   simulate_command.cpp

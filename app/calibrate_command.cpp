@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "output_folder.hpp"
+#include "reference_option.hpp"
 #include "report_output.hpp"
 #include "sigma_option.hpp"
 
@@ -23,7 +24,7 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
                                                 "write result.json and calibrated.json");
   c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
   add_urdf_options(*c, o.urdf);
-  c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3 or point)")->required();
+  c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3, point or points)")->required();
   c->add_option("--verification", o.verification, "Measurement CSV to verify the result on");
   std::vector<std::string> methods;
   for (Method m : all_methods()) methods.emplace_back(method_name(m));
@@ -46,6 +47,7 @@ void add_calibrate_command(CLI::App& app, CalibrateOptions& o) {
               "Register the measurement frame and the tool frame before calibrating (automatic when the nominal "
               "model is more than 10 mm or 10 mrad RMS from the data)");
   c->add_flag("--no-register", o.no_register, "Never register the measurement and tool frames")->excludes("--register");
+  add_reference_option(*c, o.references);
 }
 
 IdentificationOptions identification_options(const CalibrateOptions& o) {
@@ -125,6 +127,7 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
   std::future<std::unique_ptr<render::Renderer>> renderer;
   if (output.render) renderer = prepare_renderer(nominal);
   CalibrationResult result = calibrate_registered(nominal, calibration, verification, options, registration);
+  result.references = output.references;
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
   if (output.render) images = write_renders(dir, result, calibration, verification, output.actual, renderer);
@@ -155,7 +158,8 @@ int run_calibrate(const CalibrateOptions& o) {
   std::optional<Model> actual;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
   return calibrate_and_write(nominal, calibration, verification ? &*verification : nullptr, identification_options(o),
-                             o.out, {!o.no_report, !o.no_render, actual ? &*actual : nullptr, o.force},
+                             o.out,
+                             {!o.no_report, !o.no_render, actual ? &*actual : nullptr, o.force, parse_references(o.references)},
                              o.register_frames ? RegistrationMode::always
                              : o.no_register   ? RegistrationMode::never
                                                : RegistrationMode::automatic);

@@ -28,12 +28,14 @@ struct CalibrateOptions {
   bool force = false;  // --force: write into a folder poecal did not write
   bool register_frames = false;     // --register
   bool no_register = false;         // --no-register
+  std::vector<std::string> references;  // --reference LABEL=RMS_MM
 };
 
 struct SimulateOptions {
   std::string robot;
   UrdfChainOptions urdf;
   std::string kind = "pose";
+  int points = 4;  // k of --kind points
   int poses = 50;
   std::string noise = "none";
   std::uint64_t seed = 1;
@@ -57,6 +59,7 @@ struct ReportCommandOptions {
   int dpi = 150;
   bool svg = false;
   bool force = false;
+  std::vector<std::string> references;  // --reference LABEL=RMS_MM: replace result.json's
 };
 
 void add_calibrate_command(CLI::App& app, CalibrateOptions& options);

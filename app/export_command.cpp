@@ -3,6 +3,7 @@
 
 #include "poecal/calib/model_export.hpp"
 #include "poecal/calib/model_file.hpp"
+#include "poecal/calib/urdf_export.hpp"
 #include "poecal/calib/urdf_model.hpp"
 
 #include <fmt/format.h>
@@ -20,9 +21,9 @@ namespace {
 constexpr int kCheckConfigurations = 1000;
 
 /// The written text read back as the model it describes.
-Model read_back(const std::string& text, ExportFormat format, const std::string& out) {
+Model read_back(const std::string& text, ExportFormat format, const std::string& out, const Model& model) {
   if (format != ExportFormat::urdf) return parse_model_json(text, out);
-  return parse_urdf(text, out, {.base_link = "link_0", .tip_link = "tool", .package_path = {}}).model;
+  return parse_urdf(text, out, exported_urdf_chain(model)).model;
 }
 
 }  // namespace
@@ -34,7 +35,8 @@ void add_export_command(CLI::App& app, ExportCommandOptions& o) {
   const auto& names = export_format_names();
   c->add_option("--format", o.format,
                 "dh, mdh (nearest table; what it cannot represent is reported), poe, or urdf (joint origins and axes "
-                "that reproduce the model's kinematics; base link link_0, tip link tool)")
+                "that reproduce the model's kinematics; the link and joint names of the URDF the model came from, else link_0 ... "
+                "tool)")
       ->check(CLI::IsMember(std::vector<std::string>(names.begin(), names.end())))
       ->capture_default_str();
   c->add_option("--out", o.out, "File to write (JSON model, or URDF)")->required();
@@ -45,7 +47,7 @@ int run_export(const ExportCommandOptions& o) {
   const ExportFormat format = *parse_export_format(o.format);
   const ModelExport e = export_model(model, format);
   // The check reads what is written, not the table in memory.
-  const ExportResidual r = compare_models(model, read_back(e.text, format, o.out), kCheckConfigurations, 1);
+  const ExportResidual r = compare_models(model, read_back(e.text, format, o.out, model), kCheckConfigurations, 1);
   for (std::size_t i = 0; i < e.unrepresented_angle.size(); ++i)
     if (std::abs(e.unrepresented_angle[i]) > 0)
       fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2, o.format,

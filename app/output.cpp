@@ -2,6 +2,7 @@
 #include "output_folder.hpp"
 
 #include "poecal/calib/joint_limits.hpp"
+#include "poecal/calib/rigid_body.hpp"
 
 #include "poecal/calib/error.hpp"
 
@@ -129,6 +130,16 @@ void print_warnings(std::FILE* out, const CalibrationResult& r) {
     fmt::print(out, "poecal: warning: the data does not determine the combination [{}]; it stays nominal{}\n", terms,
                u.hint.empty() ? "" : fmt::format(" ({})", u.hint));
   }
+  print_bad_pose_warnings(out, r.calibration);
+  if (r.verification) print_bad_pose_warnings(out, *r.verification);
+}
+
+void print_bad_pose_warnings(std::FILE* out, const SetReport& set) {
+  for (const BadPose& b : set.bad_poses)
+    fmt::print(out,
+               "poecal: warning: {}:{}: pose {}: bad pose: its points are {:.3f} mm RMS from the body's shape, more "
+               "than {}x the median and {} sigma above it (a marker lost, swapped or moved?)\n",
+               set.file, b.line, b.index + 1, 1e3 * b.rigidity, kBadPoseMedianFactor, kBadPoseSigmas);
 }
 
 void print_joint_limit_warnings(std::FILE* out, const MeasurementSet& set, const Model& model) {

@@ -43,6 +43,8 @@ void print_calibration_summary(std::FILE* out, const CalibrationResult& result);
 
 /// Warnings: not converged, and each parameter combination the data does not determine.
 void print_warnings(std::FILE* out, const CalibrationResult& result);
+/// A warning, with its line, per bad pose of smr3 or points data (rigid_body.hpp).
+void print_bad_pose_warnings(std::FILE* out, const SetReport& set);
 
 /// A warning per row (the first few) whose joint values are far outside the model's limits.
 void print_joint_limit_warnings(std::FILE* out, const MeasurementSet& set, const Model& model);

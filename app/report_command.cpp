@@ -3,6 +3,7 @@
 #include "output.hpp"
 #include "output_folder.hpp"
 #include "report_output.hpp"
+#include "reference_option.hpp"
 
 #include "poecal/calib/error.hpp"
 
@@ -29,6 +30,7 @@ void add_report_command(CLI::App& app, ReportCommandOptions& o) {
   c->add_option("--dpi", o.dpi, "Resolution of the PNG figures")->check(CLI::IsMember({150, 300}))->capture_default_str();
   c->add_flag("--svg", o.svg, "Also write each figure as SVG");
   c->add_flag("--force", o.force, std::string(kForceHelp));
+  add_reference_option(*c, o.references);
 }
 
 namespace {
@@ -62,8 +64,14 @@ std::vector<reports::ReportImage> read_renders(const std::string& result_path, s
 }
 
 int run_report(const ReportCommandOptions& o) {
-  const std::string json = read_text(o.result);
+  std::string json = read_text(o.result);
   OutputDir dir(o.out, o.force);
+  // New references replace the file's; the amended result.json goes beside
+  // the report, so that the report's numbers are those of a result.json.
+  if (!o.references.empty()) {
+    json = with_references(json, parse_references(o.references), o.result);
+    dir.write("result.json", json);
+  }
   std::size_t count = 0;
   try {
     const std::vector<reports::ReportImage> images = read_renders(o.result, json, dir);

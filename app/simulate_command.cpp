@@ -15,7 +15,12 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o) {
   CLI::App* c = app.add_subcommand("simulate", "Write synthetic measurements of a robot with random kinematic errors");
   c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
   add_urdf_options(*c, o.urdf);
-  c->add_option("--kind", o.kind, "pose, smr3 or point")->check(CLI::IsMember({"pose", "smr3", "point"}))->capture_default_str();
+  c->add_option("--kind", o.kind, "pose, smr3, point or points (a rigid body of --points markers)")
+      ->check(CLI::IsMember({"pose", "smr3", "point", "points"}))
+      ->capture_default_str();
+  c->add_option("--points", o.points, "k, the points of the rigid body of --kind points (simulated_body_layout)")
+      ->check(CLI::Range(3, 80))
+      ->capture_default_str();
   c->add_option("--poses", o.poses, "Number of poses")->check(CLI::Range(1, 100000000))->capture_default_str();
   c->add_option("--noise", o.noise, kNoiseHelp)
       ->check(noise_validator())
@@ -28,13 +33,15 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o) {
 
 int run_simulate(const SimulateOptions& o) {
   const Model nominal = load_robot(o.robot, o.urdf);
-  const MeasurementKind kind = o.kind == "pose" ? MeasurementKind::pose
-                               : o.kind == "smr3" ? MeasurementKind::smr3
-                                                  : MeasurementKind::point;
+  const MeasurementKind kind = o.kind == "pose"     ? MeasurementKind::pose
+                               : o.kind == "smr3"   ? MeasurementKind::smr3
+                               : o.kind == "points" ? MeasurementKind::points
+                                                    : MeasurementKind::point;
   const Model actual = perturbed_robot(nominal, o.actual_seed);
   Random rng(o.seed);
   const Eigen::MatrixXd joints = random_joints(nominal, o.poses, rng);
-  const MeasurementSet set = simulate_measurements(actual, joints, kind, parse_noise(o.noise), rng, o.out);
+  const MeasurementSet set =
+      simulate_measurements(actual, joints, kind, parse_noise(o.noise), rng, o.out, static_cast<std::size_t>(o.points));
   std::ostringstream csv;
   write_measurements(csv, set);
   write_file_atomically(o.out, csv.str());

@@ -23,7 +23,9 @@ add_library(poecal_calib
   src/numbers.cpp
   src/registered_calibration.cpp
   src/registration.cpp
+  src/reference.cpp
   src/residual_rows.cpp
+  src/rigid_body.cpp
   src/robust_weights.cpp
   src/statistical_floor.cpp
   src/result_json.cpp

@@ -29,6 +29,7 @@ add_library(poecal_reports
   src/report.cpp
   src/result_data.cpp
   src/scale.cpp
+  src/summary_comparison.cpp
   src/surfaces.cpp
   src/table.cpp
 )

@@ -1,6 +1,7 @@
 #include "poecal/calib/calibration.hpp"
 
 #include "poecal/calib/error.hpp"
+#include "poecal/calib/rigid_body.hpp"
 
 #include <cmath>
 
@@ -39,6 +40,8 @@ SetReport evaluate_set(const Model& nominal, const Model& calibrated, const Meas
   r.after = pose_errors(calibrated, data);
   r.before_stats = summarize(r.before);
   r.after_stats = summarize(r.after);
+  r.rigidity = rigidity_residuals(data, body_layout(data));
+  for (std::size_t k : bad_rigidity_poses(r.rigidity)) r.bad_poses.push_back({k, data.lines[k], r.rigidity[k]});
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/least_squares.hpp"
+#include "poecal/calib/rigid_body.hpp"
 
 #include "baseline_identification.hpp"
 #include "iteration_control.hpp"
@@ -60,16 +61,9 @@ std::string_view stop_reason_name(StopReason reason) {
 }
 
 std::array<Vec3, 3> smr_layout(const MeasurementSet& data) {
-  double d12 = 0, d13 = 0, d23 = 0;
-  for (const SmrPoints& t : data.smr) {
-    d12 += (t[1] - t[0]).norm();
-    d13 += (t[2] - t[0]).norm();
-    d23 += (t[2] - t[1]).norm();
-  }
-  const auto n = static_cast<double>(std::max<std::size_t>(data.smr.size(), 1));
-  d12 /= n, d13 /= n, d23 /= n;
-  const double x = (d12 * d12 + d13 * d13 - d23 * d23) / (2 * d13);
-  return {Vec3::Zero(), Vec3(x, std::sqrt(std::max(0.0, d12 * d12 - x * x)), 0), Vec3(d13, 0, 0)};
+  const std::vector<Vec3> layout = body_layout(data);
+  if (layout.size() < 3) return {};
+  return {layout[0], layout[1], layout[2]};
 }
 
 namespace {

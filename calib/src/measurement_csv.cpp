@@ -28,9 +28,12 @@ namespace {
 /// cannot exhaust memory; real rows are a few hundred characters.
 constexpr std::size_t kMaxLineLength = 64 * 1024;
 
-/// The widest row a robot's file has is q1..qn and nine SMR coordinates; a row
-/// with more fields than this is not a measurement file (or a hostile one).
+/// A row holds q1..qn and at most a few dozen marker coordinates; a row with
+/// more fields than this is not a measurement file (or a hostile one).
 constexpr std::size_t kMaxFields = 256;
+
+/// Points data: at least the three points that give the body's frame.
+constexpr std::size_t kMinBodyPoints = 3;
 
 /// A quaternion further than this from unit norm is a data error (wrong column,
 /// truncated digits), not rounding, so it is rejected rather than normalised.
@@ -83,7 +86,7 @@ void split_fields(std::string_view line, std::vector<std::string_view>& fields, 
   fields.clear();
   for (;;) {
     if (fields.size() == kMaxFields)
-      throw_input_error(source, line_number, "", "more than {} fields; a measurement row has q1..qn and at most 9 more",
+      throw_input_error(source, line_number, "", "more than {} fields; a measurement row has q1..qn and its data",
                         kMaxFields);
     const std::size_t comma = line.find(',');
     fields.push_back(trim(line.substr(0, comma)));
@@ -116,10 +119,28 @@ std::string joint_columns_text(std::size_t dof) {
   return dof == 1 ? "q1" : fmt::format("q1..q{}", dof);
 }
 
-/// "x,y,z,qw,qx,qy,qz (pose), t1x,...,t3z (smr3) or x,y,z (point)", for messages.
+/// "x,y,z,qw,qx,qy,qz (pose), t1x,...,t3z (smr3), x,y,z (point) or p1x,...", for messages.
 std::string accepted_column_groups() {
-  return fmt::format("{} (pose), {} (smr3) or {} (point)", join(kPoseColumns), join(kSmr3Columns),
-                     join(kPointColumns));
+  return fmt::format("{} (pose), {} (smr3), {} (point) or p1x,p1y,p1z,...,pkx,pky,pkz (points, k >= {})",
+                     join(kPoseColumns), join(kSmr3Columns), join(kPointColumns), kMinBodyPoints);
+}
+
+/// p1x,p1y,p1z,...,pkx,pky,pkz: the columns of points data, named once for
+/// every k a row can hold.
+std::span<const std::string_view> points_columns(std::size_t k) {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (std::size_t i = 1; 3 * i <= kMaxFields; ++i)
+      for (const char axis : {'x', 'y', 'z'}) n.push_back(fmt::format("p{}{}", i, axis));
+    return n;
+  }();
+  static const std::vector<std::string_view> views(names.begin(), names.end());
+  assert(3 * k <= views.size());
+  return std::span<const std::string_view>(views).first(3 * k);
+}
+
+std::span<const std::string_view> data_columns(MeasurementKind kind, std::size_t points_per_pose) {
+  return kind == MeasurementKind::points ? points_columns(points_per_pose) : kind_columns(kind).columns;
 }
 
 /// Physical lines of a stream, numbered from 1. istream::getline into a fixed
@@ -181,6 +202,10 @@ struct Layout {
 
   std::string describe() const {
     if (dof == 0) return join(data_columns);  // targets without seed joints
+    if (kind == MeasurementKind::points) {
+      const std::size_t k = data_columns.size() / 3;
+      return fmt::format("{},p1x,p1y,p1z,...,p{}x,p{}y,p{}z: {} points", joint_columns_text(dof), k, k, k, k);
+    }
     return fmt::format("{},{}", joint_columns_text(dof), join(data_columns));
   }
 };
@@ -221,6 +246,28 @@ bool names_match(std::span<const std::string_view> names, std::span<const std::s
   return true;
 }
 
+/// The columns of points data: p1x,p1y,p1z,...,pkx,pky,pkz in order, k >= 3.
+std::span<const std::string_view> points_header(std::span<const std::string_view> rest, std::string_view source,
+                                                std::size_t line, std::size_t dof) {
+  if (rest.size() % 3 != 0)
+    throw_input_error(source, line, std::string(rest.back()),
+                      "header: points data has three columns per point (pNx,pNy,pNz); after {} there are {} "
+                      "columns, not a multiple of 3",
+                      joint_columns_text(dof), rest.size());
+  const std::size_t k = rest.size() / 3;
+  if (k < kMinBodyPoints)
+    throw_input_error(source, line, std::string(rest.back()),
+                      "header: points data needs at least {} points of the rigid body (p1x..p{}z), got {}",
+                      kMinBodyPoints, kMinBodyPoints, k);
+  const auto expected = points_columns(k);
+  for (std::size_t i = 0; i < rest.size(); ++i)
+    if (!iequals(rest[i], expected[i]))
+      throw_input_error(source, line, std::string(rest[i]),
+                        "header: points columns must be p1x,p1y,p1z,...,p{}z in order: expected '{}' as column {}",
+                        k, expected[i], dof + i + 1);
+  return expected;
+}
+
 Layout parse_header(std::span<const std::string_view> names, std::string_view source,
                     std::size_t line, bool joints_optional) {
   for (std::string_view n : names)
@@ -233,6 +280,8 @@ Layout parse_header(std::span<const std::string_view> names, std::string_view so
   const auto rest = names.subspan(dof);
   for (const KindColumns& k : kKinds)
     if (names_match(rest, k.columns)) return {k.kind, dof, k.columns};
+  if (!rest.empty() && iequals(rest.front(), "p1x"))
+    return {MeasurementKind::points, dof, points_header(rest, source, line, dof)};
   throw_input_error(source, line, "",
                     "header: after the joint columns {} expected one of {}; got '{}'",
                     joint_columns_text(dof), accepted_column_groups(), join(rest));
@@ -316,6 +365,13 @@ void append_row(const Row& row, MeasurementSet& set, std::vector<double>& joints
     case MeasurementKind::point:
       set.poses.push_back({Mat3::Identity(), row.point(dof)});
       break;
+    case MeasurementKind::points: {
+      const std::size_t first = set.points.size();
+      for (std::size_t i = 0; i < set.points_per_pose; ++i) set.points.push_back(row.point(dof + 3 * i));
+      const SmrPoints t{set.points[first], set.points[first + 1], set.points[first + 2]};
+      set.poses.push_back(smr_frame(t, row.source, row.line));
+      break;
+    }
   }
   set.lines.push_back(row.line);
 }
@@ -344,6 +400,9 @@ void append_measurement(fmt::memory_buffer& row, const MeasurementSet& set, std:
     case MeasurementKind::point:
       append_point(row, set.poses[k].p);
       break;
+    case MeasurementKind::points:
+      for (const Vec3& p : set.body_points(k)) append_point(row, p);
+      break;
   }
 }
 
@@ -364,7 +423,20 @@ void check_smr_points_apart(const SmrPoints& t, std::string_view source, std::si
 
 }  // namespace
 
-std::string_view kind_name(MeasurementKind kind) { return kind_columns(kind).name; }
+std::string_view kind_name(MeasurementKind kind) {
+  return kind == MeasurementKind::points ? "points" : kind_columns(kind).name;
+}
+
+std::span<const Vec3> MeasurementSet::body_points(std::size_t k) const {
+  if (kind == MeasurementKind::smr3) return smr[k];
+  if (kind == MeasurementKind::points) return std::span<const Vec3>(points).subspan(k * points_per_pose, points_per_pose);
+  return {};
+}
+
+std::size_t MeasurementSet::body_point_count() const {
+  if (kind == MeasurementKind::smr3) return 3;
+  return kind == MeasurementKind::points ? points_per_pose : 0;
+}
 
 SE3 smr_frame(const SmrPoints& t, std::string_view source, std::size_t line) {
   check_smr_points_apart(t, source, line);
@@ -419,6 +491,7 @@ MeasurementSet parse_rows(std::istream& in, const std::string& source, bool join
   MeasurementSet set;
   set.source = source;
   set.kind = layout.kind;
+  if (layout.kind == MeasurementKind::points) set.points_per_pose = layout.data_columns.size() / 3;
   set.header_line = header_line;
   std::vector<double> joints;  // pose-major, so it maps onto the dof x m matrix
   while (reader.next_content(line)) {
@@ -503,8 +576,9 @@ MeasurementSet read_targets(const std::string& path) {
 void write_measurements(std::ostream& out, const MeasurementSet& set) {
   assert(set.joints.cols() == static_cast<Eigen::Index>(set.size()));
   assert(set.kind != MeasurementKind::smr3 || set.smr.size() == set.size());
+  assert(set.kind != MeasurementKind::points || set.points.size() == set.size() * set.points_per_pose);
   const Layout layout{set.kind, static_cast<std::size_t>(set.joints.rows()),
-                      kind_columns(set.kind).columns};
+                      data_columns(set.kind, set.points_per_pose)};
   fmt::memory_buffer row;
   for (std::size_t i = 0; i < layout.field_count(); ++i) {
     if (i != 0) row.push_back(',');

@@ -152,6 +152,7 @@ Model MinimalModel::actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, s
   const int o = offset_[static_cast<std::size_t>(dof())];
   m.home = nominal_.home * SE3{exp_so3(eta.segment<3>(o)), eta.segment<3>(o + 3)};
   m.visuals = nominal_.visuals;  // the actual robot is drawn with the nominal's meshes
+  m.urdf = nominal_.urdf;        // and keeps the names (and nominal link frames) of its URDF
   return m;
 }
 

@@ -306,7 +306,7 @@ int read_link_index(const Node& node, int dof) {
 
 LinkVisual read_visual(const Node& node, int dof, const std::string& source) {
   node.expect_object();
-  node.expect_only_keys({"link", "mesh", "origin", "scale", "color"});
+  node.expect_only_keys({"link", "mesh", "origin", "scale", "color", "uri"});
   LinkVisual v;
   v.link = read_link_index(node.at("link"), dof);
   const Node mesh = node.at("mesh");
@@ -327,6 +327,7 @@ LinkVisual read_visual(const Node& node, int dof, const std::string& source) {
       color->fail("expected RGBA values in [0, 1], found [{}, {}, {}, {}]", c[0], c[1], c[2], c[3]);
     v.color = rgba;
   }
+  if (const auto uri = node.find("uri")) v.uri = read_string(*uri);
   return v;
 }
 
@@ -337,6 +338,26 @@ std::vector<LinkVisual> read_visuals(const Node& root, int dof, const std::strin
   std::vector<LinkVisual> visuals;
   for (std::size_t i = 0; i < node->value().size(); ++i) visuals.push_back(read_visual(node->element(i), dof, source));
   return visuals;
+}
+
+/// "urdf": {"base_link", "tip_link", "joints": [{"name", "link", "frame"}]}, one
+/// entry per joint: the names URDF export keeps (model.hpp, UrdfNames).
+std::optional<UrdfNames> read_urdf_names(const Node& root, int dof) {
+  const auto node = root.find("urdf");
+  if (!node) return std::nullopt;
+  node->expect_object();
+  node->expect_only_keys({"base_link", "tip_link", "joints"});
+  UrdfNames names{read_string(node->at("base_link")), read_string(node->at("tip_link")), {}};
+  const Node joints = node->at("joints");
+  if (!joints.value().is_array() || joints.value().size() != static_cast<std::size_t>(dof))
+    joints.fail_expected(fmt::format("an array of {} joint names, one per joint", dof));
+  for (std::size_t i = 0; i < joints.value().size(); ++i) {
+    const Node j = joints.element(i);
+    j.expect_object();
+    j.expect_only_keys({"name", "link", "frame"});
+    names.joints.push_back({read_string(j.at("name")), read_string(j.at("link")), read_pose(j.at("frame"))});
+  }
+  return names;
 }
 
 // ---------------------------------------------------------------------------
@@ -382,7 +403,7 @@ Joint read_poe_joint(const Node& node) {
 }
 
 Model read_dh_model(const Node& root, DhConvention convention, std::string name) {
-  root.expect_only_keys({"schema", "name", "convention", "joints", "base", "tool", "visuals"});
+  root.expect_only_keys({"schema", "name", "convention", "joints", "base", "tool", "visuals", "urdf"});
   DhTable table;
   table.convention = convention;
   for (const Node& joint : read_joint_nodes(root)) table.joints.push_back(read_dh_joint(joint));
@@ -392,7 +413,7 @@ Model read_dh_model(const Node& root, DhConvention convention, std::string name)
 }
 
 Model read_poe_model(const Node& root, std::string name) {
-  root.expect_only_keys({"schema", "name", "convention", "joints", "home", "visuals"});
+  root.expect_only_keys({"schema", "name", "convention", "joints", "home", "visuals", "urdf"});
   Model model;
   model.name = std::move(name);
   for (const Node& joint : read_joint_nodes(root)) model.joints.push_back(read_poe_joint(joint));
@@ -422,6 +443,7 @@ Model read_model(const Node& root, const std::string& source) {
   else if (convention.value() == "poe") model = read_poe_model(root, std::move(name));
   else convention.fail_expected("\"dh\", \"mdh\" or \"poe\"");
   model.visuals = read_visuals(root, model.dof(), source);
+  model.urdf = read_urdf_names(root, model.dof());
   return model;
 }
 
@@ -489,6 +511,7 @@ ordered_json visuals_json(const std::vector<LinkVisual>& visuals) {
     ordered_json item = {{"link", v.link}, {"mesh", v.mesh}, {"origin", pose_json(v.origin)},
                          {"scale", vec_json(v.scale)}};
     if (v.color) item["color"] = vec_json(*v.color);
+    if (!v.uri.empty()) item["uri"] = v.uri;
     out.push_back(std::move(item));
   }
   return out;
@@ -563,6 +586,12 @@ std::string model_to_json(const Model& model) {
   const bool write_dh = model.dh && dh_table_describes(model, *model.dh);
   ordered_json out = write_dh ? dh_model_json(model, *model.dh) : poe_model_json(model);
   if (!model.visuals.empty()) out["visuals"] = visuals_json(model.visuals);
+  if (model.urdf) {
+    ordered_json joints = ordered_json::array();
+    for (const UrdfJointName& j : model.urdf->joints)
+      joints.push_back({{"name", j.joint}, {"link", j.link}, {"frame", pose_json(j.frame)}});
+    out["urdf"] = {{"base_link", model.urdf->base_link}, {"tip_link", model.urdf->tip_link}, {"joints", joints}};
+  }
   return out.dump(2) + "\n";
 }
 

@@ -29,7 +29,8 @@ using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 
 int kind_rows(MeasurementKind kind) {
   switch (kind) {
     case MeasurementKind::pose: return 6;
-    case MeasurementKind::smr3: return 9;
+    case MeasurementKind::smr3:
+    case MeasurementKind::points: return 9;  // planned as its frame's points 1-3: the body is not known yet
     case MeasurementKind::point: return 3;
   }
   return 0;
@@ -187,6 +188,7 @@ CandidateSet::CandidateSet(const MinimalModel& model, const Eigen::MatrixXd& can
         block.middleCols(3, 3) = Ja.topRows(3).transpose() / options.sigma.orientation;
         break;
       case MeasurementKind::smr3:
+      case MeasurementKind::points:
         for (int i = 0; i < 3; ++i) point_rows(3 * i, f * layout[static_cast<std::size_t>(i)]);
         break;
       case MeasurementKind::point: point_rows(0, f.p); break;

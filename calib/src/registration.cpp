@@ -236,6 +236,8 @@ Model registered_model(const Model& nominal, const Registration& r) {
   for (Joint& j : m.joints) j.twist = Ad_apply(r.base, j.twist);
   m.home = r.base * nominal.home * r.tool;
   for (LinkVisual& v : m.visuals) v.origin = r.base * v.origin;
+  if (m.urdf)
+    for (UrdfJointName& j : m.urdf->joints) j.frame = r.base * j.frame;
   if (m.dh) {
     m.dh->base = r.base * m.dh->base;
     m.dh->tool = m.dh->tool * r.tool;

@@ -1,6 +1,7 @@
 #include "residual_rows.hpp"
 
 #include "poecal/calib/identification.hpp"
+#include "poecal/calib/rigid_body.hpp"
 
 #include <cmath>
 
@@ -11,6 +12,7 @@ Rows ml_rows(MeasurementKind kind) {
     case MeasurementKind::pose: return Rows::split;
     case MeasurementKind::smr3: return Rows::smr_points;
     case MeasurementKind::point: return Rows::position;
+    case MeasurementKind::points: return Rows::smr_points;
   }
   return Rows::none;
 }
@@ -32,7 +34,7 @@ Accumulator::Accumulator(std::vector<int> columns)
 
 RowPass::RowPass(const MinimalModel& model, const MeasurementSet& data)
     : model_(model), data_(data), J_(6, model.parameter_count()), Jp_(3, model.parameter_count()) {
-  if (data.kind == MeasurementKind::smr3) layout_ = smr_layout(data);
+  layout_ = body_layout(data);
   for (int k = 0; k < model.parameter_count(); ++k) {
     const Parameter& p = model.parameters()[static_cast<std::size_t>(k)];
     const bool is_phi = p.joint == model.dof() && p.orientation;
@@ -86,8 +88,11 @@ ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first
       }
       case Rows::position: y2[0] = add_point_rows(*first, f.p, meas.p, sp); break;
       case Rows::smr_points:
-        for (std::size_t i = 0; i < 3; ++i) y2[0] += add_point_rows(*first, f * layout_[i], data_.smr[k][i], sp);
+      {
+        const auto measured = data_.body_points(k);
+        for (std::size_t i = 0; i < layout_.size(); ++i) y2[0] += add_point_rows(*first, f * layout_[i], measured[i], sp);
         break;
+      }
     }
     if (squares) (*squares)[k] = y2;
   }

@@ -18,7 +18,7 @@ enum class Rows {
   split,       // [p_meas - p; dw], ML on poses (position group first)
   rotation,    // dw, MIM step 1
   position,    // p_meas - p, MIM step 2 and point data
-  smr_points,  // P_k,meas - f c_k, ML on smr3 data
+  smr_points,  // P_k,meas - f c_k, ML on smr3 and points data
 };
 
 /// Per pose, one number for each unit group of its rows: [0] the
@@ -84,7 +84,7 @@ class RowPass {
   const MeasurementSet& data_;
   PoseJacobian J_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jp_;
-  std::array<Vec3, 3> layout_{};
+  std::vector<Vec3> layout_;  // the body's points in {T}: smr3 and points data
   std::vector<int> active_, orientation_, position_;
 };
 

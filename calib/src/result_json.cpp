@@ -1,4 +1,7 @@
 #include "poecal/calib/calibration.hpp"
+#include "poecal/calib/rigid_body.hpp"
+
+#include "reference_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -24,13 +27,28 @@ Json per_pose_json(const PoseErrors& e) {
   return j;
 }
 
+/// The per-pose rigidity residuals and the bad poses of rigid_body.hpp's rule.
+Json rigidity_json(const SetReport& r) {
+  Json bad = Json::array();
+  for (const BadPose& b : r.bad_poses) bad.push_back({{"index", b.index}, {"line", b.line}, {"rigidity_m", b.rigidity}});
+  return {{"per_pose_m", r.rigidity},
+          {"rule",
+           {{"median_factor", kBadPoseMedianFactor},
+            {"sigmas", kBadPoseSigmas},
+            {"floor_m", kBadPoseFloor},
+            {"threshold_m", bad_pose_threshold(r.rigidity)}}},
+          {"bad_poses", bad}};
+}
+
 Json set_json(const SetReport& r) {
-  return {{"file", r.file},
-          {"kind", kind_name(r.kind)},
-          {"poses", r.poses},
-          {"before", stats_json(r.before_stats)},
-          {"after", stats_json(r.after_stats)},
-          {"per_pose", {{"before", per_pose_json(r.before)}, {"after", per_pose_json(r.after)}}}};
+  Json j{{"file", r.file},
+         {"kind", kind_name(r.kind)},
+         {"poses", r.poses},
+         {"before", stats_json(r.before_stats)},
+         {"after", stats_json(r.after_stats)},
+         {"per_pose", {{"before", per_pose_json(r.before)}, {"after", per_pose_json(r.after)}}}};
+  if (!r.rigidity.empty()) j["rigidity"] = rigidity_json(r);
+  return j;
 }
 
 /// JSON has no infinity: a singular Jacobian's condition number is null.
@@ -188,6 +206,7 @@ std::string result_to_json(const CalibrationResult& r) {
     if (r.verification && r.registration->verification_unregistered)
       j["verification"]["before_unregistered"] = stats_json(*r.registration->verification_unregistered);
   }
+  if (!r.references.empty()) j["references"] = detail::references_json(r.references);
   if (!r.renders.empty()) {
     Json renders = Json::array();
     for (const RenderRecord& f : r.renders) {

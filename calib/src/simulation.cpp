@@ -3,6 +3,7 @@
 #include "poecal/calib/error.hpp"
 #include "poecal/calib/numbers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -135,13 +136,27 @@ const std::array<Vec3, 3>& simulated_smr_layout() {
   return layout;
 }
 
+std::vector<Vec3> simulated_body_layout(std::size_t k) {
+  const auto& smr = simulated_smr_layout();
+  std::vector<Vec3> layout(smr.begin(), smr.end());
+  for (std::size_t j = 3; j < k; ++j) {
+    const double angle = 2 * M_PI * static_cast<double>(j - 3) / static_cast<double>(k - 3) + 0.3;
+    layout.emplace_back(0.05 + 0.04 * std::cos(angle), 0.03 + 0.04 * std::sin(angle), j % 2 ? 0.02 : -0.02);
+  }
+  layout.resize(std::min(k, layout.size()));
+  return layout;
+}
+
 MeasurementSet simulate_measurements(const Model& actual, const Eigen::MatrixXd& joints, MeasurementKind kind,
-                                     const NoiseModel& noise, Random& rng, std::string source) {
+                                     const NoiseModel& noise, Random& rng, std::string source,
+                                     std::size_t points_per_pose) {
   MeasurementSet set;
   set.source = std::move(source);
   set.kind = kind;
   set.joints = joints;
   const auto& layout = simulated_smr_layout();
+  const std::vector<Vec3> body = kind == MeasurementKind::points ? simulated_body_layout(points_per_pose) : std::vector<Vec3>{};
+  if (kind == MeasurementKind::points) set.points_per_pose = points_per_pose;
   for (Eigen::Index k = 0; k < joints.cols(); ++k) {
     const SE3 f = forward_kinematics(actual, joints.col(k));
     const std::size_t line = static_cast<std::size_t>(k) + 2;  // as written below a header row
@@ -165,6 +180,13 @@ MeasurementSet simulate_measurements(const Model& actual, const Eigen::MatrixXd&
       case MeasurementKind::point:
         set.poses.push_back({Mat3::Identity(), f.p + position_noise(noise, rng)});
         break;
+      case MeasurementKind::points: {
+        const std::size_t first = set.points.size();
+        for (const Vec3& c : body) set.points.push_back(f * c + position_noise(noise, rng));
+        const SmrPoints t{set.points[first], set.points[first + 1], set.points[first + 2]};
+        set.poses.push_back(smr_frame(t, set.source, line));
+        break;
+      }
     }
     set.lines.push_back(line);
   }

@@ -196,6 +196,7 @@ void add_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const Mes
       LinkVisual v;
       v.link = moving_with(link, index);
       v.mesh = *file;
+      v.uri = mesh.filename;
       v.origin = S_from_root * poses.at(name) * to_se3(visual->origin);
       v.scale = Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       if (visual->material && visual->material->texture_filename.empty() && !visual->material_name.empty()) {
@@ -227,16 +228,20 @@ UrdfModel parse_urdf(const std::string& xml, const std::string& source, const Ur
   UrdfModel out;
   out.model.name = urdf->getName();
   SE3 g;  // frame of the current link in {S} at q = 0
+  UrdfNames names{chain.base->name, chain.tip->name, {}};
   for (const JointPtr& j : chain.up) g = g * to_se3(j->parent_to_joint_origin_transform).inverse();
   for (const JointPtr& j : chain.down) {
     check_chain_joint(*j, source);
     g = g * to_se3(j->parent_to_joint_origin_transform);
-    if (is_movable(*j)) out.model.joints.push_back(poe_joint(*j, g, source));
+    if (!is_movable(*j)) continue;
+    out.model.joints.push_back(poe_joint(*j, g, source));
+    names.joints.push_back({j->name, j->child_link_name, g});
   }
   if (out.model.joints.empty())
     throw_input_error(source, 0, "", "no revolute, continuous or prismatic joint between links '{}' and '{}'",
                       chain.base->name, chain.tip->name);
   out.model.home = g;
+  out.model.urdf = std::move(names);
   add_visuals(*urdf, chain, MeshSearch(source, options.package_path), out);
   return out;
 }

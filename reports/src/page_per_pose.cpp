@@ -11,6 +11,8 @@ namespace poecal::reports {
 namespace {
 
 constexpr double kPanelHeight = 270;
+/// With a rigidity panel (smr3 and points data) the three share the height.
+constexpr double kRigidPanelHeight = 176;
 
 struct PerPosePanel {
   std::string title, axis_title;
@@ -41,6 +43,47 @@ void draw_per_pose_panel(Canvas& canvas, const Rect& panel, const PerPosePanel& 
                {"RMS after", rms_after}});
 }
 
+/// The rigidity residual of every pose, the bad poses in the "before" colour
+/// above the dashed threshold.
+void draw_rigidity_panel(Canvas& canvas, const Rect& panel, const SetResult& set) {
+  draw_panel_title(canvas, panel, "(c) Rigidity residual: RMS distance of the pose's points from the body's shape");
+  const Rect plot = plot_area(panel);
+  const int n = static_cast<int>(set.rigidity_m.size());
+  const TextStyle tick{.size = theme::kTickFont};
+  const double label_width = canvas.measure(fmt::format("{}", n), tick).w + 6;
+  const std::vector<double> all = scaled(set.rigidity_m, kToMilli);
+  std::vector<double> bad(all.size(), 0.0), range = all;
+  for (const BadPose& b : set.bad_poses)
+    if (b.index >= 0 && b.index < n) bad[static_cast<std::size_t>(b.index)] = all[static_cast<std::size_t>(b.index)];
+  const double threshold = set.rigidity_threshold_m * kToMilli;
+  range.push_back(threshold);
+  const Axes axes(plot, {Scale::linear(-0.5, n - 0.5), "pose", category_ticks(n, plot.w, label_width), false},
+                  {Scale::for_values(range), "rigidity residual (mm)", std::nullopt, true});
+  axes.draw_grid(canvas);
+  draw_grouped_bars(canvas, axes, {{"rigidity", theme::kNeutral, all}});
+  draw_grouped_bars(canvas, axes, {{"bad pose", theme::kBefore, bad}});
+  const LineStyle limit{theme::kBefore, 0.9, {4, 2}};
+  draw_hline(canvas, axes, threshold, limit);
+  axes.draw_frame(canvas);
+  draw_legend(canvas, plot, Corner::above,
+              {{"rigidity residual", {theme::kNeutral, 1, {}}, Marker::none, true},
+               {fmt::format("bad pose ({})", set.bad_poses.size()), {theme::kBefore, 1, {}}, Marker::none, true},
+               {"bad-pose threshold", limit}});
+}
+
+/// "Bad poses (rigidity residual above ...): line 12 (pose 11, 2.31 mm), ...".
+std::string bad_pose_text(const SetResult& set) {
+  if (set.rigidity_m.empty()) return "";
+  std::string s = fmt::format(" (c): the rigidity residual of each pose; a pose is bad above {:.3f} mm (the largest of "
+                              "3x the median, the median + 5 sigma (1.4826 MAD) and 1 \u00b5m): ",
+                              set.rigidity_threshold_m * kToMilli);
+  if (set.bad_poses.empty()) return s + "none.";
+  for (std::size_t i = 0; i < set.bad_poses.size(); ++i)
+    s += fmt::format("{}line {} (pose {}, {:.3f} mm)", i ? ", " : "", set.bad_poses[i].line, set.bad_poses[i].index + 1,
+                     set.bad_poses[i].rigidity_m * kToMilli);
+  return s + ".";
+}
+
 }  // namespace
 
 Figure per_pose_figure(const ResultData& r, bool verification) {
@@ -50,8 +93,12 @@ Figure per_pose_figure(const ResultData& r, bool verification) {
   f.caption = fmt::format("Error of each pose of the {} set before (nominal model) and after calibration; dashed "
                           "lines: the RMS over the set.{}",
                           which, verification ? " These poses were not used to identify the parameters." : "");
-  f.draw = [set, which](Canvas& canvas) {
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+  const bool rigid = set != nullptr && !set->rigidity_m.empty();
+  if (rigid) f.caption += bad_pose_text(*set);
+  f.draw = [set, rigid](Canvas& canvas) {
+    const double h = rigid ? kRigidPanelHeight : kPanelHeight;
+    const Rect top = panel_rect(0, h), bottom = panel_rect(h + 10, h);
+    if (rigid) draw_rigidity_panel(canvas, panel_rect(2 * h + 20, h), *set);
     if (set == nullptr) {
       draw_note(canvas, plot_area(top), "No verification set was given (calibrate --verification CSV).");
       return;

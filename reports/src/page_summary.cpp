@@ -2,6 +2,7 @@
 // overlay render when the render step supplied one.
 #include "figures.hpp"
 #include "plots.hpp"
+#include "summary_comparison.hpp"
 #include "table.hpp"
 #include "theme.hpp"
 
@@ -87,6 +88,7 @@ std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) 
                                       id.condition_number ? format_general(*id.condition_number) : "infinite")},
   };
   if (r.robust) rows.emplace_back("Robust weights", robust_description(*r.robust));
+  if (const auto bad = bad_pose_summary(r)) rows.emplace_back("Bad poses", *bad);
   return rows;
 }
 
@@ -159,6 +161,21 @@ void draw_overlay(Canvas& canvas, const std::vector<ReportImage>& images, double
               images.front().title + ". " + images.front().caption, caption);
 }
 
+/// The comparison with registration only and the references, if any; returns
+/// the y below it.
+double draw_comparison(Canvas& canvas, const ResultData& r, double y) {
+  const std::optional<Table> table = comparison_table(r);
+  if (!table) return y;
+  draw_section(canvas, y, "Compared with registration only and published figures");
+  y += 18;
+  y += draw_table(canvas, {0, y}, *table) + 6;
+  const double ours = (r.verification ? *r.verification : r.calibration).after.position_m.rms;
+  const TextStyle text{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth};
+  for (const Reference& ref : r.references)
+    y += canvas.text({0, y}, comparison_sentence(ours, ref.label, ref.position_rms_m) + ".", text).h + 2;
+  return y + 14;
+}
+
 }  // namespace
 
 Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& images) {
@@ -179,6 +196,7 @@ Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& image
     y += 18;
     const Table table = error_table(r);
     y += draw_table(canvas, {0, y}, table) + 18;
+    y = draw_comparison(canvas, r, y);
     draw_section(canvas, y, "Nominal, actual and calibrated robot");
     draw_overlay(canvas, images, y + 18);
   };

@@ -35,6 +35,13 @@ SetResult set_from(const Json& j) {
   s.per_pose_before = pose_errors_from(j.at("per_pose").at("before"));
   s.per_pose_after = pose_errors_from(j.at("per_pose").at("after"));
   if (j.contains("before_unregistered")) s.before_unregistered = stats_from(j.at("before_unregistered"));
+  if (j.contains("rigidity")) {
+    const Json& g = j.at("rigidity");
+    s.rigidity_m = g.at("per_pose_m").get<std::vector<double>>();
+    s.rigidity_threshold_m = g.at("rule").at("threshold_m").get<double>();
+    for (const Json& b : g.at("bad_poses"))
+      s.bad_poses.push_back({b.at("index").get<int>(), b.at("line").get<int>(), b.at("rigidity_m").get<double>()});
+  }
   return s;
 }
 
@@ -150,6 +157,8 @@ ResultData result_from(const Json& j) {
   if (j.contains("registration")) r.registration = registration_from(j.at("registration"));
   if (j.contains("floor")) r.floor = floor_from(j.at("floor"));
   if (j.contains("robust")) r.robust = robust_from(j.at("robust"));
+  for (const Json& f : j.value("references", Json::array()))
+    r.references.push_back({f.at("label").get<std::string>(), f.at("position_rms_m").get<double>()});
   return r;
 }
 

@@ -45,7 +45,7 @@ TEST_P(NoiseFree, CalibratesToMachinePrecision) {
 INSTANTIATE_TEST_SUITE_P(AllRobotsKindsMethods, NoiseFree,
                          ::testing::Combine(::testing::Values("ur5", "kr500", "scara"),
                                             ::testing::Values(MeasurementKind::pose, MeasurementKind::smr3,
-                                                              MeasurementKind::point),
+                                                              MeasurementKind::point, MeasurementKind::points),
                                             ::testing::Values(Method::ml, Method::mim, Method::tim, Method::robust)),
                          test::noise_free_name);
 

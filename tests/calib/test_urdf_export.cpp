@@ -2,10 +2,14 @@
 // limits and visuals.
 #include "poecal/calib/urdf_export.hpp"
 
+#include "poecal/calib/minimal_model.hpp"
+#include "poecal/calib/model_file.hpp"
+#include "poecal/calib/registration.hpp"
 #include "poecal/calib/simulation.hpp"
 #include "poecal/calib/urdf_model.hpp"
 #include "test_support.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -17,7 +21,7 @@ namespace {
 /// The brief's bar for a round trip of the kinematics.
 constexpr double kRoundTrip = 1e-9;
 
-Model read_back(const Model& m) { return parse_urdf(model_to_urdf(m), "exported.urdf", {"link_0", "tool", {}}).model; }
+Model read_back(const Model& m) { return parse_urdf(model_to_urdf(m), "exported.urdf", exported_urdf_chain(m)).model; }
 
 void expect_same_robot(const Model& a, const Model& b) {
   ASSERT_EQ(a.dof(), b.dof());
@@ -80,6 +84,85 @@ TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
   const Model b = read_back(tiago);
   expect_same_robot(tiago, b);
   EXPECT_EQ(b.visuals.size(), tiago.visuals.size());
+}
+
+/// A two-joint arm with fixed joints folded in, named links and a package mesh.
+constexpr std::string_view kNamedArm = R"(<?xml version="1.0"?>
+<robot name="named_arm">
+  <link name="world"/>
+  <link name="base_plate">
+    <visual><origin xyz="0 0 0.01" rpy="0 0 0"/><geometry><mesh filename="package://named_pkg/meshes/plate.stl"/></geometry></visual>
+  </link>
+  <link name="shoulder"/>
+  <link name="elbow">
+    <visual><origin xyz="0.1 0 0" rpy="0 0.3 0"/><geometry><mesh filename="package://named_pkg/meshes/arm.stl" scale="0.001 0.001 0.001"/></geometry></visual>
+  </link>
+  <link name="flange"/>
+  <link name="tcp"/>
+  <joint name="plate_fix" type="fixed"><parent link="world"/><child link="base_plate"/><origin xyz="0.2 0.1 0.3" rpy="0 0 0.4"/></joint>
+  <joint name="shoulder_pan" type="revolute"><parent link="base_plate"/><child link="shoulder"/>
+    <origin xyz="0 0 0.4" rpy="0.1 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="elbow_lift" type="prismatic"><parent link="shoulder"/><child link="elbow"/>
+    <origin xyz="0.3 0 0" rpy="0 1.2 0"/><axis xyz="0 1 0"/><limit lower="0" upper="0.5" effort="1" velocity="1"/></joint>
+  <joint name="wrist_roll" type="continuous"><parent link="elbow"/><child link="flange"/>
+    <origin xyz="0.25 0.02 0" rpy="0 0 0.7"/><axis xyz="1 0 0"/></joint>
+  <joint name="tcp_fix" type="fixed"><parent link="flange"/><child link="tcp"/><origin xyz="0 0 0.12" rpy="0.5 0 0"/></joint>
+</robot>
+)";
+
+/// The named arm's package folder with its two meshes, in a temporary folder.
+std::string named_arm_package() {
+  const std::filesystem::path root = std::filesystem::temp_directory_path() / "poecal_named_arm";
+  std::filesystem::create_directories(root / "named_pkg/meshes");
+  for (const char* mesh : {"plate.stl", "arm.stl"}) std::ofstream(root / "named_pkg/meshes" / mesh) << "solid x\nendsolid x\n";
+  return root.string();
+}
+
+TEST(UrdfExport, CalibratedModelKeepsTheUrdfsNamesFramesAndMeshes) {
+  const Model nominal = parse_urdf(std::string(kNamedArm), "named_arm.urdf", {"", "", {named_arm_package()}}).model;
+  ASSERT_TRUE(nominal.urdf);
+  ASSERT_EQ(nominal.visuals.size(), 2u);
+  // A calibrated model: every minimal parameter moved, and the frames registered.
+  const MinimalModel minimal(nominal);
+  Random rng(6);
+  Eigen::VectorXd eta(minimal.parameter_count());
+  for (Eigen::Index k = 0; k < eta.size(); ++k) eta[k] = rng.uniform(-0.02, 0.02);
+  const Registration frames{test::random_pose(rng), test::random_pose(rng), 1, true};
+  const Model calibrated = registered_model(minimal.actual_model(eta, "named_arm-calibrated"), frames);
+  // Through calibrated.json, as `poecal export --model calibrated.json` reads it.
+  const Model from_file = parse_model_json(model_to_json(calibrated), "calibrated.json");
+  const std::string text = model_to_urdf(from_file);
+  for (const char* name : {"\"world\"", "\"shoulder\"", "\"elbow\"", "\"flange\"", "\"tcp\"", "\"shoulder_pan\"",
+                           "\"elbow_lift\"", "\"wrist_roll\"", "package://named_pkg/meshes/plate.stl",
+                           "package://named_pkg/meshes/arm.stl"})
+    EXPECT_THAT(text, ::testing::HasSubstr(name));
+  EXPECT_THAT(text, ::testing::Not(::testing::HasSubstr("link_0")));
+  const Model back = parse_urdf(text, "exported.urdf", {"world", "tcp", {named_arm_package()}}).model;
+  expect_same_robot(calibrated, back);
+  ASSERT_EQ(back.visuals.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(back.visuals[k].uri, calibrated.visuals[k].uri);
+    EXPECT_EQ(back.visuals[k].link, calibrated.visuals[k].link);
+    EXPECT_LT(test::pose_distance(back.visuals[k].origin, calibrated.visuals[k].origin), kRoundTrip);
+  }
+  // The link frames stay the URDF's, moved only onto the calibrated axes:
+  // within the calibration's few centimetres of the nominal ones.
+  ASSERT_TRUE(back.urdf);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(back.urdf->joints[i].joint, nominal.urdf->joints[i].joint);
+    EXPECT_EQ(back.urdf->joints[i].link, nominal.urdf->joints[i].link);
+    EXPECT_LT((back.urdf->joints[i].frame.p - calibrated.urdf->joints[i].frame.p).norm(), 0.1) << i;
+  }
+}
+
+TEST(UrdfExport, TipOnTheLastJointsLinkGetsAToolLinkOfItsOwn) {
+  const Model nominal =
+      parse_urdf(std::string(kNamedArm), "named_arm.urdf", {"base_plate", "flange", {named_arm_package()}}).model;
+  Model moved = nominal;
+  Random rng(2);
+  moved.home = moved.home * test::random_pose(rng);
+  EXPECT_EQ(exported_urdf_chain(moved).tip_link, "flange_tool");
+  expect_same_robot(moved, read_back(moved));
 }
 
 }  // namespace

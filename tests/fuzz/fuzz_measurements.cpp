@@ -1,4 +1,4 @@
-// Fuzz target: measurement CSV files of every kind (pose, smr3, point), header
+// Fuzz target: measurement CSV files of every kind (pose, smr3, point, points), header
 // included. Bad input must be an InputError; accepted input a consistent set of
 // finite values.
 #include "fuzz_support.hpp"
@@ -17,6 +17,10 @@ void check_set(const poecal::MeasurementSet& set) {
   require(static_cast<std::size_t>(set.joints.cols()) == set.size(), "joint columns != poses");
   require(set.lines.size() == set.size(), "line numbers != poses");
   require(set.kind != poecal::MeasurementKind::smr3 || set.smr.size() == set.size(), "SMR points != poses");
+  require(set.kind != poecal::MeasurementKind::points ||
+              (set.points_per_pose >= 3 && set.points.size() == set.points_per_pose * set.size()),
+          "body points != k x poses");
+  for (const poecal::Vec3& p : set.points) require(p.allFinite(), "non-finite body point");
   require(set.joints.allFinite(), "non-finite joint value");
   for (const poecal::SE3& g : set.poses) {
     require(g.p.allFinite() && g.R.allFinite(), "non-finite pose");

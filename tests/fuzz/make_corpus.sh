@@ -10,7 +10,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$c"/{fuzz_measurements,fuzz_pose_rows,fuzz_smr3_rows,fuzz_point_rows,fuzz_model_json,fuzz_noise,fuzz_joints}
 for robot in ur5 kr500 scara; do
-  for kind in pose smr3 point; do
+  for kind in pose smr3 point points; do
     "$poecal" simulate --robot $robot --kind $kind --poses 4 --noise gauss:1e-5,1e-5 --seed 3 --actual-seed 4 \
       --out "$tmp/$robot-$kind.csv" --write-actual "$tmp/$robot-actual.json" >/dev/null
     cp "$tmp/$robot-$kind.csv" "$c/fuzz_measurements/sim-$robot-$kind.csv"

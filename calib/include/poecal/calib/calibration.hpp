@@ -6,6 +6,7 @@
 #include "poecal/calib/measurement.hpp"
 #include "poecal/calib/minimal_model.hpp"
 #include "poecal/calib/model.hpp"
+#include "poecal/calib/reference.hpp"
 #include "poecal/calib/registration.hpp"
 #include "poecal/calib/statistical_floor.hpp"
 #include "poecal/calib/statistics.hpp"
@@ -16,6 +17,12 @@
 
 namespace poecal {
 
+/// A pose whose points are far from the body's shape (bad_rigidity_poses).
+struct BadPose {
+  std::size_t index = 0, line = 0;  // in the set; in its file
+  double rigidity = 0;              // m
+};
+
 /// Errors of one measurement set with the nominal (before) and the calibrated
 /// (after) model.
 struct SetReport {
@@ -24,6 +31,10 @@ struct SetReport {
   std::size_t poses = 0;
   PoseErrors before, after;
   SetStatistics before_stats, after_stats;
+  /// smr3 and points data: each pose's rigidity residual (rigid_body.hpp, m)
+  /// and the bad poses among them; empty for pose and point data.
+  std::vector<double> rigidity;
+  std::vector<BadPose> bad_poses;
 };
 
 /// A render of the robots that belongs to the result (written by the app's
@@ -72,6 +83,8 @@ struct CalibrationResult {
   std::vector<RenderRecord> renders;
   std::optional<RegistrationReport> registration;
   std::optional<FloorReport> floor;
+  /// Published figures to compare the verification RMS with (--reference).
+  std::vector<Reference> references;
 };
 
 /// Identifies eta from `calibration` and evaluates both sets. The verification

@@ -75,6 +75,21 @@ struct LinkVisual {
   SE3 origin;    // pose of the mesh in {S} at q = 0
   Vec3 scale = Vec3::Ones();
   std::optional<Vec4> color;  // RGBA in [0, 1], instead of the mesh's own colours
+  std::string uri;  // the mesh as a URDF named it ("package://..."), kept by URDF export; else empty
+};
+
+/// One movable joint of the URDF a model was read from: its name, its child
+/// link's name and that link's frame in {S} at q = 0.
+struct UrdfJointName {
+  std::string joint, link;
+  SE3 frame;
+};
+
+/// The names of the URDF a model was read from, so that URDF export keeps its
+/// links and frames: {S}'s link, {T}'s link and one entry per joint.
+struct UrdfNames {
+  std::string base_link, tip_link;
+  std::vector<UrdfJointName> joints;
 };
 
 /// A nominal POE model: f(q) = exp(hat(xi_1) q_1) ... exp(hat(xi_n) q_n) f(0).
@@ -86,6 +101,7 @@ struct Model {
   SE3 home;
   std::optional<DhTable> dh;
   std::vector<LinkVisual> visuals;
+  std::optional<UrdfNames> urdf;  // read from a URDF; kept by calibration
 
   int dof() const { return static_cast<int>(joints.size()); }
   int revolute_count() const;

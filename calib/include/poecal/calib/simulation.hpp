@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace poecal {
 
@@ -47,8 +48,16 @@ Eigen::MatrixXd random_joints(const Model& model, int poses, Random& rng);
 /// T3 on its x axis, T2 in its x-y plane (an equilateral triangle of 0.1 m).
 const std::array<Vec3, 3>& simulated_smr_layout();
 
-/// Measurements of `actual` at `joints`, with noise drawn from `rng`.
+/// The k points in {T} of simulated points data: the SMR layout, then points
+/// 4..k on a circle of 40 mm about (50, 30, 0) mm, alternately 20 mm above and
+/// below the x-y plane (a marker set that is not flat).
+inline constexpr std::size_t kSimulatedBodyPoints = 4;
+std::vector<Vec3> simulated_body_layout(std::size_t k);
+
+/// Measurements of `actual` at `joints`, with noise drawn from `rng`; points
+/// data has `points_per_pose` points of simulated_body_layout.
 MeasurementSet simulate_measurements(const Model& actual, const Eigen::MatrixXd& joints, MeasurementKind kind,
-                                     const NoiseModel& noise, Random& rng, std::string source);
+                                     const NoiseModel& noise, Random& rng, std::string source,
+                                     std::size_t points_per_pose = kSimulatedBodyPoints);
 
 }  // namespace poecal

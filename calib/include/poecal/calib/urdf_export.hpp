@@ -2,6 +2,7 @@
 #pragma once
 
 #include "poecal/calib/model.hpp"
+#include "poecal/calib/urdf_model.hpp"
 
 #include <string>
 
@@ -13,6 +14,13 @@ namespace poecal {
 /// exactly; tool_joint's origin is g_n^-1 f(0). Limits are kept; visuals go to
 /// the link they move with, absolute mesh paths as file:// URIs. `parse_urdf`
 /// with base link_0 and tip `tool` reads it back.
+/// A model read from a URDF (model.urdf) keeps that URDF's names instead: its
+/// base and tip links, each joint's name and child link, and the child link's
+/// frame, moved onto the joint's axis (the axis is then written in that frame);
+/// mesh references are written as the URDF wrote them (package://...).
 std::string model_to_urdf(const Model& model);
+
+/// The base and tip links `parse_urdf` reads model_to_urdf(model) back with.
+UrdfOptions exported_urdf_chain(const Model& model);
 
 }  // namespace poecal

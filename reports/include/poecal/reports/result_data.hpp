@@ -33,12 +33,21 @@ struct PoseErrors {
   std::vector<double> orientation_rad;  // empty for point data
 };
 
+/// A pose whose points are far from the rigid body's shape ("rigidity").
+struct BadPose {
+  int index = 0, line = 0;  // 0-based in the set; 1-based in its file
+  double rigidity_m = 0;
+};
+
 struct SetResult {
   std::string file, kind;
   int poses = 0;
   SetStatistics before, after;
   PoseErrors per_pose_before, per_pose_after;
   std::optional<SetStatistics> before_unregistered;  // when the frames were registered
+  std::vector<double> rigidity_m;  // per pose, smr3 and points data; else empty
+  double rigidity_threshold_m = 0;  // above it a pose is bad
+  std::vector<BadPose> bad_poses;
   bool has_orientation() const { return before.orientation_rad.has_value(); }
 };
 
@@ -143,6 +152,12 @@ struct RobustInfo {
   std::vector<Pose> downweighted;
 };
 
+/// A published figure to compare with (calibrate --reference LABEL=RMS_MM).
+struct Reference {
+  std::string label;
+  double position_rms_m = 0;
+};
+
 struct ResultData {
   RobotInfo robot;
   std::string method;
@@ -160,6 +175,7 @@ struct ResultData {
   std::optional<RegistrationInfo> registration;
   std::optional<FloorInfo> floor;    // newer than the rest: may be absent
   std::optional<RobustInfo> robust;  // robust method only
+  std::vector<Reference> references;
 };
 
 /// Parses result.json text; throws ResultFormatError naming the missing or
