@@ -137,7 +137,7 @@ void print_warnings(std::FILE* out, const CalibrationResult& r) {
 void print_bad_pose_warnings(std::FILE* out, const SetReport& set) {
   for (const BadPose& b : set.bad_poses)
     fmt::print(out,
-               "poecal: warning: {}:{}: pose {}: bad pose: its points are {:.3f} mm RMS from the body's shape, more "
+               "poecal: warning: {}:{}: pose {}: bad pose: its points are {:.4f} mm RMS from the body's shape, more "
                "than {}x the median and {} sigma above it (a marker lost, swapped or moved?)\n",
                set.file, b.line, b.index + 1, 1e3 * b.rigidity, kBadPoseMedianFactor, kBadPoseSigmas);
 }

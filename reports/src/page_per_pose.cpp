@@ -46,7 +46,7 @@ void draw_per_pose_panel(Canvas& canvas, const Rect& panel, const PerPosePanel& 
 /// The rigidity residual of every pose, the bad poses in the "before" colour
 /// above the dashed threshold.
 void draw_rigidity_panel(Canvas& canvas, const Rect& panel, const SetResult& set) {
-  draw_panel_title(canvas, panel, "(c) Rigidity residual: RMS distance of the pose's points from the body's shape");
+  draw_panel_title(canvas, panel, "(c) Rigidity residual");
   const Rect plot = plot_area(panel);
   const int n = static_cast<int>(set.rigidity_m.size());
   const TextStyle tick{.size = theme::kTickFont};
@@ -74,12 +74,12 @@ void draw_rigidity_panel(Canvas& canvas, const Rect& panel, const SetResult& set
 /// "Bad poses (rigidity residual above ...): line 12 (pose 11, 2.31 mm), ...".
 std::string bad_pose_text(const SetResult& set) {
   if (set.rigidity_m.empty()) return "";
-  std::string s = fmt::format(" (c): the rigidity residual of each pose; a pose is bad above {:.3f} mm (the largest of "
-                              "3x the median, the median + 5 sigma (1.4826 MAD) and 1 \u00b5m): ",
+  std::string s = fmt::format(" (c): the rigidity residual of each pose (the RMS distance of its points from the body's shape); a pose is bad above {:.4f} mm (the largest of "
+                              "3x the median, the median + 5 sigma (1.4826 MAD) and 10 \u00b5m): ",
                               set.rigidity_threshold_m * kToMilli);
   if (set.bad_poses.empty()) return s + "none.";
   for (std::size_t i = 0; i < set.bad_poses.size(); ++i)
-    s += fmt::format("{}line {} (pose {}, {:.3f} mm)", i ? ", " : "", set.bad_poses[i].line, set.bad_poses[i].index + 1,
+    s += fmt::format("{}line {} (pose {}, {:.4f} mm)", i ? ", " : "", set.bad_poses[i].line, set.bad_poses[i].index + 1,
                      set.bad_poses[i].rigidity_m * kToMilli);
   return s + ".";
 }

@@ -33,12 +33,12 @@ std::optional<Table> comparison_table(const ResultData& r) {
   const SetResult& set = compared_set(r);
   const double ours = set.after.position_m.rms;
   Table t;
-  t.columns = {{"Compared with", 150, Align::start}, {"their RMS", 58}, {"poecal RMS", 58}, {"difference", 58},
-               {"ratio", 42}, {"", 100, Align::start}};
+  t.columns = {{"Compared with", 146, Align::start}, {"theirs", 62}, {"poecal", 62}, {"difference", 62},
+               {"ratio", 44}, {"", 86, Align::start}};
   t.spans = {{1, 3, "position, " + compared_set_name(r) + " set (mm)"}};
   const auto add = [&](const std::string& label, double other) {
     t.rows.push_back({label, format_mm(other), format_mm(ours), format_mm(ours - other),
-                      other > 0 ? fmt::format("{:.3f}", ours / other) : "\u2013", relative_text(ours, other)});
+                      other > 0 ? fmt::format("{:.3f}", ours / other) : "\u2013", "  " + relative_text(ours, other)});
   };
   add(r.registration ? "registration only (poecal)" : "nominal model", set.before.position_m.rms);
   for (const Reference& ref : r.references) add(ref.label, ref.position_rms_m);
@@ -53,7 +53,7 @@ std::optional<std::string> bad_pose_summary(const ResultData& r) {
     s += set == &r.calibration ? "calibration: " : "verification: ";
     if (set->bad_poses.empty()) s += "none";
     for (std::size_t i = 0; i < set->bad_poses.size(); ++i)
-      s += fmt::format("{}line {} ({:.3f} mm)", i ? ", " : "", set->bad_poses[i].line,
+      s += fmt::format("{}line {} ({:.4f} mm)", i ? ", " : "", set->bad_poses[i].line,
                        set->bad_poses[i].rigidity_m * 1e3);
   }
   if (s.empty()) return std::nullopt;

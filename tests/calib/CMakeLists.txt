@@ -22,6 +22,7 @@ poecal_add_test(calib_tests
     test_method_study.cpp
     test_rigid_body.cpp
     test_reference.cpp
+    test_tiago_points.cpp
   LIBS poecal::calib GTest::gmock nlohmann_json::nlohmann_json)
 # The baselines' models are internal to the library; their tests read them directly.
 target_include_directories(calib_tests PRIVATE ${PROJECT_SOURCE_DIR}/calib/src)

@@ -156,7 +156,7 @@ TEST(RigidBody, BadPoseRule) {
   EXPECT_TRUE(bad_rigidity_poses(r).empty());
   r[17] = 2.5e-3;
   EXPECT_EQ(bad_rigidity_poses(r), std::vector<std::size_t>{17});
-  // Noise-free data: residuals of rounding are never bad poses (the 1 um floor).
+  // Noise-free data: residuals of rounding are never bad poses (the 10 um floor).
   EXPECT_TRUE(bad_rigidity_poses({1e-16, 2e-16, 1e-16, 5e-13}).empty());
 }
 

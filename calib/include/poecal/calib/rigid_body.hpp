@@ -27,10 +27,11 @@ std::vector<double> rigidity_residuals(const MeasurementSet& data, const std::ve
 
 /// A pose is a bad pose when its rigidity residual r is far above the others':
 /// r > 3 median, r > median + 5 sigma with sigma = 1.4826 MAD (robust to the bad
-/// poses themselves), and r > 1 um (below that any body is rigid to a tracker).
+/// poses themselves), and r > 10 um (the resolution of laser trackers: below it
+/// any body is rigid to the instrument).
 inline constexpr double kBadPoseMedianFactor = 3;
 inline constexpr double kBadPoseSigmas = 5;
-inline constexpr double kBadPoseFloor = 1e-6;
+inline constexpr double kBadPoseFloor = 1e-5;
 /// The rigidity residual above which a pose is bad: the largest of the three bounds.
 double bad_pose_threshold(const std::vector<double>& residuals);
 std::vector<std::size_t> bad_rigidity_poses(const std::vector<double>& residuals);
