@@ -18,7 +18,7 @@ struct OutputOptions {
   bool render = true;             // figures/robot_*.png, also shown in the report
   const Model* actual = nullptr;  // the true robot, when known (simulated data)
   bool force = false;             // write into a folder poecal did not write
-  std::vector<Reference> references;  // --reference, into result.json and the summary
+  std::vector<Reference> references{};  // --reference, into result.json and the summary
 };
 
 /// Calibrates, writes result.json, calibrated.json, the renders and the

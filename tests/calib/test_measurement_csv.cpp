@@ -119,6 +119,13 @@ MeasurementSet random_set(MeasurementKind kind, int dof, int m, unsigned seed) {
       case MeasurementKind::point:
         set.poses.push_back({Mat3::Identity(), random_point(rng)});
         break;
+      case MeasurementKind::points: {
+        set.points_per_pose = 4;
+        for (int i = 0; i < 4; ++i) set.points.push_back(random_point(rng));
+        const auto p = set.body_points(static_cast<std::size_t>(k));
+        set.poses.push_back(smr_frame({p[0], p[1], p[2]}, "memory", 0));
+        break;
+      }
     }
     set.lines.push_back(static_cast<std::size_t>(k) + 2);
   }
@@ -222,6 +229,17 @@ TEST(MeasurementRoundTrip, Smr3) {
     EXPECT_EQ(back.poses[k].R, set.poses[k].R);
     EXPECT_EQ(back.poses[k].p, set.poses[k].p);
   }
+}
+
+TEST(MeasurementRoundTrip, Points) {
+  const MeasurementSet set = random_set(MeasurementKind::points, 7, 20, 5);
+  const MeasurementSet back = write_and_parse(set);
+  expect_same_metadata(set, back);
+  ASSERT_EQ(back.points_per_pose, 4u);
+  ASSERT_EQ(back.points.size(), set.points.size());
+  for (std::size_t j = 0; j < set.points.size(); ++j)
+    for (int i = 0; i < 3; ++i) expect_bit_equal(set.points[j][i], back.points[j][i]);
+  for (std::size_t k = 0; k < set.size(); ++k) EXPECT_EQ(back.poses[k].R, set.poses[k].R);
 }
 
 TEST(MeasurementRoundTrip, Point) {

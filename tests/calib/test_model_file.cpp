@@ -630,7 +630,7 @@ TEST(ModelFileVisuals, LinkBeyondTheLastJoint) {
 
 TEST(ModelFileVisuals, MisspelledKey) {
   EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "colour": [1, 0, 0, 1]}])")),
-              HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, origin, scale, color)"));
+              HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, origin, scale, color, uri)"));
 }
 
 TEST(ModelFileVisuals, EmptyMeshPath) {

@@ -57,7 +57,7 @@ TEST(PointsFile, ReadsKPointsAndTheFrameOfPoints1To3) {
   // smr3's frame of (p1, p2, p3): origin p1, x towards p3, z = (p3 - p1) x (p2 - p1).
   const SmrPoints t{set.body_points(0)[0], set.body_points(0)[1], set.body_points(0)[2]};
   EXPECT_LT(test::pose_distance(set.poses[0], smr_frame(t, "", 0)), 1e-15);
-  EXPECT_EQ(set.poses[0].R.col(2), Vec3(0, 0, -1));
+  EXPECT_EQ(set.poses[0].R.col(2), Vec3(0, 0, 1));
 }
 
 TEST(PointsFile, RoundTripsEveryDigit) {

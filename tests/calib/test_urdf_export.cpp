@@ -12,6 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -21,7 +22,12 @@ namespace {
 /// The brief's bar for a round trip of the kinematics.
 constexpr double kRoundTrip = 1e-9;
 
-Model read_back(const Model& m) { return parse_urdf(model_to_urdf(m), "exported.urdf", exported_urdf_chain(m)).model; }
+/// `packages`: where the package:// meshes of a model from a URDF are.
+Model read_back(const Model& m, const std::vector<std::string>& packages = {}) {
+  UrdfOptions chain = exported_urdf_chain(m);
+  chain.package_path = packages;
+  return parse_urdf(model_to_urdf(m), "exported.urdf", chain).model;
+}
 
 void expect_same_robot(const Model& a, const Model& b) {
   ASSERT_EQ(a.dof(), b.dof());
@@ -81,7 +87,8 @@ TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
   const std::filesystem::path urdf = std::filesystem::path(POECAL_SHARED_DIR) / "data/real/tiago/urdf/tiago_48_schunk.urdf";
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
   const Model tiago = load_urdf(urdf.string(), {"", "wrist_ft_tool_link", {}}).model;
-  const Model b = read_back(tiago);
+  // The export names the meshes as the URDF did: package://tiago_description/...
+  const Model b = read_back(tiago, {urdf.parent_path().parent_path().string()});
   expect_same_robot(tiago, b);
   EXPECT_EQ(b.visuals.size(), tiago.visuals.size());
 }
@@ -140,10 +147,13 @@ TEST(UrdfExport, CalibratedModelKeepsTheUrdfsNamesFramesAndMeshes) {
   const Model back = parse_urdf(text, "exported.urdf", {"world", "tcp", {named_arm_package()}}).model;
   expect_same_robot(calibrated, back);
   ASSERT_EQ(back.visuals.size(), 2u);
-  for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_EQ(back.visuals[k].uri, calibrated.visuals[k].uri);
-    EXPECT_EQ(back.visuals[k].link, calibrated.visuals[k].link);
-    EXPECT_LT(test::pose_distance(back.visuals[k].origin, calibrated.visuals[k].origin), kRoundTrip);
+  for (const LinkVisual& v : calibrated.visuals) {
+    // urdfdom lists links by name, so the visuals come back in another order
+    const auto b = std::find_if(back.visuals.begin(), back.visuals.end(), [&](const LinkVisual& x) { return x.uri == v.uri; });
+    ASSERT_NE(b, back.visuals.end()) << v.uri;
+    EXPECT_EQ(b->link, v.link);
+    EXPECT_EQ(b->scale, v.scale);
+    EXPECT_LT(test::pose_distance(b->origin, v.origin), kRoundTrip);
   }
   // The link frames stay the URDF's, moved only onto the calibrated axes:
   // within the calibration's few centimetres of the nominal ones.

@@ -75,7 +75,7 @@ struct LinkVisual {
   SE3 origin;    // pose of the mesh in {S} at q = 0
   Vec3 scale = Vec3::Ones();
   std::optional<Vec4> color;  // RGBA in [0, 1], instead of the mesh's own colours
-  std::string uri;  // the mesh as a URDF named it ("package://..."), kept by URDF export; else empty
+  std::string uri{};  // the mesh as a URDF named it ("package://..."), kept by URDF export; else empty
 };
 
 /// One movable joint of the URDF a model was read from: its name, its child
