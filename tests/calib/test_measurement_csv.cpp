@@ -396,8 +396,8 @@ TEST(MeasurementErrors, LineTooLong) {
 TEST(MeasurementErrors, HeaderMatchingNoKindListsTheColumnGroups) {
   EXPECT_EQ(parse_error("# c\nq1,q2,x,y\n1,2,3,4\n"),
             "cal.csv:2: header: after the joint columns q1..q2 expected one of "
-            "x,y,z,qw,qx,qy,qz (pose), t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z (smr3) or x,y,z "
-            "(point); got 'x,y'");
+            "x,y,z,qw,qx,qy,qz (pose), t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z (smr3), x,y,z "
+            "(point) or p1x,p1y,p1z,...,pkx,pky,pkz (points, k >= 3); got 'x,y'");
 }
 
 TEST(MeasurementErrors, HeaderWithOnlyJointColumns) {
