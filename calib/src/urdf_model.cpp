@@ -70,34 +70,63 @@ std::vector<LinkPtr> ancestors(const LinkPtr& link) {
   return up;
 }
 
+/// The most link names an error message lists.
+constexpr std::size_t kListedLinks = 20;
+
 LinkPtr find_link(const urdf::ModelInterface& urdf, const std::string& name, std::string_view option,
                   const std::string& source) {
   if (LinkPtr link = urdf.getLink(name)) return link;
   std::vector<std::string> names;
-  for (const auto& [n, l] : urdf.links_) names.push_back(n);
+  for (const auto& [n, l] : urdf.links_) {
+    if (names.size() == kListedLinks) {
+      names.push_back(fmt::format("... ({} links)", urdf.links_.size()));
+      break;
+    }
+    names.push_back(n);
+  }
   throw_input_error(source, 0, "", "{} '{}': no such link; the links are {}", option, name, fmt::join(names, ", "));
 }
 
-/// Depth of a chain: movable joints first, then all joints.
-std::pair<int, int> chain_depth(const LinkPtr& link, const LinkPtr& top) {
-  std::pair<int, int> depth{0, 0};
-  for (LinkPtr l = link; l && l != top; l = l->getParent()) {
-    depth.first += is_movable(*l->parent_joint) ? 1 : 0;
-    ++depth.second;
+/// Every link once below the root, each child under the joint that names it:
+/// urdfdom accepts a link that is the child of two joints, and loops of joints
+/// apart from the root, on which walking the tree would never end.
+void check_tree(const urdf::ModelInterface& urdf, const std::string& source) {
+  std::set<const urdf::Link*> seen{urdf.getRoot().get()};
+  std::vector<LinkPtr> todo{urdf.getRoot()};
+  while (!todo.empty()) {
+    const LinkPtr link = todo.back();
+    todo.pop_back();
+    for (const auto& child : link->child_links) {
+      if (child->getParent() != link || !seen.insert(child.get()).second)
+        throw_input_error(source, 0, "", "link '{}' is the child of more than one joint", child->name);
+      todo.push_back(child);
+    }
   }
-  return depth;
+  for (const auto& [name, link] : urdf.links_)
+    if (!seen.count(link.get()))
+      throw_input_error(source, 0, "", "link '{}' is not below the root link '{}': its joints form a loop", name,
+                        urdf.getRoot()->name);
 }
 
-/// The end of the longest chain below `base` (ties: the first name in order).
+/// The end of the longest chain below `base` (ties: the first name in order):
+/// one walk down the tree, so that a long chain costs its length, not its square.
 LinkPtr default_tip(const urdf::ModelInterface& urdf, const LinkPtr& base) {
+  std::map<std::string, std::pair<int, int>> depth{{base->name, {0, 0}}};  // of the links below base
+  std::vector<LinkPtr> todo{base};
+  while (!todo.empty()) {
+    const LinkPtr link = todo.back();
+    todo.pop_back();
+    for (const auto& child : link->child_links) {
+      const auto [movable, all] = depth.at(link->name);
+      depth[child->name] = {movable + (is_movable(*child->parent_joint) ? 1 : 0), all + 1};
+      todo.push_back(child);
+    }
+  }
   LinkPtr best = base;
   std::pair<int, int> best_depth{-1, -1};
-  for (const auto& [name, link] : urdf.links_) {
-    if (!link->child_links.empty()) continue;
-    const std::vector<LinkPtr> up = ancestors(link);
-    if (std::find(up.begin(), up.end(), base) == up.end()) continue;
-    const auto depth = chain_depth(link, base);
-    if (depth > best_depth) best = link, best_depth = depth;
+  for (const auto& [name, d] : depth) {
+    const LinkPtr link = urdf.getLink(name);
+    if (link->child_links.empty() && d > best_depth) best = link, best_depth = d;
   }
   return best;
 }
@@ -142,46 +171,51 @@ void check_chain_joint(const urdf::Joint& j, const std::string& source) {
 
 Joint poe_joint(const urdf::Joint& j, const SE3& frame, const std::string& source) {
   const Vec3 axis(j.axis.x, j.axis.y, j.axis.z);
-  if (!(axis.norm() > 0.5)) throw_input_error(source, 0, "", "joint '{}': axis ({}, {}, {}) is not a unit vector",
+  if (!axis.allFinite() || !(axis.norm() > 0.5)) throw_input_error(source, 0, "", "joint '{}': axis ({}, {}, {}) is not a unit vector",
                                               j.name, axis.x(), axis.y(), axis.z());
   const JointType type = j.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
   JointLimits limits = default_limits(type);
   if (j.type != urdf::Joint::CONTINUOUS && j.limits && j.limits->upper > j.limits->lower)
     limits = {j.limits->lower, j.limits->upper};
   const Vec3 w = frame.R * axis;
-  return type == JointType::revolute ? revolute_joint(w, frame.p, limits) : prismatic_joint(w, limits);
+  Joint joint = type == JointType::revolute ? revolute_joint(w, frame.p, limits) : prismatic_joint(w, limits);
+  if (!joint.twist.allFinite()) throw_input_error(source, 0, "", "joint '{}': origin too large: its screw axis is not finite", j.name);
+  return joint;
 }
 
-/// Pose of every link in the root frame with every joint at zero.
-std::map<std::string, SE3> link_poses_at_zero(const urdf::ModelInterface& urdf) {
-  std::map<std::string, SE3> poses;
+struct LinkPlacement {
+  SE3 pose;            // in the root frame with every joint at zero
+  int moving_with = 0;  // 1 + the last chain joint above the link (0: the base)
+};
+
+/// Every link's placement, in one walk down from the root.
+std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface& urdf,
+                                                     const std::map<std::string, int>& chain_joint_index) {
+  std::map<std::string, LinkPlacement> placed{{urdf.getRoot()->name, {}}};
   std::vector<LinkPtr> todo{urdf.getRoot()};
-  poses[urdf.getRoot()->name] = SE3{};
   while (!todo.empty()) {
     const LinkPtr link = todo.back();
     todo.pop_back();
+    const LinkPlacement above = placed.at(link->name);
     for (const auto& child : link->child_links) {
-      poses[child->name] = poses[link->name] * to_se3(child->parent_joint->parent_to_joint_origin_transform);
+      const auto it = chain_joint_index.find(child->parent_joint->name);
+      placed[child->name] = {above.pose * to_se3(child->parent_joint->parent_to_joint_origin_transform),
+                             it == chain_joint_index.end() ? above.moving_with : it->second + 1};
       todo.push_back(child);
     }
   }
-  return poses;
+  return placed;
 }
 
-/// Index of the link's motion: 1 + the last chain joint above it (0: the base).
-int moving_with(const LinkPtr& link, const std::map<std::string, int>& chain_joint_index) {
-  for (LinkPtr l = link; l->parent_joint; l = l->getParent())
-    if (auto it = chain_joint_index.find(l->parent_joint->name); it != chain_joint_index.end()) return it->second + 1;
-  return 0;
-}
+bool is_finite(const SE3& g) { return g.R.allFinite() && g.p.allFinite(); }
 
 void add_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const MeshSearch& search, UrdfModel& out) {
   std::map<std::string, int> index;
   int dof = 0;
   for (const JointPtr& j : chain.down)
     if (is_movable(*j)) index[j->name] = dof++;
-  const std::map<std::string, SE3> poses = link_poses_at_zero(urdf);
-  const SE3 S_from_root = poses.at(chain.base->name).inverse();
+  const std::map<std::string, LinkPlacement> placed = link_placements(urdf, index);
+  const SE3 S_from_root = placed.at(chain.base->name).pose.inverse();
   for (const auto& [name, link] : urdf.links_) {
     for (const urdf::VisualSharedPtr& visual : link->visual_array) {
       if (!visual || !visual->geometry || visual->geometry->type != urdf::Geometry::MESH) continue;
@@ -194,13 +228,18 @@ void add_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const Mes
         continue;
       }
       LinkVisual v;
-      v.link = moving_with(link, index);
+      v.link = placed.at(name).moving_with;
       v.mesh = *file;
-      v.origin = S_from_root * poses.at(name) * to_se3(visual->origin);
+      v.origin = S_from_root * placed.at(name).pose * to_se3(visual->origin);
       v.scale = Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       if (visual->material && visual->material->texture_filename.empty() && !visual->material_name.empty()) {
         const urdf::Color& c = visual->material->color;
         v.color = Vec4(c.r, c.g, c.b, c.a);
+      }
+      if (!is_finite(v.origin) || !v.scale.allFinite() || (v.color && !v.color->allFinite())) {
+        out.warnings.push_back(fmt::format("{}: link '{}': mesh '{}' has a non-finite pose, scale or colour; the link "
+                                           "is drawn without it", search.source(), name, mesh.filename));
+        continue;
       }
       out.model.visuals.push_back(std::move(v));
     }
@@ -223,21 +262,34 @@ UrdfModel parse_urdf(const std::string& xml, const std::string& source, const Ur
     urdf = urdf::parseURDF(xml);
     if (!urdf) throw_input_error(source, 0, "", "cannot read the URDF: {}", log.text());
   }
+  check_tree(*urdf, source);
   const Chain chain = find_chain(*urdf, options, source);
   UrdfModel out;
   out.model.name = urdf->getName();
   SE3 g;  // frame of the current link in {S} at q = 0
-  for (const JointPtr& j : chain.up) g = g * to_se3(j->parent_to_joint_origin_transform).inverse();
+  const auto check_finite = [&](const urdf::Joint& j) {
+    if (!is_finite(g))
+      throw_input_error(source, 0, "", "joint '{}': origin too large: the chain's frame is not finite", j.name);
+  };
+  for (const JointPtr& j : chain.up) {
+    g = g * to_se3(j->parent_to_joint_origin_transform).inverse();
+    check_finite(*j);
+  }
   for (const JointPtr& j : chain.down) {
     check_chain_joint(*j, source);
     g = g * to_se3(j->parent_to_joint_origin_transform);
-    if (is_movable(*j)) out.model.joints.push_back(poe_joint(*j, g, source));
+    check_finite(*j);
+    if (!is_movable(*j)) continue;
+    if (out.model.dof() == kMaxUrdfChainJoints)
+      throw_input_error(source, 0, "", "more than {} movable joints between links '{}' and '{}'", kMaxUrdfChainJoints,
+                        chain.base->name, chain.tip->name);
+    out.model.joints.push_back(poe_joint(*j, g, source));
   }
   if (out.model.joints.empty())
     throw_input_error(source, 0, "", "no revolute, continuous or prismatic joint between links '{}' and '{}'",
                       chain.base->name, chain.tip->name);
   out.model.home = g;
-  add_visuals(*urdf, chain, MeshSearch(source, options.package_path), out);
+  add_visuals(*urdf, chain, MeshSearch(source, options.package_path, options.allow_any_path), out);
   return out;
 }
 

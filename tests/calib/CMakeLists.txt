@@ -18,6 +18,8 @@ poecal_add_test(calib_tests
     test_joint_limits.cpp
     test_urdf_model.cpp
     test_urdf_export.cpp
+    test_urdf_paths.cpp
+    test_urdf_tree.cpp
     test_registration.cpp
     test_method_study.cpp
   LIBS poecal::calib GTest::gmock nlohmann_json::nlohmann_json)

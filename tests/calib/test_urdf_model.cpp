@@ -190,7 +190,7 @@ class UrdfMeshes : public ::testing::Test {
     touch(dir_ / "pkgs/beta_src/package.xml", "<package><name> beta </name></package>");
     touch(dir_ / "pkgs/beta_src/b.dae");
     touch(dir_ / "robot/urdf/rel/c.obj");
-    touch(dir_ / "abs.ply");
+    touch(dir_ / "pkgs/abs.ply");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -216,14 +216,14 @@ class UrdfMeshes : public ::testing::Test {
 TEST_F(UrdfMeshes, ResolvesPackageFileAndRelativePaths) {
   const UrdfModel m = load(visual("package://alpha/meshes/a.stl", " scale=\"0.001 0.002 0.003\"") +
                                visual("package://beta/b.dae") + visual("rel/c.obj") +
-                               visual("file://" + (dir_ / "abs.ply").string()),
+                               visual("file://" + (dir_ / "pkgs/abs.ply").string()),
                            {(dir_ / "pkgs").string(), (dir_ / "pkgs/beta_src").string()});
   EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
   ASSERT_EQ(m.model.visuals.size(), 4u);
   EXPECT_EQ(m.model.visuals[0].mesh, (dir_ / "pkgs/alpha/meshes/a.stl").string());
   EXPECT_EQ(m.model.visuals[1].mesh, (dir_ / "pkgs/beta_src/b.dae").string());
   EXPECT_EQ(m.model.visuals[2].mesh, (dir_ / "robot/urdf/rel/c.obj").string());
-  EXPECT_EQ(m.model.visuals[3].mesh, (dir_ / "abs.ply").string());
+  EXPECT_EQ(m.model.visuals[3].mesh, (dir_ / "pkgs/abs.ply").string());
   EXPECT_EQ(m.model.visuals[0].scale, Vec3(0.001, 0.002, 0.003));
   // l2 moves with j1 and j2: its mesh sits at (world -> l2 at q = 0) * visual origin
   EXPECT_EQ(m.model.visuals[0].link, 2);
@@ -234,6 +234,7 @@ TEST_F(UrdfMeshes, ResolvesPackageFileAndRelativePaths) {
 
 TEST_F(UrdfMeshes, PackagesAboveTheUrdfNeedNoPackagePath) {
   touch(dir_ / "robot/gamma/m.stl");
+  touch(dir_ / "robot/gamma/package.xml", "<package><name>gamma</name></package>");  // test_urdf_paths: or refused
   const UrdfModel m = load(visual("package://gamma/m.stl"), {});
   EXPECT_TRUE(m.warnings.empty());
   ASSERT_EQ(m.model.visuals.size(), 1u);

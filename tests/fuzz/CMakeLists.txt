@@ -36,3 +36,4 @@ poecal_add_fuzzer(fuzz_point_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal:
 poecal_add_fuzzer(fuzz_model_json SOURCES fuzz_model_json.cpp LIBS poecal::calib)
 poecal_add_fuzzer(fuzz_noise SOURCES fuzz_noise.cpp LIBS poecal::calib)
 poecal_add_fuzzer(fuzz_joints SOURCES fuzz_joints.cpp LIBS poecal::calib)
+poecal_add_fuzzer(fuzz_urdf SOURCES fuzz_urdf.cpp LIBS poecal::calib)

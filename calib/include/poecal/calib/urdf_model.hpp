@@ -10,6 +10,9 @@
 
 namespace poecal {
 
+/// The most movable joints a chain may have (the --joints parser's bound).
+inline constexpr int kMaxUrdfChainJoints = 64;
+
 struct UrdfOptions {
   std::string base_link;  // {S}; empty: the URDF's root link
   std::string tip_link;   // {T}; empty: the end of the longest chain below the base
@@ -17,6 +20,9 @@ struct UrdfOptions {
   /// package is a folder named NAME in one of them, or a folder whose
   /// package.xml names it. The URDF's own folder and its parents come last.
   std::vector<std::string> package_path;
+  /// Meshes may be read from anywhere; otherwise only from the package path,
+  /// the URDF's folder and ROS packages above it (a package.xml naming them).
+  bool allow_any_path = false;
 };
 
 /// A model read from a URDF, and what the reader could not use but did not
@@ -32,7 +38,9 @@ struct UrdfModel {
 /// q = 0 (so f(q) = prod exp(hat(xi_i) q_i) f(0) equals the URDF's chain of
 /// origin * motion(q_i)). The base may sit below the chain's top link only
 /// through fixed joints. Mimic, floating and planar joints in the chain, and
-/// links off the chain, are InputErrors naming the file and the joint or link.
+/// links off the chain, are InputErrors naming the file and the joint or link;
+/// so are joints that do not form one tree, non-finite transforms and more
+/// than kMaxUrdfChainJoints movable joints in the chain.
 UrdfModel load_urdf(const std::string& path, const UrdfOptions& options);
 UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options);
 

@@ -1,0 +1,120 @@
+// URDFs that urdfdom accepts but that are no tree of joints, or that a hostile
+// file makes large: loops, a link under two joints, more movable joints than
+// the bound, numbers that overflow the chain, and a long chain read in linear
+// time. Each was an endless walk, a crash or NaN in the model before (the
+// fuzz_urdf target's findings); each is now an InputError naming the joint or link.
+#include "poecal/calib/urdf_model.hpp"
+
+#include "poecal/calib/error.hpp"
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+namespace poecal {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
+                  const std::string& origin = "") {
+  return fmt::format(R"(<joint name="{}" type="{}"><parent link="{}"/><child link="{}"/>{}<axis xyz="0 0 1"/>)"
+                     R"(<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)",
+                     name, type, parent, child, origin);
+}
+
+std::string robot(const std::string& links, const std::string& joints) {
+  return "<robot name=\"t\">" + links + joints + "</robot>";
+}
+
+std::string links(std::initializer_list<const char*> names) {
+  std::string s;
+  for (const char* n : names) s += fmt::format("<link name=\"{}\"/>", n);
+  return s;
+}
+
+/// base -> l1 -> ... -> l{n} through n joints of `type`.
+std::string chain(int n, const std::string& type) {
+  std::string l = "<link name=\"base\"/>", j;
+  for (int i = 1; i <= n; ++i) {
+    l += fmt::format("<link name=\"l{}\"/>", i);
+    j += joint(fmt::format("j{}", i), type, i == 1 ? "base" : fmt::format("l{}", i - 1), fmt::format("l{}", i),
+               "<origin xyz=\"0 0 0.1\"/>");
+  }
+  return robot(l, j);
+}
+
+std::string input_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return {};
+}
+
+UrdfModel parse(const std::string& xml, const std::string& base = "", const std::string& tip = "") {
+  return parse_urdf(xml, "t.urdf", {base, tip, {}});
+}
+
+TEST(UrdfTree, LoopApartFromTheRootIsAnError) {
+  // urdfdom finds one root (r) and keeps b <-> c, whose parents are each other
+  const std::string xml = robot(links({"r", "a", "b", "c"}), joint("ja", "revolute", "r", "a") +
+                                                                  joint("jb", "revolute", "c", "b") +
+                                                                  joint("jc", "revolute", "b", "c"));
+  const std::string expected = "t.urdf: link 'b' is not below the root link 'r': its joints form a loop";
+  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr(expected));
+  EXPECT_THAT(input_error([&] { parse(xml, "", "c"); }), HasSubstr(expected));  // was an endless walk up from c
+}
+
+TEST(UrdfTree, LinkUnderTwoJointsIsAnError) {
+  const std::string xml = robot(links({"r", "a", "b"}), joint("ja", "revolute", "r", "a") +
+                                                             joint("jb", "revolute", "a", "b") +
+                                                             joint("jc", "revolute", "b", "a"));
+  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: link '"));
+}
+
+TEST(UrdfTree, MovableJointsAreBounded) {
+  EXPECT_EQ(parse(chain(kMaxUrdfChainJoints, "revolute")).model.dof(), kMaxUrdfChainJoints);
+  EXPECT_THAT(input_error([] { parse(chain(kMaxUrdfChainJoints + 1, "revolute")); }),
+              HasSubstr(fmt::format("t.urdf: more than {} movable joints between links 'base' and 'l{}'",
+                                    kMaxUrdfChainJoints, kMaxUrdfChainJoints + 1)));
+}
+
+TEST(UrdfTree, LongFixedChainsAreReadWhole) {
+  // 5000 links in one line: the default tip and the link placements walk it
+  // once (they walked up from every link before: 1.25e7 steps).
+  constexpr int kLinks = 5000;
+  std::string xml = chain(kLinks, "fixed");
+  xml.replace(xml.find("type=\"fixed\""), 12, "type=\"revolute\"");
+  const UrdfModel m = parse(xml);
+  EXPECT_EQ(m.model.dof(), 1);
+  // 5000 roundings of a sum below 500 (ulp 5.7e-14): 3e-10 at most
+  EXPECT_NEAR(m.model.home.p.z(), kLinks * 0.1, 1e-9);
+}
+
+TEST(UrdfTree, NonFiniteChainsAreErrors) {
+  const std::string big_origin = robot(links({"a", "b", "c"}), joint("j1", "revolute", "a", "b", R"(<origin xyz="1e308 0 0"/>)") +
+                                                                    joint("j2", "fixed", "b", "c", R"(<origin xyz="1e308 0 0"/>)"));
+  EXPECT_THAT(input_error([&] { parse(big_origin); }),
+              HasSubstr("t.urdf: joint 'j2': origin too large: the chain's frame is not finite"));
+  // an axis (1, -1, 0) / sqrt(2) through a point 1.5e308 (1, 1, 1) away: -w x p overflows
+  const std::string far_axis =
+      robot(links({"a", "b", "c"}), joint("j0", "fixed", "a", "b", R"(<origin xyz="1.5e308 1.5e308 1.5e308"/>)") +
+                                        R"(<joint name="j1" type="continuous"><parent link="b"/><child link="c"/>)"
+                                        R"(<axis xyz="1 -1 0"/></joint>)");
+  EXPECT_THAT(input_error([&] { parse(far_axis); }), HasSubstr("joint 'j1': origin too large: its screw axis is not finite"));
+}
+
+TEST(UrdfTree, NoSuchLinkListsTwentyNames) {
+  EXPECT_THAT(input_error([] { parse(chain(30, "revolute"), "", "hand"); }),
+              HasSubstr("--tip-link 'hand': no such link; the links are base, l1, l10, l11, l12, l13, l14, l15, l16, l17, "
+                        "l18, l19, l2, l20, l21, l22, l23, l24, l25, l26, ... (31 links)"));
+}
+
+}  // namespace
+}  // namespace poecal
