@@ -30,6 +30,7 @@ add_library(poecal_calib
   src/simulation.cpp
   src/statistics.cpp
   src/urdf_export.cpp
+  src/urdf_joint_graph.cpp
   src/urdf_meshes.cpp
   src/urdf_model.cpp
 )

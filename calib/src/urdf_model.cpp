@@ -1,6 +1,7 @@
 #include "poecal/calib/urdf_model.hpp"
 
 #include "poecal/calib/error.hpp"
+#include "urdf_joint_graph.hpp"
 #include "urdf_meshes.hpp"
 
 #include <console_bridge/console.h>
@@ -87,9 +88,27 @@ LinkPtr find_link(const urdf::ModelInterface& urdf, const std::string& name, std
   throw_input_error(source, 0, "", "{} '{}': no such link; the links are {}", option, name, fmt::join(names, ", "));
 }
 
-/// Every link once below the root, each child under the joint that names it:
-/// urdfdom accepts a link that is the child of two joints, and loops of joints
-/// apart from the root, on which walking the tree would never end.
+/// urdfdom's links own their children: releasing the model frees a chain link
+/// by link through nested destructors, as deep as the chain is long. Cutting
+/// the child lists first lets the link map free each link on its own.
+class ReleasedLinks {
+ public:
+  explicit ReleasedLinks(urdf::ModelInterface& urdf) : urdf_(urdf) {}
+  ~ReleasedLinks() {
+    for (auto& [name, link] : urdf_.links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+  ReleasedLinks(const ReleasedLinks&) = delete;
+  ReleasedLinks& operator=(const ReleasedLinks&) = delete;
+
+ private:
+  urdf::ModelInterface& urdf_;
+};
+
+/// Each child under the joint that names it: urdfdom accepts a link that is
+/// the child of two joints (loops are refused before, check_joint_graph).
 void check_tree(const urdf::ModelInterface& urdf, const std::string& source) {
   std::set<const urdf::Link*> seen{urdf.getRoot().get()};
   std::vector<LinkPtr> todo{urdf.getRoot()};
@@ -102,10 +121,6 @@ void check_tree(const urdf::ModelInterface& urdf, const std::string& source) {
       todo.push_back(child);
     }
   }
-  for (const auto& [name, link] : urdf.links_)
-    if (!seen.count(link.get()))
-      throw_input_error(source, 0, "", "link '{}' is not below the root link '{}': its joints form a loop", name,
-                        urdf.getRoot()->name);
 }
 
 /// The end of the longest chain below `base` (ties: the first name in order):
@@ -256,12 +271,14 @@ bool is_urdf_path(std::string_view path) {
 }
 
 UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+  check_joint_graph(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
   {
     CapturedLog log;
     urdf = urdf::parseURDF(xml);
     if (!urdf) throw_input_error(source, 0, "", "cannot read the URDF: {}", log.text());
   }
+  const ReleasedLinks released(*urdf);
   check_tree(*urdf, source);
   const Chain chain = find_chain(*urdf, options, source);
   UrdfModel out;

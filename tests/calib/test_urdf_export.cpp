@@ -17,7 +17,11 @@ namespace {
 /// The brief's bar for a round trip of the kinematics.
 constexpr double kRoundTrip = 1e-9;
 
-Model read_back(const Model& m) { return parse_urdf(model_to_urdf(m), "exported.urdf", {"link_0", "tool", {}}).model; }
+/// The export names meshes by absolute path, outside the URDF's folder: read
+/// with allow_any_path (test_urdf_paths.cpp tests the refusal).
+Model read_back(const Model& m) {
+  return parse_urdf(model_to_urdf(m), "exported.urdf", {"link_0", "tool", {}, true}).model;
+}
 
 void expect_same_robot(const Model& a, const Model& b) {
   ASSERT_EQ(a.dof(), b.dof());

@@ -1,8 +1,8 @@
 // URDFs that urdfdom accepts but that are no tree of joints, or that a hostile
 // file makes large: loops, a link under two joints, more movable joints than
 // the bound, numbers that overflow the chain, and a long chain read in linear
-// time. Each was an endless walk, a crash or NaN in the model before (the
-// fuzz_urdf target's findings); each is now an InputError naming the joint or link.
+// time. Each was an endless walk, a leak (fuzz_urdf's findings, seen by the ASan
+// build) or NaN in the model before; each is now an InputError naming the joint or link.
 #include "poecal/calib/urdf_model.hpp"
 
 #include "poecal/calib/error.hpp"
@@ -63,19 +63,28 @@ UrdfModel parse(const std::string& xml, const std::string& base = "", const std:
 
 TEST(UrdfTree, LoopApartFromTheRootIsAnError) {
   // urdfdom finds one root (r) and keeps b <-> c, whose parents are each other
-  const std::string xml = robot(links({"r", "a", "b", "c"}), joint("ja", "revolute", "r", "a") +
-                                                                  joint("jb", "revolute", "c", "b") +
-                                                                  joint("jc", "revolute", "b", "c"));
-  const std::string expected = "t.urdf: link 'b' is not below the root link 'r': its joints form a loop";
+  const std::string xml = robot(links({"r", "a", "b", "c", "d"}), joint("ja", "revolute", "r", "a") +
+                                                                       joint("jb", "revolute", "c", "b") +
+                                                                       joint("jc", "revolute", "b", "c") +
+                                                                       joint("jd", "revolute", "c", "d"));
+  const std::string expected = "t.urdf: the joints form a loop through link 'b'";
   EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr(expected));
   EXPECT_THAT(input_error([&] { parse(xml, "", "c"); }), HasSubstr(expected));  // was an endless walk up from c
 }
 
+TEST(UrdfTree, LoopWithoutARootIsAnError) {
+  // a link its own parent and two roots (r, x): urdfdom fails and leaked what it had linked (ASan build)
+  const std::string xml =
+      robot(links({"r", "a", "b", "x"}), joint("ja", "revolute", "r", "a") + joint("jb", "fixed", "b", "b"));
+  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: the joints form a loop through link 'b'"));
+}
+
 TEST(UrdfTree, LinkUnderTwoJointsIsAnError) {
+  // no loop: r -> a, r -> b -> a; urdfdom keeps one of a's parents
   const std::string xml = robot(links({"r", "a", "b"}), joint("ja", "revolute", "r", "a") +
-                                                             joint("jb", "revolute", "a", "b") +
+                                                             joint("jb", "revolute", "r", "b") +
                                                              joint("jc", "revolute", "b", "a"));
-  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: link '"));
+  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: link 'a' is the child of more than one joint"));
 }
 
 TEST(UrdfTree, MovableJointsAreBounded) {
