@@ -7,6 +7,7 @@
 #include "poecal/calib/model.hpp"
 
 #include "locale_guard.hpp"
+#include "test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -47,18 +48,7 @@ MeasurementSet parse(std::string_view text, const std::string& source = "cal.csv
   return parse_measurements(in, source);
 }
 
-/// The message of the InputError `f` throws; a test failure if it throws none.
-/// Other exceptions pass through, so they fail the test loudly.
-template <typename F>
-std::string input_error_message(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+using test::input_error_message;
 
 std::string parse_error(std::string_view text) {
   return input_error_message([&] { parse(text); });

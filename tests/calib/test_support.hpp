@@ -2,6 +2,7 @@
 #pragma once
 
 #include "poecal/calib/calibration.hpp"
+#include "poecal/calib/error.hpp"
 #include "poecal/calib/identification.hpp"
 #include "poecal/calib/lie.hpp"
 #include "poecal/calib/model.hpp"
@@ -18,6 +19,19 @@
 #include <tuple>
 
 namespace poecal::test {
+
+/// The message of the InputError `f` throws; a test failure if it throws none.
+/// Other exceptions pass through, so they fail the test loudly.
+template <typename F>
+std::string input_error_message(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
 
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 /// Central differences with step h err by h^2 (truncation) + eps/h (rounding):

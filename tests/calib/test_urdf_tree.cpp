@@ -6,6 +6,7 @@
 #include "poecal/calib/urdf_model.hpp"
 
 #include "poecal/calib/error.hpp"
+#include "test_support.hpp"
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
@@ -47,15 +48,7 @@ std::string chain(int n, const std::string& type) {
   return robot(l, j);
 }
 
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
-}
+std::string input_error(const std::function<void()>& f) { return test::input_error_message(f); }
 
 UrdfModel parse(const std::string& xml, const std::string& base = "", const std::string& tip = "") {
   return parse_urdf(xml, "t.urdf", {base, tip, {}});

@@ -17,10 +17,11 @@ for robot in ur5 kr500 scara; do
   done
   cp "$tmp/$robot-actual.json" "$c/fuzz_model_json/sim-$robot-actual.json"
   # URDFs written by poecal (fuzz_urdf.cpp: 3 option bytes first, "002": the
-  # default chain, with the package path); the built-in meshes' absolute paths
+  # default chain, with the package path); the built-in meshes (assets://)
   # all become the fuzz tree's alpha/meshes/a.stl.
   "$poecal" export --robot $robot --format urdf --out "$tmp/$robot.urdf" >/dev/null
-  { echo 002; sed -E 's|file://[^"]*/([^"/]*)"|package://alpha/meshes/a.stl"|' "$tmp/$robot.urdf"; } > "$c/fuzz_urdf/sim-$robot.urdf"
+  { echo 002; sed -E 's|mesh filename="[^"]*"|mesh filename="package://alpha/meshes/a.stl"|' "$tmp/$robot.urdf"; } \
+    > "$c/fuzz_urdf/sim-$robot.urdf"
 done
 # The row targets get the rows only: their header is built in.
 for kind in pose smr3 point; do
