@@ -21,6 +21,7 @@ add_executable(poecal
   export_command.cpp
   simulate_command.cpp
   output.cpp
+  input_guard.cpp
   output_folder.cpp
   calibration_figures.cpp
   render_command.cpp

@@ -1,4 +1,5 @@
 #include "compensate_command.hpp"
+#include "input_guard.hpp"
 #include "output.hpp"
 
 #include "poecal/calib/error.hpp"
@@ -16,8 +17,9 @@ namespace poecal::app {
 
 void add_compensate_command(CLI::App& app, CompensateOptions& o) {
   CLI::App* c = app.add_subcommand("compensate", "Joint commands that put the calibrated robot at target tool poses");
-  c->add_option("--robot", o.robot, "The nominal robot: built-in name or model file (its inverse solution is the seed)")
+  c->add_option("--robot", o.robot, "The nominal robot: built-in name, model file or URDF (its inverse solution is the seed)")
       ->required();
+  add_urdf_options(*c, o.urdf);
   c->add_option("--model", o.model, "The calibrated model (calibrated.json of `poecal calibrate`)")->required();
   c->add_option("--targets", o.targets, "Target tool poses: CSV [q1..qn,]x,y,z,qw,qx,qy,qz (joint columns seed the solution)")
       ->required();
@@ -63,7 +65,11 @@ void append_row(fmt::memory_buffer& csv, const IkSolution& s) {
 }  // namespace
 
 int run_compensate(const CompensateOptions& o) {
-  const Model nominal = load_robot(o.robot);
+  refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.robot},
+                                               {"--model", o.model},
+                                               {"--targets", o.targets},
+                                               {"--seed-joints", o.seed_joints}});
+  const Model nominal = load_robot(o.robot, o.urdf);
   const Model calibrated = load_model_file(o.model);
   if (calibrated.dof() != nominal.dof())
     throw_input_error(o.model, 0, "", "the calibrated model has {} joints, robot '{}' {}", calibrated.dof(), nominal.name,

@@ -2,6 +2,8 @@
 // tool poses (the compensation step of calibration).
 #pragma once
 
+#include "robot_option.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -10,6 +12,7 @@ namespace poecal::app {
 
 struct CompensateOptions {
   std::string robot;        // the nominal robot, whose inverse solution seeds the calibrated one
+  UrdfChainOptions urdf;
   std::string model;        // calibrated.json
   std::string targets;      // pose CSV, joint columns optional (seeds)
   std::string seed_joints;  // joints CSV, one row per target; empty: none

@@ -1,4 +1,5 @@
 #include "export_command.hpp"
+#include "input_guard.hpp"
 #include "output.hpp"
 
 #include "poecal/calib/model_export.hpp"
@@ -41,6 +42,7 @@ void add_export_command(CLI::App& app, ExportCommandOptions& o) {
 }
 
 int run_export(const ExportCommandOptions& o) {
+  refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.model}});
   const Model model = load_robot(o.model, o.urdf);
   const ExportFormat format = *parse_export_format(o.format);
   const ModelExport e = export_model(model, format);

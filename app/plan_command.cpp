@@ -1,4 +1,5 @@
 #include "plan_command.hpp"
+#include "input_guard.hpp"
 #include "output.hpp"
 #include "sigma_option.hpp"
 
@@ -72,7 +73,8 @@ void print_row(const char* name, const Observability& o, const StatisticalFloor&
 void add_plan_command(CLI::App& app, PlanCommandOptions& o) {
   CLI::App* c = app.add_subcommand("plan", "Choose the configurations to measure: greedy selection on an observability "
                                            "criterion with exchange refinement");
-  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara) or model file (JSON)")->required();
+  c->add_option("--robot", o.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
+  add_urdf_options(*c, o.urdf);
   c->add_option("--candidates", o.candidates, "Random candidate configurations within the joint limits")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
@@ -98,7 +100,9 @@ void add_plan_command(CLI::App& app, PlanCommandOptions& o) {
 }
 
 int run_plan(const PlanCommandOptions& o) {
-  Model model = load_robot(o.robot);
+  refuse_overwriting_inputs({"--out", o.out},
+                            {{"--robot", o.robot}, {"--candidates-file", o.candidates_file}, {"--limits", o.limits}});
+  Model model = load_robot(o.robot, o.urdf);
   if (!o.limits.empty()) apply_limits(model, o.limits);
   PlanOptions options;
   options.kind = kind_of(o.kind);

@@ -2,6 +2,8 @@
 // maximise an observability criterion.
 #pragma once
 
+#include "robot_option.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -11,6 +13,7 @@ namespace poecal::app {
 
 struct PlanCommandOptions {
   std::string robot;
+  UrdfChainOptions urdf;
   int candidates = 5000;
   std::string candidates_file;  // joints CSV instead of random candidates
   int select = 50;

@@ -1,5 +1,6 @@
 #include "render_command.hpp"
 
+#include "input_guard.hpp"
 #include "output.hpp"
 
 #include "poecal/calib/error.hpp"
@@ -95,6 +96,7 @@ void add_render_command(CLI::App& app, RenderCommandOptions& o) {
 }
 
 int run_render(const RenderCommandOptions& o) {
+  refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.robot}, {"--actual", o.actual}, {"--calibrated", o.calibrated}});
   const Model nominal = load_robot(o.robot, o.urdf);
   std::optional<Model> actual, calibrated;
   if (!o.actual.empty()) actual = load_model_file(o.actual);

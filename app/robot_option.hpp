@@ -1,5 +1,5 @@
 // The robot options every command shares: --robot NAME|FILE and, for URDF
-// files, --base-link, --tip-link and --package-path.
+// files, --base-link, --tip-link, --package-path and --allow-any-path.
 #pragma once
 
 #include "poecal/calib/model.hpp"
@@ -14,9 +14,10 @@ struct UrdfChainOptions {
   std::string base_link;
   std::string tip_link;
   std::string package_path;  // DIR[:DIR...]
+  bool allow_any_path = false;
 };
 
-/// Adds --base-link, --tip-link and --package-path to a subcommand.
+/// Adds --base-link, --tip-link, --package-path and --allow-any-path to a subcommand.
 void add_urdf_options(CLI::App& command, UrdfChainOptions& options);
 
 /// A built-in robot, a JSON model file or a URDF (with the chain options);

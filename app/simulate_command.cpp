@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "input_guard.hpp"
 #include "noise_option.hpp"
 #include "output.hpp"
 
@@ -27,6 +28,8 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o) {
 }
 
 int run_simulate(const SimulateOptions& o) {
+  refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.robot}, {"--write-actual", o.write_actual}});
+  refuse_overwriting_inputs({"--write-actual", o.write_actual}, {{"--robot", o.robot}});
   const Model nominal = load_robot(o.robot, o.urdf);
   const MeasurementKind kind = o.kind == "pose" ? MeasurementKind::pose
                                : o.kind == "smr3" ? MeasurementKind::smr3

@@ -132,7 +132,7 @@ TEST_F(CliUrdf, Defects) {
   expect({"simulate", "--robot", "arm.urdf", "--tip-link", "hand", "--out", "out"}, 3,
          "arm.urdf: --tip-link 'hand': no such link; the links are base, l1, l2, l3, l4, tool");
   expect({"simulate", "--robot", "ur5", "--base-link", "base", "--out", "out"}, 3,
-         "--base-link, --tip-link and --package-path apply to URDF robots, not to 'ur5'");
+         "--base-link, --tip-link, --package-path and --allow-any-path apply to URDF robots, not to 'ur5'");
   expect({"render", "--robot", "arm.urdf", "--package-path", "nowhere", "--out", "out"}, 3,
          "--package-path: 'nowhere' is not a folder");
   std::ofstream(dir_ / "bad.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='revolute'>";

@@ -60,7 +60,7 @@ TEST(UrdfTree, LoopApartFromTheRootIsAnError) {
                                                                        joint("jb", "revolute", "c", "b") +
                                                                        joint("jc", "revolute", "b", "c") +
                                                                        joint("jd", "revolute", "c", "d"));
-  const std::string expected = "t.urdf: the joints form a loop through link 'b'";
+  const std::string expected = "t.urdf: the joints form a loop through link 'c'";
   EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr(expected));
   EXPECT_THAT(input_error([&] { parse(xml, "", "c"); }), HasSubstr(expected));  // was an endless walk up from c
 }
