@@ -84,15 +84,7 @@ SE3 arm_by_hand(const Eigen::Vector3d& q) {
 
 UrdfModel parse(const std::string& xml, const UrdfOptions& options = {}) { return parse_urdf(xml, "arm.urdf", options); }
 
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
-}
+std::string input_error(const std::function<void()>& f) { return test::input_error_message(f); }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
