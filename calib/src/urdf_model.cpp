@@ -185,16 +185,20 @@ void check_chain_joint(const urdf::Joint& j, const std::string& source) {
 }
 
 Joint poe_joint(const urdf::Joint& j, const SE3& frame, const std::string& source) {
-  const Vec3 axis(j.axis.x, j.axis.y, j.axis.z);
-  if (!axis.allFinite() || !(axis.norm() > 0.5)) throw_input_error(source, 0, "", "joint '{}': axis ({}, {}, {}) is not a unit vector",
-                                              j.name, axis.x(), axis.y(), axis.z());
+  const Vec3 given(j.axis.x, j.axis.y, j.axis.z);
+  // stable: the norm of (1e200, 1e200, 0) overflows, and dividing by it gave a zero axis
+  if (!(given.stableNorm() > 0.5))
+    throw_input_error(source, 0, "", "joint '{}': axis ({}, {}, {}) is not a unit vector", j.name, given.x(), given.y(),
+                      given.z());
+  const Vec3 axis = given.stableNormalized();
   const JointType type = j.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
   JointLimits limits = default_limits(type);
   if (j.type != urdf::Joint::CONTINUOUS && j.limits && j.limits->upper > j.limits->lower)
     limits = {j.limits->lower, j.limits->upper};
   const Vec3 w = frame.R * axis;
   Joint joint = type == JointType::revolute ? revolute_joint(w, frame.p, limits) : prismatic_joint(w, limits);
-  if (!joint.twist.allFinite()) throw_input_error(source, 0, "", "joint '{}': origin too large: its screw axis is not finite", j.name);
+  if (!joint.twist.allFinite())
+    throw_input_error(source, 0, "", "joint '{}': origin too large: its screw axis is not finite", j.name);
   return joint;
 }
 

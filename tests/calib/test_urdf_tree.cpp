@@ -12,6 +12,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 
@@ -110,6 +113,30 @@ TEST(UrdfTree, NonFiniteChainsAreErrors) {
                                         R"(<joint name="j1" type="continuous"><parent link="b"/><child link="c"/>)"
                                         R"(<axis xyz="1 -1 0"/></joint>)");
   EXPECT_THAT(input_error([&] { parse(far_axis); }), HasSubstr("joint 'j1': origin too large: its screw axis is not finite"));
+}
+
+TEST(UrdfTree, HugeAxesAreNormalizedWithoutOverflow) {
+  const std::string xml = robot(links({"a", "b"}), R"(<joint name="j1" type="continuous"><parent link="a"/>)"
+                                                   R"(<child link="b"/><axis xyz="1e200 -1e200 0"/></joint>)");
+  const Model m = parse(xml).model;
+  EXPECT_LT((m.joints[0].twist.head<3>() - Vec3(1, -1, 0) / std::sqrt(2.0)).norm(), 1e-15);
+}
+
+TEST(UrdfTree, NonFiniteVisualIsAWarning) {
+  // a link off the chain 1e308 + 1e308 away: its mesh's pose is not finite
+  const std::string mesh = (std::filesystem::temp_directory_path() / "poecal_urdf_tree_mesh.stl").string();
+  std::ofstream(mesh) << "solid x\nendsolid x\n";
+  const std::string visual = "<visual><geometry><mesh filename=\"" + mesh + "\"/></geometry></visual>";
+  const std::string xml =
+      robot("<link name=\"a\"/><link name=\"b\"/><link name=\"far\"/><link name=\"farther\">" + visual + "</link>",
+            joint("j1", "revolute", "a", "b") + joint("f1", "fixed", "a", "far", R"(<origin xyz="1e308 0 0"/>)") +
+                joint("f2", "fixed", "far", "farther", R"(<origin xyz="1e308 0 0"/>)"));
+  const UrdfModel m = parse_urdf(xml, "t.urdf", {"", "b", {}, true});
+  std::filesystem::remove(mesh);
+  EXPECT_TRUE(m.model.visuals.empty());
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0], "t.urdf: link 'farther': mesh '" + mesh +
+                               "' has a non-finite pose, scale or colour; the link is drawn without it");
 }
 
 TEST(UrdfTree, NoSuchLinkListsTwentyNames) {
