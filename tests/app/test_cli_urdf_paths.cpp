@@ -81,7 +81,7 @@ TEST_F(CliUrdfPaths, AllowAnyPathReadsThem) {
 }
 
 TEST_F(CliUrdfPaths, EveryRobotCommandTakesIt) {
-  for (const char* command : {"calibrate", "simulate", "render", "demo", "export", "plan", "compensate"}) {
+  for (const char* command : {"calibrate", "simulate", "render", "demo", "export", "plan", "compensate", "compare"}) {
     const ProcessResult r = run_poecal(dir_, {command, "--help"});
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_THAT(r.out, HasSubstr("--allow-any-path")) << command;
