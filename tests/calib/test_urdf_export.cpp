@@ -22,10 +22,13 @@ namespace {
 /// The brief's bar for a round trip of the kinematics.
 constexpr double kRoundTrip = 1e-9;
 
-/// `packages`: where the package:// meshes of a model from a URDF are.
+/// `packages`: where the package:// meshes of a model from a URDF are. The
+/// export names other meshes by absolute path, outside the URDF's folder:
+/// read with allow_any_path (test_urdf_paths.cpp tests the refusal).
 Model read_back(const Model& m, const std::vector<std::string>& packages = {}) {
   UrdfOptions chain = exported_urdf_chain(m);
   chain.package_path = packages;
+  chain.allow_any_path = true;
   return parse_urdf(model_to_urdf(m), "exported.urdf", chain).model;
 }
 
