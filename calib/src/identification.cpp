@@ -177,6 +177,11 @@ class Identifier {
   void check() const {
     check_joint_count(data_, model_.nominal());
     check_equation_count();
+    // Huber's threshold and the robust scale are set for blocks of 1, 3 and 9 rows
+    if (options_.method == Method::robust && data_.kind == MeasurementKind::points && data_.points_per_pose != 3)
+      throw UsageError(fmt::format("method robust cannot handle points data with {} points per pose, only 3 (as "
+                                   "smr3); ml handles any number",
+                                   data_.points_per_pose));
   }
   /// Fills in what a baseline's result shares with the others at its eta.
   IdentificationResult describe(IdentificationResult r);

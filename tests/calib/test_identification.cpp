@@ -31,6 +31,10 @@ class NoiseFree : public ::testing::TestWithParam<NoiseFreeCase> {};
 
 TEST_P(NoiseFree, CalibratesToMachinePrecision) {
   const auto& [robot, kind, method] = GetParam();
+  if (method == Method::robust && kind == MeasurementKind::points) {  // 4 points per pose: refused, exit 2
+    EXPECT_THROW(test::calibrate_noise_free(GetParam()), UsageError);
+    return;
+  }
   const CalibrationResult r = test::calibrate_noise_free(GetParam());
   const IdentificationResult& id = r.identification;
   EXPECT_TRUE(id.converged) << stop_reason_name(id.stop_reason);
