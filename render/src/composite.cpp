@@ -144,10 +144,14 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
 
 }  // namespace
 
-Image background_image(int width, int height, Background background) {
+void fill_background(Image& image, Background background) {
   const float bg = background == Background::white ? 1.0f : 0.0f;
-  Image image(width, height);
   std::fill(image.pixels.begin(), image.pixels.end(), to_argb({bg, bg, bg, bg}));
+}
+
+Image background_image(int width, int height, Background background) {
+  Image image(width, height);
+  fill_background(image, background);
   return image;
 }
 

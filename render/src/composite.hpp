@@ -102,6 +102,7 @@ inline constexpr double kCoincidentDepth = 3e-3;
 
 /// A frame of the background alone.
 Image background_image(int width, int height, Background background);
+void fill_background(Image& image, Background background);
 
 /// Per pixel of frame rows [y0, y1) (whole tile rows, y up), the layers sorted
 /// by distance, nearest first, a later layer in front of an earlier one that

@@ -75,6 +75,11 @@ const GpuMesh& MeshCache::file(const std::string& path) {
   return *slot;
 }
 
+void MeshCache::add(const std::string& path, const TriangleMesh& mesh) {
+  auto& slot = files_[path];
+  if (!slot) slot = std::make_unique<GpuMesh>(mesh);
+}
+
 const GpuMesh& MeshCache::arrow() {
   if (!arrow_) arrow_ = std::make_unique<GpuMesh>(arrow_mesh());
   return *arrow_;
@@ -83,6 +88,16 @@ const GpuMesh& MeshCache::arrow() {
 const GpuMesh& MeshCache::sphere() {
   if (!sphere_) sphere_ = std::make_unique<GpuMesh>(sphere_mesh());
   return *sphere_;
+}
+
+std::vector<std::string> mesh_files(const Scene& scene) {
+  std::vector<std::string> files;
+  for (const RobotInstance& robot : scene.robots)
+    for (const LinkVisual& v : robot.model.visuals) {
+      std::string path = resolve_asset_path(v.mesh).string();
+      if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(std::move(path));
+    }
+  return files;
 }
 
 DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {

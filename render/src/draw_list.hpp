@@ -16,6 +16,8 @@ namespace poecal::render {
 class MeshCache {
  public:
   const GpuMesh& file(const std::string& path);
+  /// Uploads a mesh read elsewhere, unless `path` is loaded already.
+  void add(const std::string& path, const TriangleMesh& mesh);
   const GpuMesh& arrow();
   const GpuMesh& sphere();
 
@@ -39,5 +41,8 @@ struct DrawList {
 };
 
 DrawList build_draw_list(const Scene& scene, MeshCache& meshes);
+
+/// The resolved paths of the mesh files the scene's robots show, each once.
+std::vector<std::string> mesh_files(const Scene& scene);
 
 }  // namespace poecal::render

@@ -131,7 +131,8 @@ void prepare_calibration_figures(Renderer& renderer, const Model& nominal, const
   ro.width = options.width;
   ro.height = options.height;
   ro.background = options.background;
-  renderer.prepare(comparison_scene(nominal, c, Eigen::VectorXd::Zero(nominal.dof()), 1), ro);
+  constexpr int kOverlayFrames = 2;  // iso and tool; side-by-side panels are narrower
+  renderer.prepare(comparison_scene(nominal, c, Eigen::VectorXd::Zero(nominal.dof()), 1), ro, kOverlayFrames);
 }
 
 std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, const Model* actual,

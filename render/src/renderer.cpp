@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <future>
+#include <utility>
 
 namespace poecal::render {
 
@@ -160,6 +162,7 @@ struct Renderer::Impl {
   MeshCache meshes;
   Targets targets;
   std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
+  std::vector<Image> blank_images;        // allocated by prepare(), taken by frames of their size
   int samples = 1;
   int max_size = 0;
 
@@ -181,6 +184,8 @@ struct Renderer::Impl {
     max_size = size;
   }
 
+  /// A frame of the background, in one of the blank images when one has the size.
+  Image background(int width, int height, Background background);
   Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
   void draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
   void draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
@@ -252,7 +257,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
     mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles);
     rectangles[l] = layer_pixels[l].tiles.rectangles();
   }
-  Image image = background_image(width, height, background);
+  Image image = this->background(width, height, background);
   for (int y0 = 0; y0 < height; y0 += band) {
     const int y1 = std::min(height, y0 + band);
     glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
@@ -268,6 +273,16 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   }
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
+  return image;
+}
+
+Image Renderer::Impl::background(int width, int height, Background background) {
+  const auto fits = [&](const Image& i) { return i.width == width && i.height == height; };
+  const auto blank = std::find_if(blank_images.begin(), blank_images.end(), fits);
+  if (blank == blank_images.end()) return background_image(width, height, background);
+  Image image = std::move(*blank);
+  blank_images.erase(blank);
+  fill_background(image, background);
   return image;
 }
 
@@ -288,32 +303,64 @@ void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const E
   glDisable(GL_SCISSOR_TEST);
 }
 
-Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::Renderer() = default;
 Renderer::~Renderer() = default;
 
-void Renderer::prepare(const Scene& scene, const RenderOptions& options) {
+Renderer::Impl& Renderer::impl() const {
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  return *impl_;
+}
+
+namespace {
+
+/// What prepare() makes without GL.
+struct Loaded {
+  std::vector<std::pair<std::string, TriangleMesh>> meshes;
+  std::vector<Image> images;
+};
+
+}  // namespace
+
+void Renderer::prepare(const Scene& scene, const RenderOptions& options, int frames) {
+  // Reading the meshes and the first touch of the frames' memory (a page
+  // fault per 4 KiB on these machines) take about as long as making the
+  // context, so they run beside it.
+  std::future<Loaded> loaded = std::async(std::launch::async, [&scene, &options, frames] {
+    Loaded l;
+    for (std::string& path : mesh_files(scene)) {
+      TriangleMesh mesh = load_mesh(path);
+      l.meshes.emplace_back(std::move(path), std::move(mesh));
+    }
+    for (int i = 0; i < frames; ++i) l.images.emplace_back(options.width, options.height);
+    return l;
+  });
+  Impl& impl = this->impl();  // the future's destructor waits if this throws
+  Loaded l = loaded.get();
+  for (const auto& [path, mesh] : l.meshes) impl.meshes.add(path, mesh);
+  impl.blank_images = std::move(l.images);
   RenderOptions band = options;
   band.height = std::min(options.height, band_rows(options.band_rows));
   render(scene, band);
   OsMesaContext::release();
 }
 
-std::string Renderer::description() const { return impl_->context.description(); }
+std::string Renderer::description() const { return impl().context.description(); }
 
 Image Renderer::render(const Scene& scene, const RenderOptions& options) {
-  impl_->context.make_current();
+  Impl& impl = this->impl();
+  impl.context.make_current();
   const int width = options.width, height = options.height;
-  if (width < 1 || height < 1 || width > impl_->max_size || height > impl_->max_size)
+  if (width < 1 || height < 1 || width > impl.max_size || height > impl.max_size)
     throw InputError(fmt::format("cannot render {}x{} pixels: each side must be from 1 to {}", width, height,
-                                 impl_->max_size));
-  const DrawList all = build_draw_list(scene, impl_->meshes);
+                                 impl.max_size));
+  const DrawList all = build_draw_list(scene, impl.meshes);
   if (all.points.empty()) throw InputError("nothing to render: the scene has no meshes, triads or markers");
   const std::vector<Vec3>& framed =
       options.view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
 
   if (options.layout == Layout::overlay || scene.robots.size() < 2) {
     const Camera camera = frame_points(framed, options.view, static_cast<double>(width) / height);
-    return impl_->render_panel(all, camera, width, height, options);
+    return impl.render_panel(all, camera, width, height, options);
   }
 
   // Side by side: one opaque robot per panel, every panel with the same camera.
@@ -330,10 +377,10 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
     // the sizes of triads and markers follow the whole scene, not one panel
     one.triad_length = all.triad_length;
     one.marker_radius = all.marker_radius;
-    const DrawList list = build_draw_list(one, impl_->meshes);
+    const DrawList list = build_draw_list(one, impl.meshes);
     const int x0 = i * panel_width;
     const int w = i + 1 == panels ? width - x0 : panel_width;
-    const Image panel = impl_->render_panel(list, camera, w, height, options);
+    const Image panel = impl.render_panel(list, camera, w, height, options);
     for (int y = 0; y < height; ++y)
       std::copy_n(panel.pixels.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
                   image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * width + x0);

@@ -233,6 +233,20 @@ TEST(Images, MissingMeshIsAnErrorNamingTheFile) {
   }
 }
 
+// prepare() reads the meshes on another thread: the error still names the file
+TEST(Images, MissingMeshIsAnErrorWhenPreparing) {
+  Scene s = cube_scene("cube.obj");
+  s.robots.push_back(mesh_instance("/nonexistent/folder/link3.stl"));
+  Renderer renderer;
+  try {
+    renderer.prepare(s, test_options(), 2);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/folder/link3.stl: no such mesh file"));
+  }
+  EXPECT_NO_THROW(renderer.render(cube_scene("cube.obj"), test_options()));  // the renderer stays usable
+}
+
 TEST(Images, TinyOrHugeSizeIsAnError) {
   RenderOptions o = test_options();
   o.width = 0;

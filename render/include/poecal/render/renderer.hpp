@@ -29,9 +29,9 @@ struct RenderOptions {
   int band_rows = 0;
 };
 
-/// Renders scenes. Creating one makes the GL context (a RenderError when
-/// OSMesa cannot give an OpenGL 3.3 core profile); meshes are loaded once per
-/// Renderer. Use it from one thread at a time.
+/// Renders scenes. The GL context is made when first needed (a RenderError
+/// when OSMesa cannot give an OpenGL 3.3 core profile); meshes are loaded
+/// once per Renderer. Use it from one thread at a time.
 class Renderer {
  public:
   Renderer();
@@ -43,20 +43,23 @@ class Renderer {
   /// or unreadable are an InputError naming the file.
   Image render(const Scene& scene, const RenderOptions& options);
 
-  /// Draws `scene` once, at the width of `options` and one band of its rows,
-  /// and keeps nothing of the picture: the meshes are then loaded, the
-  /// shaders compiled and the targets allocated, so that the first frame of
-  /// that width costs what the others do. Then leaves the context current on
-  /// no thread: this is meant for a thread of its own while there is other
-  /// work, and render() may follow on any thread.
-  void prepare(const Scene& scene, const RenderOptions& options);
+  /// Gets ready for `frames` frames of `options` showing the meshes of
+  /// `scene`, so that the first of them costs what the others do: reads the
+  /// mesh files and allocates the frames' images on another thread while it
+  /// makes the context, then draws `scene` once, at the width of `options`
+  /// and one band of its rows (compiling the shaders, allocating the
+  /// targets), and keeps nothing of that picture. Then leaves the context
+  /// current on no thread: this is meant for a thread of its own while there
+  /// is other work, and render() may follow on any thread.
+  void prepare(const Scene& scene, const RenderOptions& options, int frames = 1);
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
   std::string description() const;
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  Impl& impl() const;
+  mutable std::unique_ptr<Impl> impl_;
 };
 
 /// The GL context or a GL resource could not be made (exit code 1: the
