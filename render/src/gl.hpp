@@ -40,6 +40,7 @@ namespace poecal::render {
   X(PFNGLENABLEPROC, glEnable) \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray) \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer) \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, glFramebufferTexture2D) \
   X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, glFramebufferTextureLayer) \
   X(PFNGLGENBUFFERSPROC, glGenBuffers) \
   X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers) \
@@ -61,6 +62,7 @@ namespace poecal::render {
   X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, glRenderbufferStorageMultisample) \
   X(PFNGLSCISSORPROC, glScissor) \
   X(PFNGLSHADERSOURCEPROC, glShaderSource) \
+  X(PFNGLTEXIMAGE2DMULTISAMPLEPROC, glTexImage2DMultisample) \
   X(PFNGLTEXIMAGE3DPROC, glTexImage3D) \
   X(PFNGLTEXPARAMETERIPROC, glTexParameteri) \
   X(PFNGLUNIFORM1FPROC, glUniform1f) \

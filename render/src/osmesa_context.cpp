@@ -7,9 +7,14 @@
 #include <dlfcn.h>
 #include <fmt/format.h>
 
+#include <atomic>
+#include <cstdlib>
+
 namespace poecal::render {
 
 namespace {
+
+std::atomic<bool> g_exiting{false};
 
 /// libOSMesa, opened on first use and kept for the life of the process (GL
 /// state lives in it), with the entry points poecal calls.
@@ -30,6 +35,9 @@ struct OsMesaLibrary {
       if ((handle = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
     if (!handle)
       throw RenderError(fmt::format("cannot load libOSMesa ({}); renders need Debian's libosmesa6", dlerror()));
+    // Exit handlers run last registered first: this one runs before the
+    // destructors that opening libOSMesa registered.
+    std::atexit([] { g_exiting = true; });
     resolve(create, "OSMesaCreateContextAttribs");
     resolve(destroy, "OSMesaDestroyContext");
     resolve(make_current, "OSMesaMakeCurrent");
@@ -69,6 +77,8 @@ OsMesaContext::OsMesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
 OsMesaContext::~OsMesaContext() {
   if (context_) osmesa().destroy(context_);
 }
+
+bool OsMesaContext::exiting() { return g_exiting; }
 
 void OsMesaContext::release() { osmesa().make_current(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
 

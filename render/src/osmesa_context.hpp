@@ -20,6 +20,10 @@ class OsMesaContext {
   void make_current();
   /// No context is current on the calling thread afterwards.
   static void release();
+  /// The process is exiting and libOSMesa's own static objects (libLLVM's)
+  /// may be gone: a context still alive now (in a static object made before
+  /// libOSMesa was opened) must be left to the exit, not destroyed.
+  static bool exiting();
   std::string description() const { return description_; }
 
  private:

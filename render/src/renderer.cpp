@@ -93,34 +93,44 @@ void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_
 /// size stays.
 struct Targets {
   int width = 0, height = 0, samples = 0;
-  GlRenderbuffer ms_color, ms_depth, color, depth;
+  GlTexture ms_color, ms_depth;
+  GlRenderbuffer color, depth;
   GlFramebuffer ms_fbo, resolved_fbo;
+  GlProgram resolve = make_resolve_program();
+  GlVertexArray no_attributes = make_vertex_array();  // the core profile draws with a vertex array bound
 
   void ensure(int w, int h, int s) {
     if (w == width && h == height && s == samples) return;
     width = w;
     height = h;
     samples = s;
-    ms_color = make_storage(GL_RGBA8, s);
-    ms_depth = make_storage(GL_DEPTH_COMPONENT32F, s);
-    ms_fbo = make_target(ms_color, ms_depth, "multisampled");
-    color = make_storage(GL_RGBA8, 0);
-    depth = make_storage(GL_DEPTH_COMPONENT32F, 0);
-    resolved_fbo = make_target(color, depth, "resolved");
+    ms_color = make_samples(GL_RGBA8);
+    ms_depth = make_samples(GL_DEPTH_COMPONENT32F);
+    ms_fbo = make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, ms_color.get(), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, ms_depth.get(), 0);
+    check_complete("multisampled");
+    color = make_storage(GL_RGBA8);
+    depth = make_storage(GL_DEPTH_COMPONENT32F);
+    resolved_fbo = make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
+    check_complete("resolved");
+    glUseProgram(resolve.get());
+    glUniform1i(resolve.uniform("color_samples"), 0);
+    glUniform1i(resolve.uniform("depth_samples"), 1);
+    glUniform1i(resolve.uniform("samples"), samples);
   }
 
-  /// Averages the samples of colour (premultiplied, so edges keep their
-  /// coverage) and keeps one sample of depth, which only orders the layers;
-  /// then reads both back, in the layer's marked tiles only (in band rows).
+  /// Resolves the layer in `rectangles` (band rows), then reads colour and
+  /// depth back there.
   void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles) {
     const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     layer.rgba.reserve(4 * pixels);
     layer.depth.reserve(pixels);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo.get());
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo.get());
-    for (const Rect& r : rectangles)
-      glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
-                        GL_NEAREST);
+    draw_resolved(rectangles);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, width);
@@ -133,22 +143,48 @@ struct Targets {
   }
 
  private:
-  GlRenderbuffer make_storage(GLenum format, int s) const {
+  void draw_resolved(const std::vector<Rect>& rectangles) {
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.get());
+    glViewport(0, 0, width, height);
+    glUseProgram(resolve.get());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms_color.get());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms_depth.get());
+    glBindVertexArray(no_attributes.get());
+    glDisable(GL_CULL_FACE);
+    glDepthFunc(GL_ALWAYS);  // the depth test stays on: with it off, GL writes no depth
+    glEnable(GL_SCISSOR_TEST);
+    for (const Rect& r : rectangles) {
+      glScissor(r.x0, r.y0, r.width(), r.height());
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    glDepthFunc(GL_LESS);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  }
+
+  GlTexture make_samples(GLenum format) const {
+    GlTexture t = make_texture();
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.get());
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, format, width, height, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    return t;
+  }
+
+  GlRenderbuffer make_storage(GLenum format) const {
     GlRenderbuffer b = make_renderbuffer();
     glBindRenderbuffer(GL_RENDERBUFFER, b.get());
-    if (s > 0) glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, format, width, height);
-    else glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
     return b;
   }
 
-  GlFramebuffer make_target(const GlRenderbuffer& c, const GlRenderbuffer& d, const char* what) const {
-    GlFramebuffer f = make_framebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, f.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d.get());
+  void check_complete(const char* what) const {
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError(fmt::format("cannot make a {}x{} {} framebuffer", width, height, what));
-    return f;
   }
 };
 
@@ -260,12 +296,12 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   Image image = this->background(width, height, background);
   for (int y0 = 0; y0 < height; y0 += band) {
     const int y1 = std::min(height, y0 + band);
-    glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
     for (std::size_t l = 0; l < layers; ++l) {
       LayerPixels& pixels = layer_pixels[l];
       pixels.row0 = y0;
       const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
       if (in_band.empty()) continue;
+      glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
       targets.resolve_into(pixels, in_band);
     }
@@ -304,7 +340,12 @@ void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const E
 }
 
 Renderer::Renderer() = default;
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+  if (!impl_ || !OsMesaContext::exiting()) return;
+  // kept reachable, so that leak checkers see no leak
+  static auto* const left_to_the_exit = new std::vector<std::unique_ptr<Impl>>;
+  left_to_the_exit->push_back(std::move(impl_));
+}
 
 Renderer::Impl& Renderer::impl() const {
   if (!impl_) impl_ = std::make_unique<Impl>();

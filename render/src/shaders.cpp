@@ -55,6 +55,32 @@ void main() {
 }
 )";
 
+// One triangle over the whole target; each fragment averages its pixel's
+// colour samples (premultiplied, so edges keep their coverage) and keeps
+// sample 0 of depth, which only orders the layers. glBlitFramebuffer does the
+// same, but llvmpipe compiles its blit shaders anew in every process, where
+// this program's come from Mesa's shader cache: 40 ms less for the first frame.
+constexpr const char* kResolveVertex = R"(#version 330 core
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kResolveFragment = R"(#version 330 core
+uniform sampler2DMS color_samples;
+uniform sampler2DMS depth_samples;
+uniform int samples;
+out vec4 out_color;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 sum = vec4(0.0);
+  for (int i = 0; i < samples; ++i) sum += texelFetch(color_samples, p, i);
+  out_color = sum / float(samples);
+  gl_FragDepth = texelFetch(depth_samples, p, 0).r;
+}
+)";
+
 GLuint compile(GLenum stage, const std::string& source, const char* name) {
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
@@ -93,5 +119,7 @@ GlProgram link(const std::string& vertex, const std::string& fragment, const cha
 }  // namespace
 
 GlProgram make_mesh_program() { return link(kMeshVertex, kMeshFragment, "mesh"); }
+
+GlProgram make_resolve_program() { return link(kResolveVertex, kResolveFragment, "resolve"); }
 
 }  // namespace poecal::render
