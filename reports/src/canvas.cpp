@@ -166,13 +166,23 @@ void Canvas::marker(Point p, Marker shape, double size, const Color& c) {
   cairo_stroke(cr_);
 }
 
-Rect Canvas::image(const Rect& box, const std::vector<unsigned char>& png) {
-  PngReader reader{&png};
-  cairo_surface_t* img = cairo_image_surface_create_from_png_stream(read_png, &reader);
-  if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(img);
+Picture::~Picture() {
+  if (surface_) cairo_surface_destroy(surface_);
+}
+
+cairo_surface_t* Picture::surface() const {
+  if (surface_) return surface_;
+  PngReader reader{png_};
+  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read_png, &reader);
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(s);
     throw std::runtime_error("report image: not a readable PNG");
   }
+  return surface_ = s;
+}
+
+Rect Canvas::image(const Rect& box, const Picture& picture) {
+  cairo_surface_t* img = picture.surface();
   const double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
   const double scale = std::min(box.w / iw, box.h / ih);
   const Rect used{box.x + (box.w - iw * scale) / 2, box.y + (box.h - ih * scale) / 2, iw * scale, ih * scale};
@@ -183,7 +193,6 @@ Rect Canvas::image(const Rect& box, const std::vector<unsigned char>& png) {
   cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_GOOD);
   cairo_paint(cr_);
   cairo_restore(cr_);
-  cairo_surface_destroy(img);
   return used;
 }
 

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace poecal::reports {
@@ -55,6 +56,25 @@ struct LineStyle {
 /// Escapes a plain string (a file name) for use inside pango markup.
 std::string markup_escape(std::string_view text);
 
+/// PNG bytes decoded once, when first painted, to be painted on several
+/// pages: a PDF holds the pixels of one Picture once. Use a Picture on one
+/// thread at a time (cairo surfaces are not for sharing between threads).
+class Picture {
+ public:
+  explicit Picture(const std::vector<unsigned char>& png) : png_(&png) {}
+  ~Picture();
+  Picture(Picture&& o) noexcept : png_(o.png_), surface_(std::exchange(o.surface_, nullptr)) {}
+  Picture& operator=(Picture&&) = delete;
+  Picture(const Picture&) = delete;
+  Picture& operator=(const Picture&) = delete;
+  /// Throws std::runtime_error if the bytes are not a PNG.
+  cairo_surface_t* surface() const;
+
+ private:
+  const std::vector<unsigned char>* png_;  // outlives the picture
+  mutable cairo_surface_t* surface_ = nullptr;
+};
+
 class Canvas {
  public:
   explicit Canvas(cairo_t* cr);
@@ -71,9 +91,9 @@ class Canvas {
   void fill_rect(const Rect& r, const Color& c);
   void stroke_rect(const Rect& r, const LineStyle& style);
   void marker(Point p, Marker shape, double size, const Color& c);
-  /// Paints PNG bytes scaled to fit `box` (aspect kept, centred); returns the
-  /// rectangle used. Throws if the bytes are not a PNG.
-  Rect image(const Rect& box, const std::vector<unsigned char>& png);
+  /// Paints the picture scaled to fit `box` (aspect kept, centred); returns
+  /// the rectangle used.
+  Rect image(const Rect& box, const Picture& picture);
 
   void save() { cairo_save(cr_); }
   void restore() { cairo_restore(cr_); }

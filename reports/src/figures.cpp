@@ -8,10 +8,16 @@
 
 namespace poecal::reports {
 
-std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportImage>& images) {
-  return {summary_figure(r, images),   convergence_figure(r),   per_pose_figure(r, false),
+std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images) {
+  std::vector<ReportPicture> pictures;
+  for (const ReportImage& image : images) pictures.push_back({&image, Picture(image.png)});
+  return pictures;
+}
+
+std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportPicture>& renders) {
+  return {summary_figure(r, renders),   convergence_figure(r),   per_pose_figure(r, false),
           per_pose_figure(r, true),    distributions_figure(r), parameters_figure(r),
-          identifiability_figure(r),   renders_figure(images)};
+          identifiability_figure(r),   renders_figure(renders)};
 }
 
 void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f, int number, int pages) {

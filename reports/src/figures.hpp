@@ -25,13 +25,22 @@ struct Figure {
   bool write_file = true;  // false: only on the page (no data, or the renders themselves)
 };
 
-Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& images);
+/// A render as the pages show it: its words, and its pixels decoded once.
+struct ReportPicture {
+  const ReportImage* image;
+  Picture pixels;
+};
+
+/// Each image's picture, decoded when first painted.
+std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images);
+
+Figure summary_figure(const ResultData& r, const std::vector<ReportPicture>& renders);
 Figure convergence_figure(const ResultData& r);
 Figure per_pose_figure(const ResultData& r, bool verification);
 Figure distributions_figure(const ResultData& r);
 Figure parameters_figure(const ResultData& r);
 Figure identifiability_figure(const ResultData& r);
-Figure renders_figure(const std::vector<ReportImage>& images);
+Figure renders_figure(const std::vector<ReportPicture>& renders);
 
 /// A report page: running header, numbered title, the figure, its caption
 /// ("Figure N."), the page number "N / pages".
@@ -41,7 +50,7 @@ void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f
 void add_figure_files(std::vector<ReportFile>& files, const std::vector<Figure>& figures, const ReportOptions& options);
 
 /// The eight pages in order.
-std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportImage>& images);
+std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportPicture>& renders);
 
 // Shared by the pages.
 

@@ -24,9 +24,10 @@ double half_height() { return kTitleRoom + half_width() * kAspect; }
 
 /// The image at `width` from the top left of `cell`, then legend and caption
 /// below it (`beside` false) or to its right.
-void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, const ReportImage& image) {
+void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, const ReportPicture& render) {
+  const ReportImage& image = *render.image;
   canvas.text({cell.x, cell.y}, image.title, {.size = theme::kPanelTitleFont, .bold = true});
-  const Rect used = canvas.image({cell.x, cell.y + kTitleRoom, width, width * kAspect}, image.png);
+  const Rect used = canvas.image({cell.x, cell.y + kTitleRoom, width, width * kAspect}, render.pixels);
   const Point text = beside ? Point{used.right() + kGap, used.y} : Point{cell.x, used.bottom() + 3};
   draw_color_keys(canvas, text, image.legend);
   canvas.text({text.x, text.y + kLegendRoom}, image.caption,
@@ -35,7 +36,7 @@ void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, co
 
 }  // namespace
 
-Figure renders_figure(const std::vector<ReportImage>& images) {
+Figure renders_figure(const std::vector<ReportPicture>& images) {
   constexpr double kNoteHeight = 200;
   const double others = images.size() > 1 ? static_cast<double>(images.size() - 1) : 0;
   const double height = images.empty() ? kNoteHeight : wide_height() + others * (kGap + half_height());

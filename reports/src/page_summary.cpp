@@ -145,20 +145,20 @@ void draw_section(Canvas& canvas, double y, const std::string& text) {
   canvas.text({0, y}, text, {.size = theme::kPanelTitleFont + 0.5, .bold = true, .color = theme::kText});
 }
 
-void draw_overlay(Canvas& canvas, const std::vector<ReportImage>& images, double top) {
+void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, double top) {
   constexpr double kLegendRoom = 14;
   const Rect box{0, top, theme::kFigureWidth, kHeight - top - 24 - kLegendRoom};
-  if (images.empty()) {
+  if (renders.empty()) {
     draw_note(canvas, box, "No render: the renders of the nominal, actual and calibrated robot appear here "
                            "when the render step supplies them.");
     return;
   }
-  const Rect used = canvas.image(box, images.front().png);
+  const ReportImage& image = *renders.front().image;
+  const Rect used = canvas.image(box, renders.front().pixels);
   const TextStyle caption{.size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center,
                           .wrap_width = theme::kFigureWidth};
-  draw_color_keys(canvas, {used.x, used.bottom() + 3}, images.front().legend);
-  canvas.text({theme::kFigureWidth / 2, used.bottom() + 3 + kLegendRoom},
-              images.front().title + ". " + images.front().caption, caption);
+  draw_color_keys(canvas, {used.x, used.bottom() + 3}, image.legend);
+  canvas.text({theme::kFigureWidth / 2, used.bottom() + 3 + kLegendRoom}, image.title + ". " + image.caption, caption);
 }
 
 /// The comparison with registration only and the references, if any; returns
@@ -178,7 +178,7 @@ double draw_comparison(Canvas& canvas, const ResultData& r, double y) {
 
 }  // namespace
 
-Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& images) {
+Figure summary_figure(const ResultData& r, const std::vector<ReportPicture>& renders) {
   Figure f{"summary", "Summary", "", kHeight, {}, true};
   f.caption = "Errors are the distances between measured and modelled tool positions (mm) and the angles between "
               "measured and modelled tool orientations (mrad), before calibration (nominal model) and after it.";
@@ -190,7 +190,7 @@ Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& image
                              r.floor->configurations == "calibration"
                                  ? " (there the measured errors include the measurement noise, which the floor does not)"
                                  : "");
-  f.draw = [&r, &images](Canvas& canvas) {
+  f.draw = [&r, &renders](Canvas& canvas) {
     double y = draw_info(canvas, r) + 14;
     draw_section(canvas, y, "Pose errors before and after calibration");
     y += 18;
@@ -198,7 +198,7 @@ Figure summary_figure(const ResultData& r, const std::vector<ReportImage>& image
     y += draw_table(canvas, {0, y}, table) + 18;
     y = draw_comparison(canvas, r, y);
     draw_section(canvas, y, "Nominal, actual and calibrated robot");
-    draw_overlay(canvas, images, y + 18);
+    draw_overlay(canvas, renders, y + 18);
   };
   return f;
 }

@@ -113,7 +113,14 @@ TEST(Plots, PngSizeFollowsTheResolution) {
 }
 
 TEST(Plots, ADrawingErrorBecomesAnException) {
-  EXPECT_THROW(render_png({72, 36}, 72, [](Canvas& canvas) { canvas.image({0, 0, 10, 10}, {1, 2, 3}); }),
+  EXPECT_THROW(render_png({72, 36}, 72, [](Canvas& canvas) { canvas.line({0, 0}, {1, 1}, {{}, 1, {-1.0}}); }),
+               std::runtime_error);  // a negative dash puts cairo in an error state
+}
+
+TEST(Plots, APictureOfBytesThatAreNotAPngIsAnError) {
+  const std::vector<unsigned char> bytes{1, 2, 3};
+  const Picture picture(bytes);
+  EXPECT_THROW(render_png({72, 36}, 72, [&](Canvas& canvas) { canvas.image({0, 0, 10, 10}, picture); }),
                std::runtime_error);
 }
 
