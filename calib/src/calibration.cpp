@@ -25,8 +25,8 @@ FloorReport result_floor(const MinimalModel& model, const IdentificationResult& 
                          const MeasurementSet* verification) {
   const NoiseSigma sigma{id.sigma_position, id.sigma_orientation.value_or(0.0)};
   const MeasurementSet& at = verification ? *verification : calibration;
-  return {statistical_floor(model, id.eta, calibration, sigma, at.joints), verification ? "verification" : "calibration",
-          at.size()};
+  return {statistical_floor(model, id.eta, calibration, sigma, at.joints), measurement_noise(at, sigma),
+          verification ? "verification" : "calibration", at.size()};
 }
 
 }  // namespace

@@ -167,6 +167,9 @@ Json robust_json(const RobustWeights& r) {
 Json floor_json(const FloorReport& f) {
   Json j{{"configurations", f.configurations}, {"poses", f.poses}, {"position_rms_m", f.floor.position_rms}};
   if (f.floor.orientation_rms) j["orientation_rms_rad"] = *f.floor.orientation_rms;
+  Json noise{{"position_rms_m", f.noise.position_rms}};
+  if (f.noise.orientation_rms) noise["orientation_rms_rad"] = *f.noise.orientation_rms;
+  j["measurement_noise"] = noise;
   return j;
 }
 

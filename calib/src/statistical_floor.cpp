@@ -2,9 +2,14 @@
 
 #include "residual_rows.hpp"
 
+#include "poecal/calib/lie.hpp"
+
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <string_view>
 
 namespace poecal {
 
@@ -44,6 +49,40 @@ StatisticalFloor statistical_floor(const MinimalModel& model, const Eigen::Vecto
   floor.position_rms = std::sqrt(position / m);
   if (calibration.has_orientation()) floor.orientation_rms = std::sqrt(orientation / m);
   return floor;
+}
+
+namespace {
+
+/// E|dtheta|^2 / sigma_p^2 of the frame of three points: the squared
+/// derivatives of its rotation vector by each coordinate (central differences).
+double frame_rotation_gain(const SmrPoints& t, std::string_view source, std::size_t line) {
+  const Mat3 R0 = smr_frame(t, source, line).R;
+  const double h = 1e-6 * std::max((t[2] - t[0]).norm(), 1e-3);
+  double gain = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) {
+      SmrPoints plus = t, minus = t;
+      plus[i][c] += h;
+      minus[i][c] -= h;
+      const Vec3 d = (log_so3(R0.transpose() * smr_frame(plus, source, line).R) -
+                      log_so3(R0.transpose() * smr_frame(minus, source, line).R)) / (2 * h);
+      gain += d.squaredNorm();
+    }
+  return gain;
+}
+
+}  // namespace
+
+StatisticalFloor measurement_noise(const MeasurementSet& set, const NoiseSigma& sigma) {
+  StatisticalFloor noise;
+  noise.position_rms = std::sqrt(3.0) * sigma.position;
+  if (set.kind == MeasurementKind::pose && sigma.orientation > 0) noise.orientation_rms = std::sqrt(3.0) * sigma.orientation;
+  if ((set.kind == MeasurementKind::smr3 || set.kind == MeasurementKind::points) && set.size() > 0) {
+    const std::span<const Vec3> p = set.body_points(0);
+    const SmrPoints t{p[0], p[1], p[2]};
+    noise.orientation_rms = sigma.position * std::sqrt(frame_rotation_gain(t, set.source, set.lines.empty() ? 0 : set.lines[0]));
+  }
+  return noise;
 }
 
 }  // namespace poecal

@@ -111,18 +111,31 @@ void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
   row("", "", "after", s.after);
 }
 
-/// The statistical floor under the set it was computed for, and the achieved
-/// RMS over it.
+/// The statistical floor under the set it was computed for, the floor with
+/// the measurement noise that measured errors include, and the achieved RMS
+/// over each.
 void add_floor_rows(Table& t, const FloorInfo& f, const SetResult& s) {
   const std::string dash = "\u2013";
-  const auto ratio = [&](double achieved, double floor) {
-    return floor > 0 ? fmt::format("{:.2f}", achieved / floor) : dash;
+  const auto ratio = [&](double achieved, std::optional<double> floor) {
+    return floor && *floor > 0 ? fmt::format("{:.2f}", achieved / *floor) : dash;
   };
-  const bool orientation = f.orientation_rms_rad && s.after.orientation_rad;
+  const auto with_noise = [](std::optional<double> floor, std::optional<double> noise) -> std::optional<double> {
+    if (!floor || !noise) return std::nullopt;
+    return std::hypot(*floor, *noise);
+  };
+  const std::optional<double> orientation_floor = s.after.orientation_rad ? f.orientation_rms_rad : std::nullopt;
+  const std::optional<double> position_noisy = with_noise(f.position_rms_m, f.noise_position_rms_m);
+  const std::optional<double> orientation_noisy = with_noise(orientation_floor, f.noise_orientation_rms_rad);
+  const double orientation_after = s.after.orientation_rad ? s.after.orientation_rad->rms : 0;
   t.rows.push_back({"", "", "floor", dash, dash, format_mm(f.position_rms_m), dash, dash,
                     f.orientation_rms_rad ? format_mrad(*f.orientation_rms_rad) : dash});
   t.rows.push_back({"", "", "after/floor", dash, dash, ratio(s.after.position_m.rms, f.position_rms_m), dash, dash,
-                    orientation ? ratio(s.after.orientation_rad->rms, *f.orientation_rms_rad) : dash});
+                    ratio(orientation_after, orientation_floor)});
+  if (!position_noisy) return;
+  t.rows.push_back({"", "", "+ noise", dash, dash, format_mm(*position_noisy), dash, dash,
+                    orientation_noisy ? format_mrad(*orientation_noisy) : dash});
+  t.rows.push_back({"", "", "after/(+ noise)", dash, dash, ratio(s.after.position_m.rms, position_noisy), dash, dash,
+                    ratio(orientation_after, orientation_noisy)});
 }
 
 Table error_table(const ResultData& r) {
@@ -182,14 +195,16 @@ Figure summary_figure(const ResultData& r, const std::vector<ReportPicture>& ren
   Figure f{"summary", "Summary", "", kHeight, {}, true};
   f.caption = "Errors are the distances between measured and modelled tool positions (mm) and the angles between "
               "measured and modelled tool orientations (mrad), before calibration (nominal model) and after it.";
-  if (r.floor)
+  if (r.floor) {
     f.caption += fmt::format(" 'floor' is the statistical floor (Cramer-Rao): the RMS model error that the calibration "
                              "data allow at the {} configurations with the noise sigmas above; 'after/floor' is the "
-                             "achieved RMS over it{}.",
-                             r.floor->configurations,
-                             r.floor->configurations == "calibration"
-                                 ? " (there the measured errors include the measurement noise, which the floor does not)"
-                                 : "");
+                             "achieved RMS over it.",
+                             r.floor->configurations);
+    if (r.floor->noise_position_rms_m)
+      f.caption += " Measured errors also hold the measurement noise: '+ noise' is the floor with the noise that "
+                   "these sigmas put into a measured pose, what measured data show at the floor. Compare measured "
+                   "data with '+ noise', noise-free simulated data with 'floor'.";
+  }
   f.draw = [&r, &renders](Canvas& canvas) {
     double y = draw_info(canvas, r) + 14;
     draw_section(canvas, y, "Pose errors before and after calibration");

@@ -114,9 +114,16 @@ RegistrationInfo registration_from(const Json& j) {
 }
 
 FloorInfo floor_from(const Json& j) {
-  FloorInfo f{j.at("configurations").get<std::string>(), j.value("poses", 0), j.at("position_rms_m").get<double>(),
-              std::nullopt};
+  FloorInfo f;
+  f.configurations = j.at("configurations").get<std::string>();
+  f.poses = j.value("poses", 0);
+  f.position_rms_m = j.at("position_rms_m").get<double>();
   if (j.contains("orientation_rms_rad")) f.orientation_rms_rad = j.at("orientation_rms_rad").get<double>();
+  if (j.contains("measurement_noise")) {
+    const Json& n = j.at("measurement_noise");
+    f.noise_position_rms_m = n.at("position_rms_m").get<double>();
+    if (n.contains("orientation_rms_rad")) f.noise_orientation_rms_rad = n.at("orientation_rms_rad").get<double>();
+  }
   return f;
 }
 

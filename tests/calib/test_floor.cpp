@@ -87,5 +87,63 @@ TEST(StatisticalFloor, ResultJsonNamesTheConfigurationsAndTheSigmasUsed) {
   EXPECT_DOUBLE_EQ(k.at("position_rms_m").get<double>(), own.position_rms);
 }
 
+/// RMS distance and angle between noisy and noise-free measurements of the
+/// same poses, against what measurement_noise predicts for the noisy set.
+struct NoiseCheck {
+  double position = 0, orientation = 0;
+  StatisticalFloor predicted;
+};
+
+NoiseCheck noise_check(MeasurementKind kind, const NoiseModel& noise) {
+  const Model nominal = builtin("ur5");
+  Random rng(23);
+  const Eigen::MatrixXd joints = random_joints(nominal, 1500, rng);
+  const MeasurementSet exact = simulate_measurements(nominal, joints, kind, {}, rng, "exact.csv");
+  const MeasurementSet noisy = simulate_measurements(nominal, joints, kind, noise, rng, "noisy.csv");
+  double p2 = 0, r2 = 0;
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    p2 += (noisy.poses[k].p - exact.poses[k].p).squaredNorm();
+    r2 += std::pow(rotation_angle_between(noisy.poses[k].R, exact.poses[k].R), 2);
+  }
+  const auto m = static_cast<double>(exact.size());
+  return {std::sqrt(p2 / m), std::sqrt(r2 / m), measurement_noise(noisy, {noise.position, noise.orientation})};
+}
+
+TEST(MeasurementNoise, PoseDataHoldsSqrt3SigmaInPositionAndOrientation) {
+  const NoiseCheck c = noise_check(MeasurementKind::pose, {NoiseModel::Type::gauss, 1e-4, 1e-3});
+  EXPECT_DOUBLE_EQ(c.predicted.position_rms, std::sqrt(3.0) * 1e-4);
+  EXPECT_NEAR(c.position / c.predicted.position_rms, 1.0, 0.05);
+  ASSERT_TRUE(c.predicted.orientation_rms);
+  EXPECT_NEAR(c.orientation / *c.predicted.orientation_rms, 1.0, 0.05);
+}
+
+// the frame of three SMR points: its origin is T1, its axes turn with the
+// points' noise over their distances (an independent Monte Carlo)
+TEST(MeasurementNoise, FramesFromPointsCarryThePointNoise) {
+  for (const MeasurementKind kind : {MeasurementKind::smr3, MeasurementKind::points}) {
+    const NoiseCheck c = noise_check(kind, {NoiseModel::Type::gauss, 1e-4, 0});
+    EXPECT_NEAR(c.position / c.predicted.position_rms, 1.0, 0.05) << kind_name(kind);
+    ASSERT_TRUE(c.predicted.orientation_rms);
+    EXPECT_NEAR(c.orientation / *c.predicted.orientation_rms, 1.0, 0.05) << kind_name(kind);
+    EXPECT_GT(*c.predicted.orientation_rms, 1e-4 / 0.1);  // more than sigma over the 0.1 m side
+  }
+}
+
+TEST(MeasurementNoise, PointDataAndUnknownRotationSigmaHaveNoOrientation) {
+  EXPECT_FALSE(noise_check(MeasurementKind::point, {NoiseModel::Type::gauss, 1e-4, 0}).predicted.orientation_rms);
+  const NoiseCheck c = noise_check(MeasurementKind::pose, {NoiseModel::Type::gauss, 1e-4, 0});
+  EXPECT_FALSE(c.predicted.orientation_rms);
+}
+
+TEST(MeasurementNoise, ResultJsonHoldsItUnderTheFloor) {
+  const Model nominal = builtin("ur5");
+  const test::Scenario s = test::simulate(nominal, MeasurementKind::smr3, {NoiseModel::Type::gauss, 1e-4, 0}, 4);
+  const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, {});
+  const StatisticalFloor noise = measurement_noise(s.verification, {r.identification.sigma_position, 0});
+  const nlohmann::json j = nlohmann::json::parse(result_to_json(r)).at("floor").at("measurement_noise");
+  EXPECT_DOUBLE_EQ(j.at("position_rms_m").get<double>(), noise.position_rms);
+  EXPECT_DOUBLE_EQ(j.at("orientation_rms_rad").get<double>(), *noise.orientation_rms);
+}
+
 }  // namespace
 }  // namespace poecal

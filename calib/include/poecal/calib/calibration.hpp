@@ -69,6 +69,9 @@ enum class RegistrationMode { automatic, always, never };
 /// verification set, at the calibration ones.
 struct FloorReport {
   StatisticalFloor floor;
+  /// What the measurement noise adds to measured errors there (with the
+  /// floor's sigmas): measured data at the floor show sqrt(floor^2 + noise^2).
+  StatisticalFloor noise;
   std::string configurations;  // "verification" or "calibration"
   std::size_t poses = 0;
 };

@@ -27,4 +27,14 @@ StatisticalFloor statistical_floor(const MinimalModel& model, const Eigen::Vecto
                                    const MeasurementSet& calibration, const NoiseSigma& sigma,
                                    const Eigen::MatrixXd& verification_joints);
 
+/// The RMS error that measurement noise alone adds to the measured tool poses
+/// of `set`, for sigma_p per coordinate of a measured position or point and
+/// sigma_r per axis of a measured rotation: sqrt(3) sigma_p for the position
+/// (measured, or the first point of a frame built from points); for the
+/// orientation sqrt(3) sigma_r with pose data, and with smr3 and points data
+/// sigma_p carried through the frame of points 1-3 (smr_frame) at the set's
+/// first pose. No orientation for point data, nor for pose data when sigma_r
+/// is 0 (not known).
+StatisticalFloor measurement_noise(const MeasurementSet& set, const NoiseSigma& sigma);
+
 }  // namespace poecal

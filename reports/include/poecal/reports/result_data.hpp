@@ -139,6 +139,9 @@ struct FloorInfo {
   int poses = 0;
   double position_rms_m = 0;
   std::optional<double> orientation_rms_rad;  // absent for point data
+  /// What measurement noise adds to measured errors there ("measurement_noise";
+  /// absent in older files).
+  std::optional<double> noise_position_rms_m, noise_orientation_rms_rad;
 };
 
 /// result.json's "robust": Huber's threshold and the poses the robust method
