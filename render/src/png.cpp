@@ -60,7 +60,11 @@ bool write_png(png_structp png, png_infop info, const Image& image, bool rgba, u
   const int channels = rgba ? 4 : 3;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const Rgba8 c = image.color(x, y);
+      const std::uint32_t p = image.at(x, y);
+      // opaque pixels need no division by their alpha
+      const Rgba8 c = p >> 24 == 0xff ? Rgba8{static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
+                                              static_cast<std::uint8_t>(p), 0xff}
+                                      : image.color(x, y);
       unsigned char* px = row + x * channels;
       px[0] = c.r, px[1] = c.g, px[2] = c.b;
       if (rgba) px[3] = c.a;
