@@ -77,7 +77,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
     const MeasurementSet& shown = verification ? *verification : calibration;
     const SetReport& errors = verification ? *result.verification : result.calibration;
     const std::unique_ptr<render::Renderer> renderer = prepared.get();
-    for (const render::RenderedFigure& f : render_result_figures(result, shown, errors, actual, renderer.get())) {
+    for (render::RenderedFigure& f : render_result_figures(result, shown, errors, actual, renderer.get())) {
       const std::string file = "figures/" + f.name + ".png";
       dir.write(file, f.png);
       std::vector<ColorKey> legend;
@@ -85,7 +85,14 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
       result.renders.push_back({file, f.title, f.caption, f.magnification, legend});
       std::vector<reports::ColorKey> report_legend;
       for (const ColorKey& e : legend) report_legend.push_back({e.label, e.color});
-      images.push_back({f.title, f.caption, std::vector<unsigned char>(f.png.begin(), f.png.end()), report_legend});
+      reports::ReportImage& image = images.emplace_back();
+      image.title = f.title;
+      image.caption = f.caption;
+      image.png.assign(f.png.begin(), f.png.end());
+      image.legend = std::move(report_legend);
+      image.argb = std::move(f.image.pixels);  // the report draws these instead of decoding the PNG
+      image.width = f.image.width;
+      image.height = f.image.height;
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "poecal: warning: no renders: {}\n", e.what());

@@ -58,7 +58,11 @@ std::vector<reports::ReportImage> read_renders(const std::string& result_path, s
     }
     const std::string png = read_text(file.string());
     dir.write(r.file, png);
-    images.push_back({r.title, r.caption, std::vector<unsigned char>(png.begin(), png.end()), r.legend});
+    reports::ReportImage& image = images.emplace_back();
+    image.title = r.title;
+    image.caption = r.caption;
+    image.png.assign(png.begin(), png.end());
+    image.legend = r.legend;
   }
   return images;
 }

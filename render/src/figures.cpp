@@ -161,6 +161,7 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
   std::optional<Renderer> own;
   Renderer& renderer = options.renderer ? *options.renderer : own.emplace();
   std::vector<RenderedFigure> figures;
+  figures.reserve(specs.size());  // the encoding threads hold references to the images
   // each frame is encoded on another thread while the next one is drawn
   std::vector<std::future<std::string>> pngs;
   for (const Spec& s : specs) {
@@ -181,8 +182,9 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
     f.legend = comparison_roles(c);
     f.width = ro.width;
     f.height = ro.height;
-    pngs.push_back(std::async(std::launch::async, [image = renderer.render(scene, ro)] { return encode_png(image); }));
-    figures.push_back(std::move(f));
+    f.image = renderer.render(scene, ro);
+    const Image& image = figures.emplace_back(std::move(f)).image;
+    pngs.push_back(std::async(std::launch::async, [&image] { return encode_png(image); }));
   }
   for (std::size_t i = 0; i < figures.size(); ++i) figures[i].png = pngs[i].get();
   return figures;

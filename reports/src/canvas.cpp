@@ -1,7 +1,10 @@
 #include "canvas.hpp"
 
+#include "poecal/reports/report.hpp"
+
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -170,9 +173,25 @@ Picture::~Picture() {
   if (surface_) cairo_surface_destroy(surface_);
 }
 
+namespace {
+
+/// The image's own pixels, if they are all there and opaque: cairo reads an
+/// opaque PNG into RGB24, so these draw the same.
+cairo_surface_t* opaque_pixels(const ReportImage& image) {
+  const auto count = static_cast<std::size_t>(std::max(image.width, 0)) * static_cast<std::size_t>(std::max(image.height, 0));
+  if (count == 0 || image.argb.size() != count) return nullptr;
+  if (!std::all_of(image.argb.begin(), image.argb.end(), [](std::uint32_t p) { return p >> 24 == 0xff; })) return nullptr;
+  // cairo only reads a source surface's data
+  auto* data = reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data()));
+  return cairo_image_surface_create_for_data(data, CAIRO_FORMAT_RGB24, image.width, image.height, 4 * image.width);
+}
+
+}  // namespace
+
 cairo_surface_t* Picture::surface() const {
   if (surface_) return surface_;
-  PngReader reader{png_};
+  if ((surface_ = opaque_pixels(*image_))) return surface_;
+  PngReader reader{&image_->png};
   cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read_png, &reader);
   if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(s);

@@ -56,14 +56,16 @@ struct LineStyle {
 /// Escapes a plain string (a file name) for use inside pango markup.
 std::string markup_escape(std::string_view text);
 
-/// PNG bytes decoded once, when first painted, to be painted on several
+struct ReportImage;  // report.hpp
+
+/// A report image's pixels, decoded once, when first painted, to be painted on several
 /// pages: a PDF holds the pixels of one Picture once. Use a Picture on one
 /// thread at a time (cairo surfaces are not for sharing between threads).
 class Picture {
  public:
-  explicit Picture(const std::vector<unsigned char>& png) : png_(&png) {}
+  explicit Picture(const ReportImage& image) : image_(&image) {}
   ~Picture();
-  Picture(Picture&& o) noexcept : png_(o.png_), surface_(std::exchange(o.surface_, nullptr)) {}
+  Picture(Picture&& o) noexcept : image_(o.image_), surface_(std::exchange(o.surface_, nullptr)) {}
   Picture& operator=(Picture&&) = delete;
   Picture(const Picture&) = delete;
   Picture& operator=(const Picture&) = delete;
@@ -71,7 +73,7 @@ class Picture {
   cairo_surface_t* surface() const;
 
  private:
-  const std::vector<unsigned char>* png_;  // outlives the picture
+  const ReportImage* image_;  // outlives the picture
   mutable cairo_surface_t* surface_ = nullptr;
 };
 

@@ -10,7 +10,7 @@ namespace poecal::reports {
 
 std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images) {
   std::vector<ReportPicture> pictures;
-  for (const ReportImage& image : images) pictures.push_back({&image, Picture(image.png)});
+  for (const ReportImage& image : images) pictures.push_back({&image, Picture(image)});
   return pictures;
 }
 

@@ -1,10 +1,13 @@
 // The plotting layer: scales and ticks, and data drawn where it belongs.
 #include "axes.hpp"
 #include "plots.hpp"
+#include "png_encoder.hpp"
 #include "png_support.hpp"
 #include "scale.hpp"
 #include "surfaces.hpp"
 #include "theme.hpp"
+
+#include "poecal/reports/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -117,8 +120,35 @@ TEST(Plots, ADrawingErrorBecomesAnException) {
                std::runtime_error);  // a negative dash puts cairo in an error state
 }
 
+// the renders come with their pixels: drawn from them, a figure is the one
+// drawn from their PNG
+TEST(Plots, APictureFromOpaquePixelsDrawsAsFromItsPng) {
+  constexpr int kW = 40, kH = 30;
+  ReportImage image;
+  image.width = kW;
+  image.height = kH;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      image.argb.push_back(0xff000000u | static_cast<std::uint32_t>(6 * x) << 16 | static_cast<std::uint32_t>(8 * y) << 8 | 0x40u);
+  cairo_surface_t* surface = cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image.argb.data()),
+                                                                 CAIRO_FORMAT_RGB24, kW, kH, 4 * kW);
+  const std::string png = encode_png(surface);
+  cairo_surface_destroy(surface);
+  image.png.assign(png.begin(), png.end());
+  ReportImage png_only = image;
+  png_only.argb.clear();
+  const auto figure = [](const ReportImage& i) {
+    const Picture picture(i);
+    return render_png({72, 54}, 150, [&](Canvas& canvas) { canvas.image({4, 4, 64, 46}, picture); });
+  };
+  const std::string from_pixels = figure(image), from_png = figure(png_only);
+  EXPECT_EQ(from_pixels, from_png);
+  EXPECT_GT(test::DecodedPng(from_pixels).ink(), 0.5);
+}
+
 TEST(Plots, APictureOfBytesThatAreNotAPngIsAnError) {
-  const std::vector<unsigned char> bytes{1, 2, 3};
+  ReportImage bytes;
+  bytes.png = {1, 2, 3};
   const Picture picture(bytes);
   EXPECT_THROW(render_png({72, 36}, 72, [&](Canvas& canvas) { canvas.image({0, 0, 10, 10}, picture); }),
                std::runtime_error);

@@ -149,8 +149,12 @@ TEST(Report, RendersAppearOnTheirPage) {
   const auto files = report_of({}, {.dpi = 72, .png = true, .svg = false});
   const std::string& png = files.at("figures/convergence.png");
   const std::vector<unsigned char> bytes(png.begin(), png.end());
-  const auto with = make_report(parse_result(test::fixture().dump()),
-                                {{"Overlay", "Deviations magnified 50x.", bytes, {{"calibrated", "#0072b2"}}}}, kPdfOnly);
+  ReportImage overlay;
+  overlay.title = "Overlay";
+  overlay.caption = "Deviations magnified 50x.";
+  overlay.png = bytes;
+  overlay.legend = {{"calibrated", "#0072b2"}};
+  const auto with = make_report(parse_result(test::fixture().dump()), {overlay}, kPdfOnly);
   const std::string text = pdf_text(with.front().content);
   EXPECT_TRUE(contains(text, "Deviations magnified 50x."));
   EXPECT_FALSE(contains(text, "No render"));

@@ -53,6 +53,7 @@ struct RenderedFigure {
   std::vector<Role> legend;
   int width = 0, height = 0;
   std::string png;      // the file's bytes
+  Image image;          // its pixels
 };
 
 struct FigureOptions {

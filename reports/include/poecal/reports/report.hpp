@@ -4,6 +4,7 @@
 
 #include "poecal/reports/result_data.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ struct ReportImage {
   std::string title, caption;
   std::vector<unsigned char> png;
   std::vector<ColorKey> legend;  // drawn as swatches under the image
+  /// The pixels, when the caller has them (cairo's ARGB32: premultiplied
+  /// 0xAARRGGBB, top row first): an opaque image is then drawn from them,
+  /// to the same result as from `png`, without decoding it.
+  std::vector<std::uint32_t> argb;
+  int width = 0, height = 0;
 };
 
 struct ReportOptions {
