@@ -121,10 +121,9 @@ std::string comparison_caption(const Model& nominal, const Comparison& c, const 
 }
 
 void prepare_calibration_figures(Renderer& renderer, const Model& nominal, const FigureOptions& options) {
-  // the nominal twice, see-through, and a measured marker: every mesh, the
-  // triads, the sphere and the overlay's state
+  // the nominal, see-through, and a measured marker: every mesh, the triads,
+  // the sphere and the overlay's state
   Comparison c;
-  c.calibrated = &nominal;
   c.measured_position = forward_kinematics(nominal, Eigen::VectorXd::Zero(nominal.dof())).p;
   c.measured_orientation = Mat3::Identity();
   RenderOptions ro;
