@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <future>
 #include <new>
 
 namespace poecal::render {
@@ -172,6 +173,17 @@ void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRa
                       std::min((ty + 1) * TileMask::kTile, std::min(y1, image.height))};
       composite_tile({present.data(), n}, tile, distance, bg, image);
     }
+}
+
+void composite_rows_in_two(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
+                           Image& image) {
+  const int tile_rows = (y1 - y0 + TileMask::kTile - 1) / TileMask::kTile;
+  if (tile_rows < 2) return composite_rows(layers, y0, y1, range, background, image);
+  const int middle = y0 + tile_rows / 2 * TileMask::kTile;
+  std::future<void> upper =
+      std::async(std::launch::async, [&] { composite_rows(layers, middle, y1, range, background, image); });
+  composite_rows(layers, y0, middle, range, background, image);
+  upper.get();
 }
 
 Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,

@@ -111,6 +111,11 @@ void fill_background(Image& image, Background background);
 void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
                     Image& image);
 
+/// composite_rows, the lower and the upper half of the tile rows on two
+/// threads (they write different rows of `image`).
+void composite_rows_in_two(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
+                           Image& image);
+
 /// composite_rows over the whole frame.
 Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,
                        Background background);

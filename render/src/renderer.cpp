@@ -305,7 +305,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
       targets.resolve_into(pixels, in_band);
     }
-    composite_rows(layer_pixels, y0, y1, range, background, image);
+    composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
   }
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
