@@ -37,6 +37,11 @@ int main(int argc, char** argv) {
   const auto t3 = std::chrono::steady_clock::now();
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const char* threads = std::getenv("LP_NUM_THREADS");
+  if (frames == 0) {  // the first frame alone, for perf stat
+    fmt::print("{}\nLP_NUM_THREADS={}: first frame (context, shaders, meshes) {:.0f} ms\n", renderer.description(),
+               threads ? threads : "(default)", ms(t1 - t0));
+    return 0;
+  }
   fmt::print("{}\nLP_NUM_THREADS={}: first frame (context, shaders, meshes) {:.0f} ms; {:.1f} ms per 1280x960 frame; "
              "{:.1f} ms per frame with PNG encoding ({} KB)\n",
              renderer.description(), threads ? threads : "(default)", ms(t1 - t0), ms(t2 - t1) / frames,
