@@ -18,7 +18,6 @@ namespace poecal::render {
   X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer) \
   X(PFNGLBINDTEXTUREPROC, glBindTexture) \
   X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray) \
-  X(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer) \
   X(PFNGLBUFFERDATAPROC, glBufferData) \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, glCheckFramebufferStatus) \
   X(PFNGLCLEARBUFFERFVPROC, glClearBufferfv) \
@@ -41,7 +40,6 @@ namespace poecal::render {
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray) \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer) \
   X(PFNGLFRAMEBUFFERTEXTURE2DPROC, glFramebufferTexture2D) \
-  X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, glFramebufferTextureLayer) \
   X(PFNGLGENBUFFERSPROC, glGenBuffers) \
   X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers) \
   X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers) \
@@ -59,17 +57,12 @@ namespace poecal::render {
   X(PFNGLPIXELSTOREIPROC, glPixelStorei) \
   X(PFNGLREADPIXELSPROC, glReadPixels) \
   X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage) \
-  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, glRenderbufferStorageMultisample) \
   X(PFNGLSCISSORPROC, glScissor) \
   X(PFNGLSHADERSOURCEPROC, glShaderSource) \
   X(PFNGLTEXIMAGE2DMULTISAMPLEPROC, glTexImage2DMultisample) \
-  X(PFNGLTEXIMAGE3DPROC, glTexImage3D) \
-  X(PFNGLTEXPARAMETERIPROC, glTexParameteri) \
   X(PFNGLUNIFORM1FPROC, glUniform1f) \
   X(PFNGLUNIFORM1IPROC, glUniform1i) \
-  X(PFNGLUNIFORM4FPROC, glUniform4f) \
   X(PFNGLUNIFORM4FVPROC, glUniform4fv) \
-  X(PFNGLUNIFORM4IPROC, glUniform4i) \
   X(PFNGLUNIFORMMATRIX3FVPROC, glUniformMatrix3fv) \
   X(PFNGLUNIFORMMATRIX4FVPROC, glUniformMatrix4fv) \
   X(PFNGLUSEPROGRAMPROC, glUseProgram) \
