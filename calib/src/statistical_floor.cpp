@@ -76,11 +76,12 @@ double frame_rotation_gain(const SmrPoints& t, std::string_view source, std::siz
 StatisticalFloor measurement_noise(const MeasurementSet& set, const NoiseSigma& sigma) {
   StatisticalFloor noise;
   noise.position_rms = std::sqrt(3.0) * sigma.position;
-  if (set.kind == MeasurementKind::pose && sigma.orientation > 0) noise.orientation_rms = std::sqrt(3.0) * sigma.orientation;
+  if (set.kind == MeasurementKind::pose && sigma.orientation > 0)
+    noise.orientation_rms = std::sqrt(3.0) * sigma.orientation;
   if ((set.kind == MeasurementKind::smr3 || set.kind == MeasurementKind::points) && set.size() > 0) {
     const std::span<const Vec3> p = set.body_points(0);
-    const SmrPoints t{p[0], p[1], p[2]};
-    noise.orientation_rms = sigma.position * std::sqrt(frame_rotation_gain(t, set.source, set.lines.empty() ? 0 : set.lines[0]));
+    const std::size_t line = set.lines.empty() ? 0 : set.lines[0];
+    noise.orientation_rms = sigma.position * std::sqrt(frame_rotation_gain({p[0], p[1], p[2]}, set.source, line));
   }
   return noise;
 }

@@ -178,9 +178,10 @@ namespace {
 /// The image's own pixels, if they are all there and opaque: cairo reads an
 /// opaque PNG into RGB24, so these draw the same.
 cairo_surface_t* opaque_pixels(const ReportImage& image) {
-  const auto count = static_cast<std::size_t>(std::max(image.width, 0)) * static_cast<std::size_t>(std::max(image.height, 0));
-  if (count == 0 || image.argb.size() != count) return nullptr;
-  if (!std::all_of(image.argb.begin(), image.argb.end(), [](std::uint32_t p) { return p >> 24 == 0xff; })) return nullptr;
+  if (image.width <= 0 || image.height <= 0) return nullptr;
+  const std::size_t count = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  const auto opaque = [](std::uint32_t p) { return p >> 24 == 0xff; };
+  if (image.argb.size() != count || !std::all_of(image.argb.begin(), image.argb.end(), opaque)) return nullptr;
   // cairo only reads a source surface's data
   auto* data = reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data()));
   return cairo_image_surface_create_for_data(data, CAIRO_FORMAT_RGB24, image.width, image.height, 4 * image.width);

@@ -129,7 +129,8 @@ TEST(Plots, APictureFromOpaquePixelsDrawsAsFromItsPng) {
   image.height = kH;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x)
-      image.argb.push_back(0xff000000u | static_cast<std::uint32_t>(6 * x) << 16 | static_cast<std::uint32_t>(8 * y) << 8 | 0x40u);
+      image.argb.push_back(0xff000000u | static_cast<std::uint32_t>(6 * x) << 16 | static_cast<std::uint32_t>(8 * y) << 8 |
+                           0x40u);
   cairo_surface_t* surface = cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image.argb.data()),
                                                                  CAIRO_FORMAT_RGB24, kW, kH, 4 * kW);
   const std::string png = encode_png(surface);
