@@ -372,7 +372,10 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
       TriangleMesh mesh = load_mesh(path);
       l.meshes.emplace_back(std::move(path), std::move(mesh));
     }
-    for (int i = 0; i < frames; ++i) l.images.emplace_back(options.width, options.height);
+    // a size render() will refuse gets no images (llvmpipe's limit is 16384)
+    constexpr int kLargestSide = 16384;
+    if (options.width >= 1 && options.height >= 1 && options.width <= kLargestSide && options.height <= kLargestSide)
+      for (int i = 0; i < frames; ++i) l.images.emplace_back(options.width, options.height);
     return l;
   });
   Impl& impl = this->impl();  // the future's destructor waits if this throws

@@ -253,6 +253,9 @@ TEST(Images, TinyOrHugeSizeIsAnError) {
   EXPECT_THROW(shared_renderer().render(cube_scene("cube.obj"), o), InputError);
   o.width = 100000;
   EXPECT_THROW(shared_renderer().render(cube_scene("cube.obj"), o), InputError);
+  o.height = 100000;  // prepare() allocates no 40 GB of frames for it first
+  Renderer prepared;
+  EXPECT_THROW(prepared.prepare(cube_scene("cube.obj"), o, 2), InputError);
 }
 
 TEST(Images, CalibrationFiguresArePngsWithTheFactorInTheCaption) {
