@@ -105,6 +105,7 @@ IdentificationResult identify_baseline(const MinimalModel& model, const Measurem
   result.method = options.method;
   now->run(*current);
   result.iterations.push_back(now->record(0));
+  double last_damping = 0;
   for (int it = 1;; ++it) {
     if (it > options.max_iterations) {
       result.stop_reason = StopReason::max_iterations;
@@ -124,7 +125,7 @@ IdentificationResult identify_baseline(const MinimalModel& model, const Measurem
       next->run(*trial);
       return std::isfinite(next->cost()) ? next->cost() : std::numeric_limits<double>::infinity();
     };
-    if (!descend(now->cost(), options.damping, solve, try_step)) {
+    if (!descend(now->cost(), options.damping, solve, try_step, last_damping)) {
       result.converged = true;
       result.stop_reason = StopReason::no_descent;
       break;

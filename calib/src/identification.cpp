@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -220,6 +221,7 @@ class Identifier {
   std::vector<double> sigma_{1.0, 1.0};  // position, rotation: an unweighted first pass
   Pass current_, trial_;
   double last_step_ = 0;  // |delta eta|_inf of the last accepted update
+  std::array<double, 3> last_damping_{};  // of groups {0}, {1} and {0, 1}
   detail::PerBlock weights_;     // robust: Huber's weight of each block; empty: all 1
   std::vector<double> scratch_;  // robust: for the medians
   int robust_steps_ = 0;
@@ -327,8 +329,10 @@ bool Identifier::descend_in(const std::vector<std::size_t>& groups, const std::v
     run_pass(eta, trial_);
     return group_cost(trial_.acc, groups, sigma);
   };
+  // a damping memory per sub-problem: {0, 1}, {1} and {0} are scaled differently
+  double& last = last_damping_[groups.size() > 1 ? 2 : groups.front()];
   const std::optional<double> lambda =
-      detail::descend(group_cost(current_.acc, groups, sigma), options_.damping, solve, trial);
+      detail::descend(group_cost(current_.acc, groups, sigma), options_.damping, solve, trial, last);
   if (!lambda) return false;
   if (!model_.valid(eta))
     throw NotIdentifiableError(fmt::format("{}: the identification diverged (a joint direction left the unit disc)",

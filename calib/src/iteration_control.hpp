@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
 #include <optional>
 
 namespace poecal::detail {
@@ -20,25 +22,36 @@ bool rms_settled(const IterationRecord& a, const IterationRecord& b, double tole
 Eigen::VectorXd damped_solution(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double lambda,
                                 double rank_tolerance);
 
-/// Damping schedule: Gauss-Newton first, then lambda = 1e-4, 1e-3, ... 1e7. The
-/// last is a step of about 1e-7 of the Gauss-Newton one along the gradient;
-/// when even that raises the cost, the iterate is a minimum to rounding.
+/// Damping schedule: Gauss-Newton first; when its step raises the cost,
+/// lambda from a tenth of the damping that worked last (else 1e-4) up by
+/// tens to 1e7. The last is a step of about 1e-7 of the Gauss-Newton one along
+/// the gradient; when even that raises the cost, the iterate is a minimum to
+/// rounding. Starting below the last damping lets the steps grow again along
+/// a long curved valley (a weakly identified direction of noisy data), where
+/// restarting at 1e-4 crawled at a thousandth of the Gauss-Newton step.
 inline constexpr double kFirstDamping = 1e-4;
 inline constexpr double kDampingGrowth = 10;
-inline constexpr int kDampingSteps = 12;
+inline constexpr double kSmallestDamping = 1e-12;
+inline constexpr double kLargestDamping = 1e7;
 
 /// Levenberg-Marquardt as the fallback of Gauss-Newton: `solve(lambda)` gives the
 /// step for a damping, `trial(x)` the cost after it (infinite where the model is
 /// undefined). Damps harder until a step does not raise `cost`; returns that
-/// step's lambda, or nullopt when none was found. The caller keeps the state of
-/// the last trial, which is the accepted one.
+/// step's lambda, or nullopt when none was found, and keeps it in `last` for
+/// the next update. The caller keeps the state of the last trial, which is the
+/// accepted one.
 template <typename Solve, typename Trial>
-std::optional<double> descend(double cost, bool damping, Solve&& solve, Trial&& trial) {
-  double lambda = 0;
-  for (int k = 0; k <= kDampingSteps; ++k) {
-    if (trial(solve(lambda)) <= cost || !damping) return lambda;
-    lambda = k == 0 ? kFirstDamping : lambda * kDampingGrowth;
+std::optional<double> descend(double cost, bool damping, Solve&& solve, Trial&& trial, double& last) {
+  if (trial(solve(0.0)) <= cost || !damping) {
+    last = 0;
+    return 0.0;
   }
+  double lambda = last > 0 ? std::max(last / kDampingGrowth, kSmallestDamping) : kFirstDamping;
+  for (; lambda <= kLargestDamping * 1.000001; lambda *= kDampingGrowth)
+    if (trial(solve(lambda)) <= cost) {
+      last = lambda;
+      return lambda;
+    }
   return std::nullopt;
 }
 

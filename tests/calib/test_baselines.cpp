@@ -99,22 +99,16 @@ TEST_P(BaselineNoiseFree, CalibratesToMachinePrecision) {
   ASSERT_TRUE(id.own_jacobian);
   RecordProperty("own_jacobian", fmt::format("rank {} of {}, condition {:.3g}", id.own_jacobian->rank,
                                              id.own_jacobian->parameters, id.own_jacobian->condition_number));
-  if (method == Method::dh && kind == MeasurementKind::point) {
-    // The failure DH shows: without the tool's orientation its Jacobian loses
-    // rank (27 of 38 columns on ur5, 27 of 37 on kr500, 17 of 31 on scara) and
-    // the column-pivoted basic solutions creep (kr500: the calibration RMS goes
-    // from 1.5e-5 m after the first step to 1.5e-6 m after the 20th). The
-    // verification error left is 3.5e-8 m (ur5), 2.6e-6 m (kr500), below 1e-9 m (scara).
-    EXPECT_FALSE(id.converged);
-    EXPECT_EQ(id.stop_reason, StopReason::max_iterations);
-    EXPECT_LT(r.verification->after_stats.position.max, 1e-5);
-    return;
-  }
   EXPECT_TRUE(id.converged) << stop_reason_name(id.stop_reason);
   EXPECT_LT(r.verification->after_stats.position.max, kNoiseFreeError);
   if (kind != MeasurementKind::point) {
     EXPECT_LT(r.verification->after_stats.orientation->max, kNoiseFreeError);
   }
+  // Without the tool's orientation DH's Jacobian loses rank (27 of 38 columns
+  // on ur5, 27 of 37 on kr500, 17 of 31 on scara); it still converges, since
+  // the damping starts below the one that worked last (it crept to 2.6e-6 m
+  // on kr500 in 20 iterations when each update began again at 1e-4).
+  if (method == Method::dh && kind == MeasurementKind::point) return;
   // The redundant models keep their redundancy to the end; the others are full rank.
   const int minimal = static_cast<int>(id.identified.size());
   EXPECT_EQ(id.own_jacobian->rank, minimal);
