@@ -30,6 +30,6 @@ add_executable(poecal
   report_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp)
 target_include_directories(poecal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(poecal PRIVATE poecal::calib CLI11::CLI11 poecal_warnings)
+target_link_libraries(poecal PRIVATE poecal::io CLI11::CLI11 poecal_warnings)
 target_link_libraries(poecal PRIVATE poecal::render)
 target_link_libraries(poecal PRIVATE poecal::reports)

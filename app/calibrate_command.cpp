@@ -7,8 +7,10 @@
 #include "report_output.hpp"
 #include "sigma_option.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/model_file.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/result_json.hpp"
 
 #include <fmt/format.h>
 
@@ -66,9 +68,10 @@ std::string hex_color(render::Role role) {
   return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
 }
 
-/// Renders into `dir` and into `result.renders`; returns them for the report.
+/// Renders into `dir` and into `records`; returns them for the report.
 /// A render that fails costs the figures, not the calibration.
-std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResult& result,
+std::vector<reports::ReportImage> write_renders(OutputDir& dir, const CalibrationResult& result,
+                                                std::vector<RenderRecord>& records,
                                                 const MeasurementSet& calibration, const MeasurementSet* verification,
                                                 const Model* actual,
                                                 std::future<std::unique_ptr<render::Renderer>>& prepared) {
@@ -82,7 +85,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
       dir.write(file, f.png);
       std::vector<ColorKey> legend;
       for (const render::Role role : f.legend) legend.push_back({std::string(render::role_name(role)), hex_color(role)});
-      result.renders.push_back({file, f.title, f.caption, f.magnification, legend});
+      records.push_back({file, f.title, f.caption, f.magnification, legend});
       std::vector<reports::ColorKey> report_legend;
       for (const ColorKey& e : legend) report_legend.push_back({e.label, e.color});
       reports::ReportImage& image = images.emplace_back();
@@ -96,7 +99,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, CalibrationResul
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "poecal: warning: no renders: {}\n", e.what());
-    result.renders.clear();
+    records.clear();
     images.clear();
   }
   return images;
@@ -133,12 +136,12 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
   // the renderer gets ready on the other core while the calibration runs
   std::future<std::unique_ptr<render::Renderer>> renderer;
   if (output.render) renderer = prepare_renderer(nominal);
-  CalibrationResult result = calibrate_registered(nominal, calibration, verification, options, registration);
-  result.references = output.references;
+  const CalibrationResult result = calibrate_registered(nominal, calibration, verification, options, registration);
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
-  if (output.render) images = write_renders(dir, result, calibration, verification, output.actual, renderer);
-  const std::string result_json = result_to_json(result);
+  std::vector<RenderRecord> renders;
+  if (output.render) images = write_renders(dir, result, renders, calibration, verification, output.actual, renderer);
+  const std::string result_json = result_to_json(result, renders, output.references);
   dir.write("result.json", result_json);
   dir.write("calibrated.json", model_to_json(result.calibrated));
   // calibrated.json is in the measurement frame; this one in the robot's own base frame
@@ -152,7 +155,7 @@ int calibrate_and_write(const Model& nominal, const MeasurementSet& calibration,
   print_calibration_summary(stdout, result);
   const std::string d = dir.target().string();
   fmt::print("wrote {}/result.json and {}/calibrated.json\n", d, d);
-  if (!result.renders.empty()) fmt::print("wrote {} renders into {}/figures/\n", result.renders.size(), d);
+  if (!renders.empty()) fmt::print("wrote {} renders into {}/figures/\n", renders.size(), d);
   if (output.report) fmt::print("wrote {}/report.pdf and {}/figures/\n", d, d);
   return 0;
 }

@@ -3,7 +3,8 @@
 
 #include "commands.hpp"
 
-#include "poecal/calib/calibration.hpp"
+#include "poecal/estimate/calibration.hpp"
+#include "poecal/io/reference.hpp"
 
 #include <string>
 #include <vector>

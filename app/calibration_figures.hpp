@@ -2,7 +2,7 @@
 // calibrated robots at one representative configuration of the data.
 #pragma once
 
-#include "poecal/calib/calibration.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/render/figures.hpp"
 
 #include <future>

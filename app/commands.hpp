@@ -4,7 +4,7 @@
 
 #include "robot_option.hpp"
 
-#include "poecal/calib/identification.hpp"
+#include "poecal/estimate/identification.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -5,9 +5,11 @@
 #include "output_folder.hpp"
 #include "study_progress.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/method_study.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/estimate/method_study.hpp"
 #include "poecal/reports/compare_report.hpp"
+#include "poecal/io/option_values.hpp"
+#include "poecal/io/compare_json.hpp"
 
 #include <fmt/format.h>
 

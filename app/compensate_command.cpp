@@ -2,10 +2,11 @@
 #include "input_guard.hpp"
 #include "output.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/inverse_kinematics.hpp"
-#include "poecal/calib/measurement.hpp"
-#include "poecal/calib/model_file.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/estimate/inverse_kinematics.hpp"
+#include "poecal/core/measurement.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/io/measurement_csv.hpp"
 
 #include <fmt/format.h>
 

@@ -3,10 +3,12 @@
 #include "demo_data.hpp"
 #include "output_folder.hpp"
 
-#include "poecal/calib/measurement.hpp"
-#include "poecal/calib/model.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/simulation.hpp"
+#include "poecal/core/measurement.hpp"
+#include "poecal/core/model.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/option_values.hpp"
 
 #include <fmt/format.h>
 

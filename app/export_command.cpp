@@ -2,10 +2,10 @@
 #include "input_guard.hpp"
 #include "output.hpp"
 
-#include "poecal/calib/model_export.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/urdf_export.hpp"
-#include "poecal/calib/urdf_model.hpp"
+#include "poecal/io/model_export.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/io/urdf_export.hpp"
+#include "poecal/io/urdf_model.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 #include "input_guard.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -8,7 +8,7 @@
 #include "plan_command.hpp"
 #include "render_command.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

@@ -1,6 +1,7 @@
 #include "noise_option.hpp"
 
-#include "poecal/calib/simulation.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/io/option_values.hpp"
 
 #include <exception>
 #include <string>

@@ -1,10 +1,10 @@
 #include "output.hpp"
 #include "output_folder.hpp"
 
-#include "poecal/calib/joint_limits.hpp"
-#include "poecal/calib/rigid_body.hpp"
+#include "poecal/core/joint_limits.hpp"
+#include "poecal/core/rigid_body.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 // the before/after table it prints.
 #pragma once
 
-#include "poecal/calib/calibration.hpp"
+#include "poecal/estimate/calibration.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "output_folder.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <fmt/format.h>
 

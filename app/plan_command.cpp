@@ -3,11 +3,12 @@
 #include "output.hpp"
 #include "sigma_option.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/pose_plan.hpp"
-#include "poecal/calib/simulation.hpp"
-#include "poecal/calib/statistical_floor.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/estimate/pose_plan.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/estimate/statistical_floor.hpp"
+#include "poecal/io/measurement_csv.hpp"
 
 #include <fmt/format.h>
 

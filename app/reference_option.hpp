@@ -1,7 +1,7 @@
 // The repeatable --reference "LABEL=RMS_MM" option of calibrate and report.
 #pragma once
 
-#include "poecal/calib/reference.hpp"
+#include "poecal/io/reference.hpp"
 
 #include <CLI/CLI.hpp>
 

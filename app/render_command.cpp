@@ -3,9 +3,9 @@
 #include "input_guard.hpp"
 #include "output.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/numbers.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/io/numbers.hpp"
 #include "poecal/render/figures.hpp"
 #include "poecal/render/magnify.hpp"
 #include "poecal/render/renderer.hpp"

@@ -5,7 +5,7 @@
 #include "report_output.hpp"
 #include "reference_option.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -1,8 +1,8 @@
 #include "robot_option.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/urdf_model.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/io/urdf_model.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 // files, --base-link, --tip-link, --package-path and --allow-any-path.
 #pragma once
 
-#include "poecal/calib/model.hpp"
+#include "poecal/core/model.hpp"
 
 #include <CLI/CLI.hpp>
 

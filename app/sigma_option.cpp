@@ -1,6 +1,6 @@
 #include "sigma_option.hpp"
 
-#include "poecal/calib/numbers.hpp"
+#include "poecal/io/numbers.hpp"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 // The --sigma SP,SR option of calibrate and plan: noise standard deviations.
 #pragma once
 
-#include "poecal/calib/identification.hpp"
+#include "poecal/estimate/identification.hpp"
 
 #include <CLI/CLI.hpp>
 

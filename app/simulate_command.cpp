@@ -3,8 +3,10 @@
 #include "noise_option.hpp"
 #include "output.hpp"
 
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/simulation.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/option_values.hpp"
 
 #include <fmt/format.h>
 

@@ -29,5 +29,5 @@ target_compile_definitions(poecal_render PRIVATE POECAL_DEFAULT_ASSETS_DIR="${PR
 # libOSMesa is opened with dlopen when the first renderer is made (src/gl.hpp):
 # only its headers are needed at build time.
 target_link_libraries(poecal_render
-  PUBLIC poecal::calib
+  PUBLIC poecal::core
   PRIVATE assimp::assimp ${CMAKE_DL_LIBS} PkgConfig::CAIRO PkgConfig::PNG fmt::fmt poecal_warnings)

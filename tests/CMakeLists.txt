@@ -6,13 +6,16 @@ function(poecal_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main poecal_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     POECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(calib)
+add_subdirectory(core)
+add_subdirectory(estimate)
+add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(reports)
 add_subdirectory(app)

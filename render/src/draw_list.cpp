@@ -1,6 +1,6 @@
 #include "draw_list.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 #include "poecal/render/assets.hpp"
 #include "primitives.hpp"
 

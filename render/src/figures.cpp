@@ -1,6 +1,6 @@
 #include "poecal/render/figures.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 #include "poecal/render/magnify.hpp"
 
 #include <fmt/format.h>

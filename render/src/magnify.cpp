@@ -1,6 +1,6 @@
 #include "poecal/render/magnify.hpp"
 
-#include "poecal/calib/minimal_model.hpp"
+#include "poecal/core/minimal_model.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // the vertices or the materials, z up.
 #include "poecal/render/mesh.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>

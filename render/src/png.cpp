@@ -1,7 +1,7 @@
 // PNG files: written with libpng, read with cairo.
 #include "poecal/render/image.hpp"
 
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 
 #include <cairo.h>
 #include <png.h>

@@ -13,7 +13,7 @@
 #include "draw_list.hpp"
 #include "gl_objects.hpp"
 #include "osmesa_context.hpp"
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 #include "shaders.hpp"
 
 #include <fmt/format.h>

@@ -2,14 +2,14 @@
 # fresh temporary folder and checks exit code, messages and written files.
 poecal_add_test(app_cli_tests
   SOURCES test_cli.cpp test_cli_inputs.cpp cli_support.cpp
-  LIBS poecal::calib nlohmann_json::nlohmann_json GTest::gmock)
+  LIBS poecal::io nlohmann_json::nlohmann_json GTest::gmock)
 target_compile_definitions(app_cli_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
 add_dependencies(app_cli_tests poecal)
 
 # Crash-safe output (SIGKILL during demo), --force, locale, and byte-identical reruns.
 poecal_add_test(app_reliability_tests
   SOURCES test_output_safety.cpp test_reproducibility.cpp test_numerical_guards.cpp cli_support.cpp
-  LIBS poecal::calib nlohmann_json::nlohmann_json)
+  LIBS poecal::io nlohmann_json::nlohmann_json)
 target_compile_definitions(app_reliability_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
 add_dependencies(app_reliability_tests poecal)
 

@@ -2,12 +2,13 @@
 // result.json, exit codes). Every case runs the binary with fork/exec in its own
 // fresh temporary folder and checks the exit code, stdout, stderr and the files
 // it wrote (or did not write).
-#include "poecal/calib/lie.hpp"
-#include "poecal/calib/measurement.hpp"
-#include "poecal/calib/model.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/random.hpp"
-#include "poecal/calib/simulation.hpp"
+#include "poecal/core/lie.hpp"
+#include "poecal/core/measurement.hpp"
+#include "poecal/core/model.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/core/random.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/io/measurement_csv.hpp"
 
 #include "cli_support.hpp"
 

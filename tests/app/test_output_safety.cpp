@@ -2,7 +2,7 @@
 // and renamed): a run killed at any moment leaves the previous or the new
 // complete folder; leftovers of killed runs are removed by the next run; a
 // folder poecal did not write is refused unless --force, and its files kept.
-#include "poecal/calib/random.hpp"
+#include "poecal/core/random.hpp"
 
 #include "cli_support.hpp"
 

@@ -5,14 +5,16 @@
 // Run: build/release/tests/bench/poecal_bench --benchmark_min_time=0.2
 // (benchmark 1.7 takes min_time as plain seconds). Never run by ctest.
 
-#include "poecal/calib/calibration.hpp"
-#include "poecal/calib/identification.hpp"
-#include "poecal/calib/measurement.hpp"
-#include "poecal/calib/minimal_model.hpp"
-#include "poecal/calib/model.hpp"
-#include "poecal/calib/model_file.hpp"
-#include "poecal/calib/random.hpp"
-#include "poecal/calib/simulation.hpp"
+#include "poecal/estimate/calibration.hpp"
+#include "poecal/estimate/identification.hpp"
+#include "poecal/core/measurement.hpp"
+#include "poecal/core/minimal_model.hpp"
+#include "poecal/core/model.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/core/random.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/result_json.hpp"
 
 #include <benchmark/benchmark.h>
 

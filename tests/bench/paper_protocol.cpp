@@ -4,7 +4,7 @@
 // the statistical floor. The trials are run_method_study's, as `poecal compare`
 // runs them.
 //   build/release/tests/bench/paper_protocol [trials]
-#include "poecal/calib/method_study.hpp"
+#include "poecal/estimate/method_study.hpp"
 
 #include <fmt/format.h>
 

@@ -26,14 +26,14 @@ function(poecal_add_fuzzer name)
   endif()
 endfunction()
 
-poecal_add_fuzzer(fuzz_measurements SOURCES fuzz_measurements.cpp LIBS poecal::calib)
-poecal_add_fuzzer(fuzz_pose_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::calib
+poecal_add_fuzzer(fuzz_measurements SOURCES fuzz_measurements.cpp LIBS poecal::io)
+poecal_add_fuzzer(fuzz_pose_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::io
   DEFINITIONS "POECAL_FUZZ_HEADER=\"q1,q2,q3,q4,q5,q6,x,y,z,qw,qx,qy,qz\"")
-poecal_add_fuzzer(fuzz_smr3_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::calib
+poecal_add_fuzzer(fuzz_smr3_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::io
   DEFINITIONS "POECAL_FUZZ_HEADER=\"q1,q2,q3,q4,q5,q6,t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z\"")
-poecal_add_fuzzer(fuzz_point_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::calib
+poecal_add_fuzzer(fuzz_point_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::io
   DEFINITIONS "POECAL_FUZZ_HEADER=\"q1,q2,q3,q4,q5,q6,x,y,z\"")
-poecal_add_fuzzer(fuzz_model_json SOURCES fuzz_model_json.cpp LIBS poecal::calib)
-poecal_add_fuzzer(fuzz_noise SOURCES fuzz_noise.cpp LIBS poecal::calib)
-poecal_add_fuzzer(fuzz_joints SOURCES fuzz_joints.cpp LIBS poecal::calib)
-poecal_add_fuzzer(fuzz_urdf SOURCES fuzz_urdf.cpp LIBS poecal::calib)
+poecal_add_fuzzer(fuzz_model_json SOURCES fuzz_model_json.cpp LIBS poecal::io)
+poecal_add_fuzzer(fuzz_noise SOURCES fuzz_noise.cpp LIBS poecal::io)
+poecal_add_fuzzer(fuzz_joints SOURCES fuzz_joints.cpp LIBS poecal::io)
+poecal_add_fuzzer(fuzz_urdf SOURCES fuzz_urdf.cpp LIBS poecal::io)

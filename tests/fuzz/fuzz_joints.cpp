@@ -1,8 +1,8 @@
 // Fuzz target: the `render --joints` list.
 #include "fuzz_support.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/numbers.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/numbers.hpp"
 
 #include <cmath>
 

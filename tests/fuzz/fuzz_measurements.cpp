@@ -3,8 +3,9 @@
 // finite values.
 #include "fuzz_support.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/measurement.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/core/measurement.hpp"
+#include "poecal/io/measurement_csv.hpp"
 
 #include <sstream>
 #include <string>

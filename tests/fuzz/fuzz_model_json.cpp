@@ -4,8 +4,8 @@
 // moves the last digit).
 #include "fuzz_support.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/model_file.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/model_file.hpp"
 
 #include <string>
 

@@ -1,8 +1,9 @@
 // Fuzz target: the `simulate --noise` specification.
 #include "fuzz_support.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/simulation.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/io/option_values.hpp"
 
 #include <cmath>
 

@@ -10,8 +10,8 @@
 // a folder outside both that "../", absolute paths and a symbolic link lead to).
 #include "fuzz_support.hpp"
 
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/urdf_model.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/io/urdf_model.hpp"
 
 #include <unistd.h>
 

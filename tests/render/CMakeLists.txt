@@ -5,7 +5,7 @@ poecal_add_test(render_tests
     test_robot_scenes.cpp
     test_images.cpp
     test_composite.cpp
-  LIBS poecal::render GTest::gmock)
+  LIBS poecal::render poecal::io GTest::gmock)
 # the compositor is private to the library, tested without a GL context
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 

@@ -1,7 +1,7 @@
 // Milliseconds per frame of the three-robot overlay with the built-in
 // meshes (nominal, actual, calibrated UR5 and their triads), iso view.
 // Run with LP_NUM_THREADS=1 or 2 to choose llvmpipe's threads.
-#include "poecal/calib/minimal_model.hpp"
+#include "poecal/core/minimal_model.hpp"
 #include "poecal/render/figures.hpp"
 #include "poecal/render/image.hpp"
 #include "poecal/render/renderer.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "poecal/calib/model.hpp"
+#include "poecal/core/model.hpp"
 #include "poecal/render/image.hpp"
 #include "poecal/render/renderer.hpp"
 #include "poecal/render/scene.hpp"

@@ -1,8 +1,8 @@
 // Rendered images: baselines for the cube of every format, the UR5 and a
 // three-robot overlay; and properties that need no baseline.
-#include "poecal/calib/error.hpp"
-#include "poecal/calib/minimal_model.hpp"
-#include "poecal/calib/model_file.hpp"
+#include "poecal/core/error.hpp"
+#include "poecal/core/minimal_model.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/render/camera.hpp"
 #include "poecal/render/colors.hpp"
 #include "poecal/render/figures.hpp"

@@ -1,6 +1,6 @@
 // Mesh files through assimp: every format the renderer promises, their
 // units, up axes and colours, and the errors for bad files.
-#include "poecal/calib/error.hpp"
+#include "poecal/core/error.hpp"
 #include "poecal/render/mesh.hpp"
 #include "render_test_support.hpp"
 

@@ -1,7 +1,7 @@
 // Robots as scenes: link placement by each model's own exponentials, the
 // built-in meshes, magnified models and the assets folder.
-#include "poecal/calib/minimal_model.hpp"
-#include "poecal/calib/model_file.hpp"
+#include "poecal/core/minimal_model.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/render/assets.hpp"
 #include "poecal/render/figures.hpp"
 #include "poecal/render/magnify.hpp"

@@ -1,7 +1,7 @@
 // Views and automatic framing.
 #pragma once
 
-#include "poecal/calib/lie.hpp"
+#include "poecal/core/lie.hpp"
 
 #include <optional>
 #include <span>

@@ -2,8 +2,8 @@
 // configuration, their deviations magnified, as PNG files for the report.
 #pragma once
 
-#include "poecal/calib/lie.hpp"
-#include "poecal/calib/model.hpp"
+#include "poecal/core/lie.hpp"
+#include "poecal/core/model.hpp"
 #include "poecal/render/colors.hpp"
 #include "poecal/render/renderer.hpp"
 #include "poecal/render/scene.hpp"

@@ -2,8 +2,8 @@
 // model's deviation from the nominal k times larger.
 #pragma once
 
-#include "poecal/calib/lie.hpp"
-#include "poecal/calib/model.hpp"
+#include "poecal/core/lie.hpp"
+#include "poecal/core/model.hpp"
 
 #include <Eigen/Core>
 

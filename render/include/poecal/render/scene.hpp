@@ -2,8 +2,8 @@
 // triads and measured points. No GL here; Renderer draws it.
 #pragma once
 
-#include "poecal/calib/lie.hpp"
-#include "poecal/calib/model.hpp"
+#include "poecal/core/lie.hpp"
+#include "poecal/core/model.hpp"
 #include "poecal/render/colors.hpp"
 
 #include <Eigen/Core>

@@ -1,0 +1,15 @@
+# poecal::core: Lie group, robot models (POE, DH/MDH, built-in robots),
+# auxiliary frames, the minimal model and its identification Jacobian,
+# measurement data, rigid bodies, joint limits, seeded random numbers.
+add_library(poecal_core
+  src/auxiliary_frames.cpp
+  src/builtin_robots.cpp
+  src/joint_limits.cpp
+  src/measurement.cpp
+  src/minimal_model.cpp
+  src/model.cpp
+  src/rigid_body.cpp
+)
+add_library(poecal::core ALIAS poecal_core)
+target_include_directories(poecal_core PUBLIC include)
+target_link_libraries(poecal_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE poecal_warnings)

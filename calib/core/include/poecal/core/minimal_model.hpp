@@ -1,0 +1,79 @@
+// The minimal-parameter POE model of METHOD.md: constant auxiliary frames g_i
+// and f(0), and the 4r + 2p + 6 parameters eta that describe the actual robot.
+#pragma once
+
+#include "poecal/core/model.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace poecal {
+
+/// 6 x N Jacobian of one pose, rows [dw; dv] in {S}.
+using PoseJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+/// One entry of eta: joint index (0-based; dof for the tool) and its name in
+/// METHOD.md (a, b, c, d; phi_x.. t_z for the tool). Orientation parameters
+/// (a, b of revolute joints, phi) move the rotation rows; all others only the
+/// position rows.
+struct Parameter {
+  int joint = 0;
+  std::string name;
+  bool orientation = false;
+};
+
+class MinimalModel {
+ public:
+  explicit MinimalModel(const Model& nominal);
+
+  int dof() const { return static_cast<int>(types_.size()); }
+  /// 4r + 2p + 6.
+  int parameter_count() const { return static_cast<int>(parameters_.size()); }
+  const std::vector<Parameter>& parameters() const { return parameters_; }
+  /// "joint 2 c", "tool t_x".
+  std::string parameter_label(int k) const;
+  const std::vector<SE3>& auxiliary_frames() const { return g_; }
+  const Model& nominal() const { return nominal_; }
+
+  /// f^a(q; eta) = [prod_i g_i exp(hat(zeta_i^a(eta_i)) q_i) g_i^-1] f(0) E(eta_{n+1}).
+  SE3 forward_kinematics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& eta) const;
+
+  /// f^a(q; eta), and in J the derivative of vee(log(f^a(eta + d) f^a(eta)^-1))
+  /// with respect to d (METHOD.md, Error model): column block of joint i is
+  /// Ad(P_i g_i) q_i Jl(zeta_i^a q_i) d(zeta_i^a)/d(eta_i), of the tool
+  /// Ad(P_{n+1} f(0)) [[Jl_SO3(phi), 0], [hat(t) Jl_SO3(phi), I]].
+  SE3 identification_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& eta,
+                              Eigen::Ref<PoseJacobian> J) const;
+
+  /// The actual robot as a POE model: xi_i^a = Ad(g_i) zeta_i^a, home f(0) E.
+  Model actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, std::string name) const;
+
+  /// The inverse of actual_model: the eta of a POE model with the same joint
+  /// types, whose joint directions lie within 90 degrees of the nominal ones.
+  /// nullopt when one does not (no eta describes it).
+  std::optional<Eigen::VectorXd> eta_of(const Model& actual) const;
+
+  /// False when a direction parameter pair leaves the unit disc (a^2 + b^2 >= 1),
+  /// where the model is undefined: the iteration has diverged.
+  bool valid(const Eigen::Ref<const Eigen::VectorXd>& eta) const;
+
+ private:
+  template <bool WithJacobian>
+  SE3 evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& eta,
+               Eigen::Ref<PoseJacobian>* J) const;
+
+  Model nominal_;
+  std::vector<JointType> types_;
+  std::vector<int> offset_;  // first entry of eta_i; offset_[dof] is the tool
+  std::vector<SE3> g_;
+  std::vector<SE3> step_;  // g_{i-1}^-1 g_i (g_0 = identity): the constant links of the chain
+  SE3 tail_;               // g_n^-1 f(0)
+  std::vector<Parameter> parameters_;
+};
+
+}  // namespace poecal

@@ -1,0 +1,125 @@
+// Robot models: the nominal product-of-exponentials description (twists in
+// {S}, home pose f(0)), and the DH / MDH tables it can be made from.
+#pragma once
+
+#include "poecal/core/lie.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poecal {
+
+enum class JointType { revolute, prismatic };
+
+struct JointLimits {
+  double lower = 0;
+  double upper = 0;
+};
+
+/// One joint of a POE model. Revolute with unit axis w through point p:
+/// twist = [w; -w x p]. Prismatic with unit direction v: twist = [0; v].
+struct Joint {
+  JointType type = JointType::revolute;
+  Vec6 twist = Vec6::Zero();
+  JointLimits limits;
+};
+
+/// Default limits when a model gives none: half a turn each way for revolute
+/// joints, half a metre for prismatic ones.
+JointLimits default_limits(JointType type);
+
+Joint revolute_joint(const Vec3& axis, const Vec3& point, JointLimits limits);
+Joint prismatic_joint(const Vec3& direction, JointLimits limits);
+
+/// A point on a revolute joint's axis (the foot of the perpendicular from the
+/// origin of {S}); zero for prismatic joints.
+Vec3 joint_axis_point(const Joint& joint);
+
+enum class DhConvention { standard, modified };
+
+/// One row of a DH table. Standard: T = Rz(theta) Tz(d) Tx(a) Rx(alpha); modified:
+/// T = Rx(alpha) Tx(a) Rz(theta) Tz(d). Revolute: theta = sign q + offset;
+/// prismatic: d = d + sign q with theta = offset.
+struct DhJoint {
+  JointType type = JointType::revolute;
+  double a = 0, alpha = 0, d = 0, offset = 0, sign = 1;
+  JointLimits limits;
+};
+
+/// A DH chain: f(q) = base * prod_i T_i(q_i) * tool.
+struct DhTable {
+  DhConvention convention = DhConvention::standard;
+  std::vector<DhJoint> joints;
+  SE3 base;
+  SE3 tool;
+};
+
+/// f(q) of a DH chain, evaluated link by link (the independent check of the
+/// POE conversion).
+SE3 dh_forward_kinematics(const DhTable& table, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// A mesh drawn with one link of a robot. Link i's mesh is placed at
+/// exp(hat(xi_1) q_1) ... exp(hat(xi_i) q_i) origin, so a calibrated or actual
+/// model moves the same meshes with its own twists. Paths starting with
+/// "assets://" name files in poecal's assets folder (the built-in robots);
+/// model files resolve other relative paths against their own folder.
+inline constexpr std::string_view kAssetsScheme = "assets://";
+
+struct LinkVisual {
+  int link = 0;  // 0: the base; i: moves with joint i
+  std::string mesh;
+  SE3 origin;    // pose of the mesh in {S} at q = 0
+  Vec3 scale = Vec3::Ones();
+  std::optional<Vec4> color;  // RGBA in [0, 1], instead of the mesh's own colours
+  std::string uri{};  // the mesh as a URDF named it ("package://..."), kept by URDF export; else empty
+};
+
+/// One movable joint of the URDF a model was read from: its name, its child
+/// link's name and that link's frame in {S} at q = 0.
+struct UrdfJointName {
+  std::string joint, link;
+  SE3 frame;
+};
+
+/// The names of the URDF a model was read from, so that URDF export keeps its
+/// links and frames: {S}'s link, {T}'s link and one entry per joint.
+struct UrdfNames {
+  std::string base_link, tip_link;
+  std::vector<UrdfJointName> joints;
+};
+
+/// A nominal POE model: f(q) = exp(hat(xi_1) q_1) ... exp(hat(xi_n) q_n) f(0).
+/// `dh` keeps the table a model was made from, so simulations can perturb the
+/// geometry the user knows.
+struct Model {
+  std::string name;
+  std::vector<Joint> joints;
+  SE3 home;
+  std::optional<DhTable> dh;
+  std::vector<LinkVisual> visuals;
+  std::optional<UrdfNames> urdf;  // read from a URDF; kept by calibration
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  int revolute_count() const;
+  int prismatic_count() const;
+};
+
+/// The exact POE form of a DH chain: joint i's axis is z of DH frame i-1 (standard)
+/// or of frame i (modified) at q = 0, in {S}; f(0) is the chain at q = 0.
+Model model_from_dh(std::string name, const DhTable& table);
+
+/// f(q) = prod exp(hat(xi_i) q_i) f(0) (METHOD.md, Nominal model).
+SE3 forward_kinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// exp(hat(xi) q) for a joint twist: unit rotation axis (revolute) or w = 0 (prismatic).
+SE3 joint_exp(const Joint& joint, double q);
+
+/// The built-in robots of DESIGN.md: "ur5", "kr500", "scara".
+const std::vector<std::string>& builtin_robot_names();
+std::optional<Model> builtin_robot(std::string_view name);
+
+}  // namespace poecal

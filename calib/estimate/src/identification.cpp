@@ -1,0 +1,24 @@
+#include "poecal/estimate/identification.hpp"
+
+#include "poecal/core/rigid_body.hpp"
+
+#include "baseline_identification.hpp"
+#include "identifier.hpp"
+
+namespace poecal {
+
+std::array<Vec3, 3> smr_layout(const MeasurementSet& data) {
+  const std::vector<Vec3> layout = body_layout(data);
+  if (layout.size() < 3) return {};
+  return {layout[0], layout[1], layout[2]};
+}
+
+IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
+                              const IdentificationOptions& options) {
+  detail::Identifier identifier(model, data, options);
+  if (!is_baseline(options.method)) return identifier.run();
+  identifier.check();
+  return identifier.describe(detail::identify_baseline(model, data, options));
+}
+
+}  // namespace poecal

@@ -1,0 +1,26 @@
+// JSON model files (DESIGN.md, Robots): `convention: dh | mdh | poe`.
+#pragma once
+
+#include "poecal/core/model.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace poecal {
+
+/// The "schema" of a model file; files without one are read as this version.
+inline constexpr std::string_view kModelSchema = "poecal.model/1";
+
+/// Reads a model file. Every defect is an InputError naming the file and the
+/// JSON path of the field ("robot.json: joints[2].axis: ...").
+Model load_model_file(const std::string& path);
+Model parse_model_json(std::string_view text, const std::string& source);
+
+/// The model as a JSON model file: the DH table it was made from when it has
+/// one, else its POE description. `parse_model_json` reads it back exactly.
+std::string model_to_json(const Model& model);
+
+/// A built-in robot name or a model file path.
+Model load_robot(const std::string& name_or_path);
+
+}  // namespace poecal

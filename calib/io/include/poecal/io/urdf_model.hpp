@@ -1,0 +1,53 @@
+// URDF robot descriptions (urdfdom): the serial chain between two links as a
+// POE model, with its joint limits and its link meshes (DESIGN.md, Robots).
+#pragma once
+
+#include "poecal/core/model.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poecal {
+
+/// The most movable joints a chain may have (the --joints parser's bound).
+inline constexpr int kMaxUrdfChainJoints = 64;
+
+struct UrdfOptions {
+  std::string base_link;  // {S}; empty: the URDF's root link
+  std::string tip_link;   // {T}; empty: the end of the longest chain below the base
+  /// Folders searched for `package://NAME/...` meshes, like ROS_PACKAGE_PATH: a
+  /// package is a folder named NAME in one of them, or a folder whose
+  /// package.xml names it. The URDF's own folder and its parents come last.
+  std::vector<std::string> package_path;
+  /// Meshes may be read from anywhere; otherwise only from the package path,
+  /// the URDF's folder and ROS packages above it (a package.xml naming them).
+  bool allow_any_path = false;
+};
+
+/// A model read from a URDF, and what the reader could not use but did not
+/// need (missing meshes: the link is drawn without them).
+struct UrdfModel {
+  Model model;
+  std::vector<std::string> warnings;
+};
+
+/// The chain base -> tip: fixed joints are folded into the neighbouring
+/// transforms; revolute, continuous and prismatic joints become POE joints,
+/// xi = [w; -w x p] with w the joint axis and p the joint origin in {S} at
+/// q = 0 (so f(q) = prod exp(hat(xi_i) q_i) f(0) equals the URDF's chain of
+/// origin * motion(q_i)). The base may sit below the chain's top link only
+/// through fixed joints. Mimic, floating and planar joints in the chain, and
+/// links off the chain, are InputErrors naming the file and the joint or link;
+/// so are joints that do not form one tree, non-finite transforms and more
+/// than kMaxUrdfChainJoints movable joints in the chain.
+UrdfModel load_urdf(const std::string& path, const UrdfOptions& options);
+UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options);
+
+/// "A:B:C" -> {"A", "B", "C"}, empty entries dropped; each must be a folder.
+std::vector<std::string> split_package_path(std::string_view text);
+
+/// True for a path ending in ".urdf" (any case).
+bool is_urdf_path(std::string_view path);
+
+}  // namespace poecal
