@@ -27,7 +27,6 @@ add_library(poecal_reports
   src/plots.cpp
   src/png_encoder.cpp
   src/report.cpp
-  src/result_data.cpp
   src/scale.cpp
   src/summary_comparison.cpp
   src/surfaces.cpp
@@ -36,4 +35,5 @@ add_library(poecal_reports
 add_library(poecal::reports ALIAS poecal_reports)
 target_include_directories(poecal_reports PUBLIC include PRIVATE src)
 target_link_libraries(poecal_reports
-  PRIVATE PkgConfig::POECAL_CAIRO PkgConfig::POECAL_PNG nlohmann_json::nlohmann_json fmt::fmt poecal_warnings)
+  PUBLIC poecal::record
+  PRIVATE PkgConfig::POECAL_CAIRO PkgConfig::POECAL_PNG fmt::fmt poecal_warnings)

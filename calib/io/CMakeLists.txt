@@ -1,7 +1,6 @@
 # poecal::io: measurement CSV, model JSON, URDF (urdfdom, which reads the XML
-# with tinyxml), number parsing, result and compare JSON.
+# with tinyxml), number parsing.
 add_library(poecal_io
-  src/compare_json.cpp
   src/csv_lines.cpp
   src/json_document.cpp
   src/measurement_columns.cpp
@@ -10,9 +9,6 @@ add_library(poecal_io
   src/model_file.cpp
   src/model_file_write.cpp
   src/numbers.cpp
-  src/option_values.cpp
-  src/reference.cpp
-  src/result_json.cpp
   src/urdf_export.cpp
   src/urdf_joint_graph.cpp
   src/urdf_meshes.cpp

@@ -1,6 +1,9 @@
-// compare.json (schema poecal.compare/1) and its run log as the comparison
-// report reads them; values in the files' units (metres, radians, seconds).
+// Internal: compare.json's record and its run log joined as the comparison
+// report draws them (each method with its run times); values in the files'
+// units (metres, radians, seconds).
 #pragma once
+
+#include "poecal/record/compare_record.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -10,11 +13,7 @@
 
 namespace poecal::reports {
 
-/// Quartiles over the trials.
-struct SpreadData {
-  double min = 0, q1 = 0, median = 0, q3 = 0, max = 0, mean = 0;
-  int count = 0;
-};
+using record::SpreadData;
 
 struct MethodData {
   std::string name;
@@ -38,6 +37,6 @@ struct CompareData {
   bool has_orientation() const { return kind != "point"; }
 };
 
-CompareData parse_compare(std::string_view compare_json, std::string_view run_log_json);
+CompareData compare_data(const record::CompareRecord& compare, const record::RunLog& run_log);
 
 }  // namespace poecal::reports

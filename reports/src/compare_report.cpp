@@ -19,10 +19,10 @@ std::string page_header(const CompareData& c) {
 
 }  // namespace
 
-std::vector<ReportFile> make_compare_report(std::string_view compare_json, std::string_view run_log_json,
+std::vector<ReportFile> make_compare_report(const record::CompareRecord& compare, const record::RunLog& run_log,
                                             const ReportOptions& options) {
   if (options.dpi <= 0 || options.dpi > 1200) throw std::invalid_argument(fmt::format("report: dpi {}", options.dpi));
-  const CompareData c = parse_compare(compare_json, run_log_json);
+  const CompareData c = compare_data(compare, run_log);
   const std::vector<Figure> figures = compare_figures(c);
   std::vector<ReportFile> files;
   PdfDocument pdf(theme::kPage);

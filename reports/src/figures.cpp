@@ -14,7 +14,7 @@ std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images) {
   return pictures;
 }
 
-std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportPicture>& renders) {
+std::vector<Figure> report_figures(const ResultRecord& r, const std::vector<ReportPicture>& renders) {
   return {summary_figure(r, renders),   convergence_figure(r),   per_pose_figure(r, false),
           per_pose_figure(r, true),    distributions_figure(r), parameters_figure(r),
           identifiability_figure(r),   renders_figure(renders)};

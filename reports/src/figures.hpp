@@ -8,7 +8,7 @@
 #include "surfaces.hpp"
 
 #include "poecal/reports/report.hpp"
-#include "poecal/reports/result_data.hpp"
+#include "record_types.hpp"
 
 #include <string>
 #include <utility>
@@ -34,12 +34,12 @@ struct ReportPicture {
 /// Each image's picture, decoded when first painted.
 std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images);
 
-Figure summary_figure(const ResultData& r, const std::vector<ReportPicture>& renders);
-Figure convergence_figure(const ResultData& r);
-Figure per_pose_figure(const ResultData& r, bool verification);
-Figure distributions_figure(const ResultData& r);
-Figure parameters_figure(const ResultData& r);
-Figure identifiability_figure(const ResultData& r);
+Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& renders);
+Figure convergence_figure(const ResultRecord& r);
+Figure per_pose_figure(const ResultRecord& r, bool verification);
+Figure distributions_figure(const ResultRecord& r);
+Figure parameters_figure(const ResultRecord& r);
+Figure identifiability_figure(const ResultRecord& r);
 Figure renders_figure(const std::vector<ReportPicture>& renders);
 
 /// A report page: running header, numbered title, the figure, its caption
@@ -50,7 +50,7 @@ void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f
 void add_figure_files(std::vector<ReportFile>& files, const std::vector<Figure>& figures, const ReportOptions& options);
 
 /// The eight pages in order.
-std::vector<Figure> report_figures(const ResultData& r, const std::vector<ReportPicture>& renders);
+std::vector<Figure> report_figures(const ResultRecord& r, const std::vector<ReportPicture>& renders);
 
 // Shared by the pages.
 

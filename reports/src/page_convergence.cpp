@@ -24,7 +24,7 @@ void draw_rms_panel(Canvas& canvas, const Rect& panel, const std::string& title,
 
 }  // namespace
 
-Figure convergence_figure(const ResultData& r) {
+Figure convergence_figure(const ResultRecord& r) {
   Figure f{"convergence", "Convergence", "", 2 * kPanelHeight + 10, {}, !r.iterations.empty()};
   f.caption = "RMS of the calibration set's position and orientation errors after each update of the minimal "
               "parameters; iteration 0 is the nominal model.";

@@ -12,7 +12,7 @@ constexpr double kPanelHeight = 270;
 
 using Member = std::vector<double> PoseErrors::*;
 
-void draw_cdf_panel(Canvas& canvas, const Rect& panel, const ResultData& r, Member member, const std::string& title,
+void draw_cdf_panel(Canvas& canvas, const Rect& panel, const ResultRecord& r, Member member, const std::string& title,
                     const std::string& axis_title) {
   draw_panel_title(canvas, panel, title);
   std::vector<const SetResult*> sets{&r.calibration};
@@ -42,7 +42,7 @@ void draw_cdf_panel(Canvas& canvas, const Rect& panel, const ResultData& r, Memb
 
 }  // namespace
 
-Figure distributions_figure(const ResultData& r) {
+Figure distributions_figure(const ResultRecord& r) {
   Figure f{"distributions", "Error distributions", "", 2 * kPanelHeight + 10, {}, true};
   f.caption = "Empirical cumulative distribution of the pose errors before and after calibration: the fraction of "
               "poses whose error is at most the value on the horizontal axis.";

@@ -68,7 +68,7 @@ std::string observability_text(const ColumnScaled& c) {
 
 }  // namespace
 
-Figure identifiability_figure(const ResultData& r) {
+Figure identifiability_figure(const ResultRecord& r) {
   const Identifiability& id = r.identifiability;
   Figure f{"identifiability", "Identifiability", "", kPanelHeight + 320, {}, !id.singular_values.empty()};
   f.caption = "Singular values of the identification Jacobian at the solution, largest first. A large ratio of the "

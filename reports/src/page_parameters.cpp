@@ -83,7 +83,7 @@ std::string vec_cell(const std::array<double, 3>& v, std::size_t i, double facto
   return s;
 }
 
-Table axes_table(const ResultData& r) {
+Table axes_table(const ResultRecord& r) {
   Table t;
   t.font_size = 7.5;
   t.columns = {{"Joint", 34, Align::start}, {"", 50, Align::start}, {"x", 44}, {"y", 44}, {"z", 44},
@@ -108,7 +108,7 @@ Table axes_table(const ResultData& r) {
 
 }  // namespace
 
-Figure parameters_figure(const ResultData& r) {
+Figure parameters_figure(const ResultRecord& r) {
   Figure f{"parameters", "Identified parameters", "", 2 * kPanelHeight + 10 + 250, {}, true};
   f.caption = "Top: the minimal parameters eta (METHOD.md): per joint the axis direction (a, b) and the point where "
               "the axis crosses the auxiliary x-y plane (c, d); for the tool a rotation (\u03c6) and an offset (t). "

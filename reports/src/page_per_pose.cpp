@@ -48,14 +48,14 @@ void draw_per_pose_panel(Canvas& canvas, const Rect& panel, const PerPosePanel& 
 void draw_rigidity_panel(Canvas& canvas, const Rect& panel, const SetResult& set) {
   draw_panel_title(canvas, panel, "(c) Rigidity residual");
   const Rect plot = plot_area(panel);
-  const int n = static_cast<int>(set.rigidity_m.size());
+  const int n = static_cast<int>(set.rigidity_m().size());
   const TextStyle tick{.size = theme::kTickFont};
   const double label_width = canvas.measure(fmt::format("{}", n), tick).w + 6;
-  const std::vector<double> all = scaled(set.rigidity_m, kToMilli);
+  const std::vector<double> all = scaled(set.rigidity_m(), kToMilli);
   std::vector<double> bad(all.size(), 0.0), range = all;
-  for (const BadPose& b : set.bad_poses)
+  for (const BadPose& b : set.bad_poses())
     if (b.index >= 0 && b.index < n) bad[static_cast<std::size_t>(b.index)] = all[static_cast<std::size_t>(b.index)];
-  const double threshold = set.rigidity_threshold_m * kToMilli;
+  const double threshold = set.rigidity_threshold_m() * kToMilli;
   range.push_back(threshold);
   const Axes axes(plot, {Scale::linear(-0.5, n - 0.5), "pose", category_ticks(n, plot.w, label_width), false},
                   {Scale::for_values(range), "rigidity residual (mm)", std::nullopt, true});
@@ -67,33 +67,33 @@ void draw_rigidity_panel(Canvas& canvas, const Rect& panel, const SetResult& set
   axes.draw_frame(canvas);
   draw_legend(canvas, plot, Corner::above,
               {{"rigidity residual", {theme::kNeutral, 1, {}}, Marker::none, true},
-               {fmt::format("bad pose ({})", set.bad_poses.size()), {theme::kBefore, 1, {}}, Marker::none, true},
+               {fmt::format("bad pose ({})", set.bad_poses().size()), {theme::kBefore, 1, {}}, Marker::none, true},
                {"bad-pose threshold", limit}});
 }
 
 /// "Bad poses (rigidity residual above ...): line 12 (pose 11, 2.31 mm), ...".
 std::string bad_pose_text(const SetResult& set) {
-  if (set.rigidity_m.empty()) return "";
+  if (set.rigidity_m().empty()) return "";
   std::string s = fmt::format(" (c): the rigidity residual of each pose (the RMS distance of its points from the body's shape); a pose is bad above {:.4f} mm (the largest of "
                               "3x the median, the median + 5 sigma (1.4826 MAD) and 10 \u00b5m): ",
-                              set.rigidity_threshold_m * kToMilli);
-  if (set.bad_poses.empty()) return s + "none.";
-  for (std::size_t i = 0; i < set.bad_poses.size(); ++i)
-    s += fmt::format("{}line {} (pose {}, {:.4f} mm)", i ? ", " : "", set.bad_poses[i].line, set.bad_poses[i].index + 1,
-                     set.bad_poses[i].rigidity_m * kToMilli);
+                              set.rigidity_threshold_m() * kToMilli);
+  if (set.bad_poses().empty()) return s + "none.";
+  for (std::size_t i = 0; i < set.bad_poses().size(); ++i)
+    s += fmt::format("{}line {} (pose {}, {:.4f} mm)", i ? ", " : "", set.bad_poses()[i].line, set.bad_poses()[i].index + 1,
+                     set.bad_poses()[i].rigidity_m * kToMilli);
   return s + ".";
 }
 
 }  // namespace
 
-Figure per_pose_figure(const ResultData& r, bool verification) {
+Figure per_pose_figure(const ResultRecord& r, bool verification) {
   const SetResult* set = verification ? (r.verification ? &*r.verification : nullptr) : &r.calibration;
   const std::string which = verification ? "verification" : "calibration";
   Figure f{"per_pose_" + which, "Per-pose errors, " + which + " set", "", 2 * kPanelHeight + 10, {}, set != nullptr};
   f.caption = fmt::format("Error of each pose of the {} set before (nominal model) and after calibration; dashed "
                           "lines: the RMS over the set.{}",
                           which, verification ? " These poses were not used to identify the parameters." : "");
-  const bool rigid = set != nullptr && !set->rigidity_m.empty();
+  const bool rigid = set != nullptr && !set->rigidity_m().empty();
   if (rigid) f.caption += bad_pose_text(*set);
   f.draw = [set, rigid](Canvas& canvas) {
     const double h = rigid ? kRigidPanelHeight : kPanelHeight;

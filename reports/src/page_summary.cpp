@@ -43,7 +43,7 @@ std::string position_mm(const std::array<double, 3>& p) {
   return fmt::format("({}, {}, {}) mm", format_mm(p[0]), format_mm(p[1]), format_mm(p[2]));
 }
 
-std::string registration_description(const ResultData& r) {
+std::string registration_description(const ResultRecord& r) {
   if (!r.registration) return "none (the data are in the robot's base frame)";
   const RegistrationInfo& g = *r.registration;
   const auto angle = [](const std::array<double, 4>& q) { return 2 * std::atan2(std::hypot(q[1], q[2], q[3]), q[0]); };
@@ -69,7 +69,7 @@ std::string robust_description(const RobustInfo& w) {
   return s;
 }
 
-std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) {
+std::vector<std::pair<std::string, std::string>> info_rows(const ResultRecord& r) {
   const auto identified = std::count(r.parameters.identified.begin(), r.parameters.identified.end(), true);
   const std::size_t updates = r.iterations.empty() ? 0 : r.iterations.size() - 1;
   const Identifiability& id = r.identifiability;
@@ -92,7 +92,7 @@ std::vector<std::pair<std::string, std::string>> info_rows(const ResultData& r) 
   return rows;
 }
 
-double draw_info(Canvas& canvas, const ResultData& r) { return draw_key_values(canvas, info_rows(r)); }
+double draw_info(Canvas& canvas, const ResultRecord& r) { return draw_key_values(canvas, info_rows(r)); }
 
 void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
   const auto row = [&](const std::string& label, const std::string& poses, const char* when, const SetStatistics& st) {
@@ -124,8 +124,8 @@ void add_floor_rows(Table& t, const FloorInfo& f, const SetResult& s) {
     return std::hypot(*floor, *noise);
   };
   const std::optional<double> orientation_floor = s.after.orientation_rad ? f.orientation_rms_rad : std::nullopt;
-  const std::optional<double> position_noisy = with_noise(f.position_rms_m, f.noise_position_rms_m);
-  const std::optional<double> orientation_noisy = with_noise(orientation_floor, f.noise_orientation_rms_rad);
+  const std::optional<double> position_noisy = with_noise(f.position_rms_m, f.noise_position_rms_m());
+  const std::optional<double> orientation_noisy = with_noise(orientation_floor, f.noise_orientation_rms_rad());
   const double orientation_after = s.after.orientation_rad ? s.after.orientation_rad->rms : 0;
   t.rows.push_back({"", "", "floor", dash, dash, format_mm(f.position_rms_m), dash, dash,
                     f.orientation_rms_rad ? format_mrad(*f.orientation_rms_rad) : dash});
@@ -138,7 +138,7 @@ void add_floor_rows(Table& t, const FloorInfo& f, const SetResult& s) {
                     ratio(orientation_after, orientation_noisy)});
 }
 
-Table error_table(const ResultData& r) {
+Table error_table(const ResultRecord& r) {
   Table t;
   t.columns = {{"Set", 78, Align::start}, {"Poses", 40}, {"", 50, Align::start}, {"mean", 52}, {"max", 52},
                {"rms", 52},           {"mean", 52},   {"max", 52},                {"rms", 52}};
@@ -176,7 +176,7 @@ void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, dou
 
 /// The comparison with registration only and the references, if any; returns
 /// the y below it.
-double draw_comparison(Canvas& canvas, const ResultData& r, double y) {
+double draw_comparison(Canvas& canvas, const ResultRecord& r, double y) {
   const std::optional<Table> table = comparison_table(r);
   if (!table) return y;
   draw_section(canvas, y, "Compared with registration only and published figures");
@@ -191,7 +191,7 @@ double draw_comparison(Canvas& canvas, const ResultData& r, double y) {
 
 }  // namespace
 
-Figure summary_figure(const ResultData& r, const std::vector<ReportPicture>& renders) {
+Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& renders) {
   Figure f{"summary", "Summary", "", kHeight, {}, true};
   f.caption = "Errors are the distances between measured and modelled tool positions (mm) and the angles between "
               "measured and modelled tool orientations (mrad), before calibration (nominal model) and after it.";
@@ -200,7 +200,7 @@ Figure summary_figure(const ResultData& r, const std::vector<ReportPicture>& ren
                              "data allow at the {} configurations with the noise sigmas above; 'after/floor' is the "
                              "achieved RMS over it.",
                              r.floor->configurations);
-    if (r.floor->noise_position_rms_m)
+    if (r.floor->noise_position_rms_m())
       f.caption += " Measured errors also hold the measurement noise: '+ noise' is the floor with the noise that "
                    "these sigmas put into a measured pose, what measured data show at the floor. Compare measured "
                    "data with '+ noise', noise-free simulated data with 'floor'.";

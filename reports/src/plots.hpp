@@ -4,7 +4,7 @@
 
 #include "axes.hpp"
 #include "canvas.hpp"
-#include "poecal/reports/result_data.hpp"
+#include "record_types.hpp"
 
 #include <string>
 #include <vector>

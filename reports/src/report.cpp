@@ -13,13 +13,13 @@ namespace poecal::reports {
 
 namespace {
 
-std::string page_header(const ResultData& r) {
+std::string page_header(const ResultRecord& r) {
   return fmt::format("poecal calibration report \u00b7 {} \u00b7 method {}", r.robot.name, r.method);
 }
 
 }  // namespace
 
-std::vector<ReportFile> make_report(const ResultData& r, const std::vector<ReportImage>& images,
+std::vector<ReportFile> make_report(const ResultRecord& r, const std::vector<ReportImage>& images,
                                     const ReportOptions& options) {
   if (options.dpi <= 0 || options.dpi > 1200) throw std::invalid_argument(fmt::format("report: dpi {}", options.dpi));
   // The PNG figure files take as long as the PDF: they are drawn on another

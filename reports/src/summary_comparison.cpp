@@ -10,7 +10,7 @@ namespace poecal::reports {
 
 namespace {
 
-const SetResult& compared_set(const ResultData& r) { return r.verification ? *r.verification : r.calibration; }
+const SetResult& compared_set(const ResultRecord& r) { return r.verification ? *r.verification : r.calibration; }
 
 std::string relative_text(double poecal_rms_m, double other_rms_m) {
   if (!(other_rms_m > 0)) return "\u2013";
@@ -26,9 +26,9 @@ std::string comparison_sentence(double poecal_rms_m, const std::string& label, d
                      relative_text(poecal_rms_m, other_rms_m));
 }
 
-std::string compared_set_name(const ResultData& r) { return r.verification ? "verification" : "calibration"; }
+std::string compared_set_name(const ResultRecord& r) { return r.verification ? "verification" : "calibration"; }
 
-std::optional<Table> comparison_table(const ResultData& r) {
+std::optional<Table> comparison_table(const ResultRecord& r) {
   if (r.references.empty() && !r.registration) return std::nullopt;
   const SetResult& set = compared_set(r);
   const double ours = set.after.position_m.rms;
@@ -45,16 +45,16 @@ std::optional<Table> comparison_table(const ResultData& r) {
   return t;
 }
 
-std::optional<std::string> bad_pose_summary(const ResultData& r) {
+std::optional<std::string> bad_pose_summary(const ResultRecord& r) {
   std::string s;
   for (const SetResult* set : {&r.calibration, r.verification ? &*r.verification : nullptr}) {
-    if (set == nullptr || set->rigidity_m.empty()) continue;
+    if (set == nullptr || set->rigidity_m().empty()) continue;
     if (!s.empty()) s += "; ";
     s += set == &r.calibration ? "calibration: " : "verification: ";
-    if (set->bad_poses.empty()) s += "none";
-    for (std::size_t i = 0; i < set->bad_poses.size(); ++i)
-      s += fmt::format("{}line {} ({:.4f} mm)", i ? ", " : "", set->bad_poses[i].line,
-                       set->bad_poses[i].rigidity_m * 1e3);
+    if (set->bad_poses().empty()) s += "none";
+    for (std::size_t i = 0; i < set->bad_poses().size(); ++i)
+      s += fmt::format("{}line {} ({:.4f} mm)", i ? ", " : "", set->bad_poses()[i].line,
+                       set->bad_poses()[i].rigidity_m * 1e3);
   }
   if (s.empty()) return std::nullopt;
   return s + " (rigidity residual above the bad-pose threshold; pages 3 and 4)";

@@ -5,7 +5,7 @@
 
 #include "table.hpp"
 
-#include "poecal/reports/result_data.hpp"
+#include "record_types.hpp"
 
 #include <optional>
 #include <string>
@@ -17,12 +17,12 @@ std::string comparison_sentence(double poecal_rms_m, const std::string& label, d
 
 /// A row per figure compared with (registration only or nominal, then each
 /// reference); nullopt when there is neither a registration nor a reference.
-std::optional<Table> comparison_table(const ResultData& r);
+std::optional<Table> comparison_table(const ResultRecord& r);
 
 /// "verification" or "calibration": the set whose after-RMS is compared.
-std::string compared_set_name(const ResultData& r);
+std::string compared_set_name(const ResultRecord& r);
 
 /// Summary rows for the bad poses of smr3 and points data ("none", or their lines).
-std::optional<std::string> bad_pose_summary(const ResultData& r);
+std::optional<std::string> bad_pose_summary(const ResultRecord& r);
 
 }  // namespace poecal::reports

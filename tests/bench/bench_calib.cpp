@@ -14,7 +14,7 @@
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
-#include "poecal/io/result_json.hpp"
+#include "poecal/pipeline/result_record.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -341,7 +341,7 @@ void BM_CalibrateProcess_1000(benchmark::State& state) {
     const MeasurementSet calibration = read_measurements(csv.string());
     const Model nominal = load_robot("kr500");
     const CalibrationResult result = calibrate(nominal, calibration, nullptr, options);
-    std::string result_json = result_to_json(result);
+    std::string result_json = pipeline::result_json(result);
     std::string model_json = model_to_json(result.calibrated);
     benchmark::DoNotOptimize(result_json.data());
     benchmark::DoNotOptimize(model_json.data());

@@ -13,7 +13,7 @@ poecal_add_test(estimate_tests
     test_robust.cpp
     test_simulation.cpp
     test_tiago_points.cpp
-  LIBS poecal::io GTest::gmock)
+  LIBS poecal::pipeline GTest::gmock)
 # The baselines' models and the robust weights are internal to the library;
 # their tests read them directly.
 target_include_directories(estimate_tests PRIVATE ${PROJECT_SOURCE_DIR}/calib/estimate/src)

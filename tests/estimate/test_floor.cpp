@@ -1,10 +1,10 @@
 // The statistical floor in the result (METHOD.md, The statistical floor),
 // against a Monte Carlo of the same configuration.
 #include "poecal/estimate/calibration.hpp"
+#include "poecal/pipeline/result_record.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
-#include "poecal/io/result_json.hpp"
 
 #include "test_support.hpp"
 
@@ -72,14 +72,14 @@ TEST(StatisticalFloor, ResultJsonNamesTheConfigurationsAndTheSigmasUsed) {
   const CalibrationResult with = calibrate(nominal, s.calibration, &s.verification, options);
   const StatisticalFloor direct = statistical_floor(MinimalModel(nominal), with.identification.eta, s.calibration,
                                                     {2e-4, 0}, s.verification.joints);
-  const nlohmann::json j = nlohmann::json::parse(result_to_json(with)).at("floor");
+  const nlohmann::json j = nlohmann::json::parse(pipeline::result_json(with)).at("floor");
   EXPECT_EQ(j.at("configurations"), "verification");
   EXPECT_EQ(j.at("poses"), s.verification.size());
   EXPECT_DOUBLE_EQ(j.at("position_rms_m").get<double>(), direct.position_rms);
   EXPECT_DOUBLE_EQ(j.at("orientation_rms_rad").get<double>(), *direct.orientation_rms);
 
   const CalibrationResult without = calibrate(nominal, s.calibration, nullptr, {});
-  const nlohmann::json k = nlohmann::json::parse(result_to_json(without)).at("floor");
+  const nlohmann::json k = nlohmann::json::parse(pipeline::result_json(without)).at("floor");
   EXPECT_EQ(k.at("configurations"), "calibration");
   EXPECT_EQ(k.at("poses"), s.calibration.size());
   const StatisticalFloor own = statistical_floor(
@@ -141,7 +141,7 @@ TEST(MeasurementNoise, ResultJsonHoldsItUnderTheFloor) {
   const test::Scenario s = test::simulate(nominal, MeasurementKind::smr3, {NoiseModel::Type::gauss, 1e-4, 0}, 4);
   const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, {});
   const StatisticalFloor noise = measurement_noise(s.verification, {r.identification.sigma_position, 0});
-  const nlohmann::json j = nlohmann::json::parse(result_to_json(r)).at("floor").at("measurement_noise");
+  const nlohmann::json j = nlohmann::json::parse(pipeline::result_json(r)).at("floor").at("measurement_noise");
   EXPECT_DOUBLE_EQ(j.at("position_rms_m").get<double>(), noise.position_rms);
   EXPECT_DOUBLE_EQ(j.at("orientation_rms_rad").get<double>(), *noise.orientation_rms);
 }

@@ -5,7 +5,8 @@
 
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
-#include "poecal/io/compare_json.hpp"
+#include "poecal/pipeline/compare_record.hpp"
+#include "poecal/record/compare_json.hpp"
 
 #include "test_support.hpp"
 
@@ -19,6 +20,8 @@
 
 namespace poecal {
 namespace {
+
+std::string study_json(const MethodStudy& study) { return record::to_json(pipeline::compare_record(study)); }
 
 using ::testing::HasSubstr;
 using test::builtin;
@@ -141,10 +144,10 @@ TEST(MethodStudy, IsTheSameForAnyThreadCount) {
   const Model kr500 = builtin("kr500");
   StudySettings s = small_study();
   s.threads = 1;
-  const std::string one = study_to_json(run_method_study(kr500, s));
+  const std::string one = study_json(run_method_study(kr500, s));
   s.threads = 2;
   int calls = 0, last = 0;
-  const std::string two = study_to_json(run_method_study(kr500, s, [&](int done, int total) {
+  const std::string two = study_json(run_method_study(kr500, s, [&](int done, int total) {
     ++calls;
     last = done;
     EXPECT_EQ(total, 3);
@@ -208,7 +211,7 @@ TEST(StudyToJson, HasTheSettingsSummariesAndTrials) {
   s.kind = MeasurementKind::point;
   s.methods = {};
   s.trials = 2;
-  const nlohmann::json j = nlohmann::json::parse(study_to_json(run_method_study(builtin("kr500"), s)));
+  const nlohmann::json j = nlohmann::json::parse(study_json(run_method_study(builtin("kr500"), s)));
   EXPECT_EQ(j["schema"], "poecal.compare/1");
   EXPECT_EQ(j["settings"]["kind"], "point");
   EXPECT_EQ(j["skipped"][0]["method"], "mim");

@@ -6,13 +6,14 @@
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
 #include "poecal/estimate/simulation.hpp"
-#include "poecal/io/option_values.hpp"
+#include "poecal/pipeline/option_values.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace poecal {
+using pipeline::parse_noise;
 namespace {
 
 using ::testing::HasSubstr;

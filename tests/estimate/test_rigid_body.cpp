@@ -7,11 +7,11 @@
 #include "poecal/core/rigid_body.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
-#include "poecal/io/option_values.hpp"
-#include "poecal/io/result_json.hpp"
+#include "poecal/pipeline/option_values.hpp"
 
 #include "residual_rows.hpp"
 #include "test_support.hpp"
+#include "poecal/pipeline/result_record.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -20,6 +20,7 @@
 #include <string>
 
 namespace poecal {
+using pipeline::parse_noise;
 namespace {
 
 using ::testing::AllOf;
@@ -177,7 +178,7 @@ TEST(RigidBody, CorruptedPoseIsFlaggedWithItsLine) {
   EXPECT_EQ(report.bad_poses[0].index, 12u);
   EXPECT_EQ(report.bad_poses[0].line, 14u);  // the header is line 1
   EXPECT_GT(report.bad_poses[0].rigidity, 1e-3);
-  const std::string json = result_to_json(calibrate(nominal, read, nullptr, {}));
+  const std::string json = pipeline::result_json(calibrate(nominal, read, nullptr, {}));
   EXPECT_THAT(json, AllOf(HasSubstr("\"rigidity\""), HasSubstr("\"bad_poses\""), HasSubstr("\"line\": 14")));
 }
 

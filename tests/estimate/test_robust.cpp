@@ -1,9 +1,9 @@
 // The robust estimator (METHOD.md, Estimators beyond the paper): Huber IRLS on
 // top of ML, against gross measurement errors.
 #include "poecal/estimate/calibration.hpp"
+#include "poecal/pipeline/result_record.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
-#include "poecal/io/result_json.hpp"
 
 #include "robust_weights.hpp"
 #include "test_support.hpp"
@@ -190,7 +190,7 @@ TEST(Robust, ResultJsonListsTheDownweightedPoses) {
   IdentificationOptions options;
   options.method = Method::robust;
   const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, options);
-  const nlohmann::json j = nlohmann::json::parse(result_to_json(r));
+  const nlohmann::json j = nlohmann::json::parse(pipeline::result_json(r));
   EXPECT_EQ(j.at("method"), "robust");
   const nlohmann::json& robust = j.at("robust");
   EXPECT_EQ(robust.at("threshold").get<double>(), detail::huber_threshold(3));
@@ -204,7 +204,7 @@ TEST(Robust, ResultJsonListsTheDownweightedPoses) {
   EXPECT_TRUE(corrupted.contains(robust["downweighted"][0].at("pose").get<std::size_t>()));
   // Other methods write no such key.
   options.method = Method::ml;
-  EXPECT_FALSE(nlohmann::json::parse(result_to_json(calibrate(nominal, s.calibration, &s.verification, options))).contains("robust"));
+  EXPECT_FALSE(nlohmann::json::parse(pipeline::result_json(calibrate(nominal, s.calibration, &s.verification, options))).contains("robust"));
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 #include "poecal/core/error.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistics.hpp"
-#include "poecal/io/option_values.hpp"
+#include "poecal/pipeline/option_values.hpp"
 
 #include "test_support.hpp"
 
@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 namespace poecal {
+using pipeline::parse_noise;
 namespace {
 
 using ::testing::HasSubstr;

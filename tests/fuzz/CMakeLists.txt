@@ -34,6 +34,6 @@ poecal_add_fuzzer(fuzz_smr3_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::
 poecal_add_fuzzer(fuzz_point_rows SOURCES fuzz_measurement_rows.cpp LIBS poecal::io
   DEFINITIONS "POECAL_FUZZ_HEADER=\"q1,q2,q3,q4,q5,q6,x,y,z\"")
 poecal_add_fuzzer(fuzz_model_json SOURCES fuzz_model_json.cpp LIBS poecal::io)
-poecal_add_fuzzer(fuzz_noise SOURCES fuzz_noise.cpp LIBS poecal::io)
+poecal_add_fuzzer(fuzz_noise SOURCES fuzz_noise.cpp LIBS poecal::pipeline)
 poecal_add_fuzzer(fuzz_joints SOURCES fuzz_joints.cpp LIBS poecal::io)
 poecal_add_fuzzer(fuzz_urdf SOURCES fuzz_urdf.cpp LIBS poecal::io)

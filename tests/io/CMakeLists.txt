@@ -4,9 +4,8 @@ poecal_add_test(io_tests
     test_model_export.cpp
     test_model_file.cpp
     test_numbers.cpp
-    test_reference.cpp
     test_urdf_export.cpp
     test_urdf_model.cpp
     test_urdf_paths.cpp
     test_urdf_tree.cpp
-  LIBS poecal::io GTest::gmock nlohmann_json::nlohmann_json)
+  LIBS poecal::pipeline GTest::gmock nlohmann_json::nlohmann_json)

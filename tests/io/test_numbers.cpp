@@ -6,7 +6,7 @@
 #include "poecal/core/model.hpp"
 #include "poecal/io/model_file.hpp"
 #include "poecal/estimate/simulation.hpp"
-#include "poecal/io/option_values.hpp"
+#include "poecal/pipeline/option_values.hpp"
 
 #include "locale_guard.hpp"
 
@@ -21,6 +21,7 @@
 #include <string>
 
 namespace poecal {
+using pipeline::parse_noise;
 namespace {
 
 TEST(ParseNumber, ReadsTheWholeField) {

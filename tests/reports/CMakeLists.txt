@@ -1,4 +1,4 @@
-# The report library: result.json parsing, the plotting layer (through its
+# The report library: the plotting layer (through its
 # internal headers, to check pixel positions), and whole reports checked with
 # pdftotext (poppler-utils).
 find_program(POECAL_PDFTOTEXT pdftotext REQUIRED)
@@ -7,7 +7,7 @@ poecal_add_test(reports_tests
     test_plots.cpp
     test_report.cpp
     test_compare_report.cpp
-    test_result_data.cpp
-  LIBS poecal::reports PkgConfig::POECAL_CAIRO nlohmann_json::nlohmann_json fmt::fmt)
+    test_format.cpp
+  LIBS poecal::reports PkgConfig::POECAL_CAIRO fmt::fmt)
 target_include_directories(reports_tests PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 target_compile_definitions(reports_tests PRIVATE POECAL_PDFTOTEXT="${POECAL_PDFTOTEXT}")

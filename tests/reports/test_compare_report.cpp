@@ -1,14 +1,12 @@
-// The comparison report from a hand-made compare.json: its pages, the
+// The comparison report from a hand-made compare record: its pages, the
 // numbers and ranking it prints (pdftotext), its figure files, identical
-// bytes for identical input, point data, and files it cannot read.
+// bytes for identical input, and point data.
 #include "pdf_text.hpp"
 #include "png_support.hpp"
 
 #include "poecal/reports/compare_report.hpp"
-#include "poecal/reports/result_data.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <map>
 #include <string>
@@ -16,67 +14,64 @@
 namespace poecal::reports {
 namespace {
 
-using Json = nlohmann::ordered_json;
 using test::page_count;
 using test::pdf_text;
 
 constexpr int kComparePages = 5;
 
 /// A spread around `median` (quartiles at +-10%, extremes at +-30%).
-Json spread(double median, int count = 4) {
-  return {{"count", count},          {"min", 0.7 * median}, {"q1", 0.9 * median}, {"median", median},
-          {"q3", 1.1 * median},      {"max", 1.3 * median}, {"mean", median}};
+record::SpreadData spread(double median, int count = 4) {
+  return {0.7 * median, 0.9 * median, median, 1.1 * median, 1.3 * median, median, count};
 }
 
-Json method(const std::string& name, double position, double orientation, bool has_orientation) {
-  Json convergence = Json::array();
-  for (int k = 0; k < 3; ++k) {
-    Json it{{"index", k}, {"position_rms_m", spread(k == 0 ? 6e-3 : position)}};
-    if (has_orientation) it["orientation_rms_rad"] = spread(k == 0 ? 9e-3 : 8e-3);
-    convergence.push_back(it);
-  }
-  const Json null = nullptr;
-  return {{"method", name},
-          {"failed", 0},
-          {"converged", 4},
-          {"verification",
-           {{"position_rms_m", spread(position)}, {"orientation_rms_rad", has_orientation ? spread(orientation) : null}}},
-          {"floor_ratio", {{"position", spread(position / 4e-4)}, {"orientation", has_orientation ? spread(1.5) : null}}},
-          {"iterations", spread(4)},
-          {"convergence", convergence}};
+std::optional<record::SpreadData> spread_if(bool present, double median) {
+  return present ? std::optional<record::SpreadData>(spread(median)) : std::nullopt;
+}
+
+record::MethodData method(const std::string& name, double position, double orientation, bool has_orientation) {
+  record::MethodData m;
+  m.name = name;
+  m.converged = 4;
+  m.position_rms = spread(position);
+  m.orientation_rms = spread_if(has_orientation, orientation);
+  m.floor_ratio = spread(position / 4e-4);
+  m.orientation_floor_ratio = spread_if(has_orientation, 1.5);
+  m.iterations = spread(4);
+  for (int k = 0; k < 3; ++k)
+    m.convergence.push_back({k, spread(k == 0 ? 6e-3 : position), spread_if(has_orientation, k == 0 ? 9e-3 : 8e-3)});
+  return m;
 }
 
 /// tim and cm2 tie (the baselines reach TIM's minimum), ml is best.
-std::string compare_json(bool has_orientation = true) {
-  const Json null = nullptr;
-  const Json j{
-      {"schema", "poecal.compare/1"},
-      {"robot", "kr500"},
-      {"settings",
-       {{"kind", has_orientation ? "pose" : "point"},
-        {"noise", {{"type", "gauss"}, {"position", 5e-4}, {"orientation", 5e-3}}},
-        {"calibration_poses", 50},
-        {"verification_poses", 20},
-        {"trials", 4},
-        {"seed", 1}}},
-      {"methods", {"tim", "ml", "cm2"}},
-      {"skipped", Json::array({{{"method", "mim"}, {"reason", "point data has none"}}})},
-      {"before", {{"position_rms_m", spread(5.5e-3)}, {"orientation_rms_rad", has_orientation ? spread(4e-3) : null}}},
-      {"floor", {{"position_rms_m", spread(3.8e-4)}, {"orientation_rms_rad", has_orientation ? spread(1.7e-3) : null}}},
-      {"summary",
-       {method("tim", 4.5e-3, 3.3e-3, has_orientation), method("ml", 3.6e-4, 1.5e-3, has_orientation),
-        method("cm2", 4.5e-3, 3.3e-3, has_orientation)}},
-      {"trials", Json::array()}};
-  return j.dump();
+record::CompareRecord compare_record(bool has_orientation = true) {
+  record::CompareRecord c;
+  c.robot = "kr500";
+  c.kind = has_orientation ? "pose" : "point";
+  c.noise_type = "gauss";
+  c.noise_position = 5e-4;
+  c.noise_orientation = 5e-3;
+  c.calibration_poses = 50;
+  c.verification_poses = 20;
+  c.trials = 4;
+  c.seed = 1;
+  c.method_names = {"tim", "ml", "cm2"};
+  c.skipped = {{"mim", "point data has none"}};
+  c.before_position = spread(5.5e-3);
+  c.before_orientation = spread_if(has_orientation, 4e-3);
+  c.floor_position = spread(3.8e-4);
+  c.floor_orientation = spread_if(has_orientation, 1.7e-3);
+  c.methods = {method("tim", 4.5e-3, 3.3e-3, has_orientation), method("ml", 3.6e-4, 1.5e-3, has_orientation),
+               method("cm2", 4.5e-3, 3.3e-3, has_orientation)};
+  return c;
 }
 
-std::string run_log() {
-  Json methods = Json::array();
-  for (const char* m : {"tim", "ml", "cm2"}) methods.push_back({{"method", m}, {"seconds", spread(0.012)}});
-  return Json{{"schema", "poecal.compare-run/1"}, {"threads", 2}, {"wall_seconds", 1.5}, {"methods", methods}}.dump();
+record::RunLog run_log() {
+  record::RunLog log{2, 1.5, {}};
+  for (const char* m : {"tim", "ml", "cm2"}) log.methods.push_back({m, spread(0.012), 0.048});
+  return log;
 }
 
-std::map<std::string, std::string> report(const std::string& compare, const ReportOptions& options = {}) {
+std::map<std::string, std::string> report(const record::CompareRecord& compare, const ReportOptions& options = {}) {
   std::map<std::string, std::string> files;
   for (ReportFile& f : make_compare_report(compare, run_log(), options)) files[f.name] = std::move(f.content);
   return files;
@@ -85,7 +80,7 @@ std::map<std::string, std::string> report(const std::string& compare, const Repo
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST(CompareReport, PrintsTheTableAndTheMeasuredRanking) {
-  const auto files = report(compare_json(), {.dpi = 150, .png = false, .svg = false});
+  const auto files = report(compare_record(), {.dpi = 150, .png = false, .svg = false});
   const std::string text = pdf_text(files.at("compare.pdf"));
   EXPECT_EQ(page_count(text), kComparePages);
   EXPECT_TRUE(contains(text, "ml 0.3600 mm, tim = cm2 4.5000 mm")) << text;
@@ -97,7 +92,7 @@ TEST(CompareReport, PrintsTheTableAndTheMeasuredRanking) {
 }
 
 TEST(CompareReport, WritesEachFigureAsAPngWithInk) {
-  const auto files = report(compare_json());
+  const auto files = report(compare_record());
   for (const char* name : {"convergence", "verification", "floor_ratio", "cost"}) {
     const std::string file = fmt::format("figures/{}.png", name);
     ASSERT_EQ(files.count(file), 1u) << file;
@@ -107,26 +102,13 @@ TEST(CompareReport, WritesEachFigureAsAPngWithInk) {
 }
 
 TEST(CompareReport, IdenticalInputsGiveIdenticalBytes) {
-  EXPECT_EQ(report(compare_json()), report(compare_json()));
+  EXPECT_EQ(report(compare_record()), report(compare_record()));
 }
 
 TEST(CompareReport, PointDataShowsNotesForOrientation) {
-  const std::string text = pdf_text(report(compare_json(false), {.dpi = 150, .png = false}).at("compare.pdf"));
+  const std::string text = pdf_text(report(compare_record(false), {.dpi = 150, .png = false}).at("compare.pdf"));
   EXPECT_EQ(page_count(text), kComparePages);
   EXPECT_TRUE(contains(text, "Point data: the measurements carry no orientation."));
-}
-
-TEST(CompareReport, NamesTheFileItCannotRead) {
-  try {
-    make_compare_report(R"({"schema": "poecal.result/1"})", run_log());
-    FAIL() << "a result.json was read as compare.json";
-  } catch (const ResultFormatError& e) {
-    EXPECT_STREQ(e.what(), "compare.json: expected schema \"poecal.compare/1\", found \"poecal.result/1\"");
-  }
-  EXPECT_THROW(make_compare_report(compare_json(), "{"), ResultFormatError);
-  Json broken = Json::parse(compare_json());
-  broken["settings"].erase("trials");
-  EXPECT_THROW(make_compare_report(broken.dump(), run_log()), ResultFormatError);
 }
 
 }  // namespace

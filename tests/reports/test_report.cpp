@@ -31,7 +31,7 @@ constexpr ReportOptions kPdfOnly{.dpi = 150, .png = false, .svg = false};
 
 std::map<std::string, std::string> report_of(const FixtureOptions& o, const ReportOptions& options = {}) {
   std::map<std::string, std::string> files;
-  for (ReportFile& f : make_report(parse_result(test::fixture(o).dump()), {}, options))
+  for (ReportFile& f : make_report(test::fixture(o), {}, options))
     files[f.name] = std::move(f.content);
   return files;
 }
@@ -42,9 +42,9 @@ TEST(Report, PdfHasEveryPageAndTheNumbersOfResultJson) {
   const auto files = report_of({}, kPdfOnly);
   const std::string text = pdf_text(files.at("report.pdf"));
   EXPECT_EQ(page_count(text), kReportPageCount);
-  const ResultData r = parse_result(test::fixture().dump());
-  for (const SetResult* s : {&r.calibration, &*r.verification})
-    for (const SetStatistics* st : {&s->before, &s->after}) {
+  const record::ResultRecord r = test::fixture();
+  for (const record::SetResult* s : {&r.calibration, &*r.verification})
+    for (const record::SetStatistics* st : {&s->before, &s->after}) {
       for (double v : {st->position_m.mean, st->position_m.max, st->position_m.rms})
         EXPECT_TRUE(contains(text, format_mm(v))) << format_mm(v);
       for (double v : {st->orientation_rad->mean, st->orientation_rad->max, st->orientation_rad->rms})
@@ -107,11 +107,11 @@ TEST(Report, PointDataHasNoOrientation) {
 /// The fixture with a floor of 0.04 mm and 0.038 mrad: the verification set's
 /// after RMS (0.0625 mm, 0.095 mrad) is 1.56 and 2.50 times that.
 std::string summary_with_floor(const char* configurations, int verification_poses) {
-  nlohmann::json j = test::fixture({.verification_poses = verification_poses});
-  j["floor"] = {{"configurations", configurations}, {"poses", 6}, {"position_rms_m", 4e-5}, {"orientation_rms_rad", 3.8e-5}};
-  j["method"] = "robust";
-  j["robust"] = {{"threshold", 1.345}, {"downweighted", {{{"pose", 7}, {"line", 8}, {"weight", 0.0213}}}}};
-  auto files = make_report(parse_result(j.dump()), {}, kPdfOnly);
+  record::ResultRecord r = test::fixture({.verification_poses = verification_poses});
+  r.floor = record::FloorInfo{configurations, 6, 4e-5, 3.8e-5, std::nullopt};
+  r.method = "robust";
+  r.robust = record::RobustInfo{1.345, {{7, 8, 0.0213}}};
+  auto files = make_report(r, {}, kPdfOnly);
   const auto pdf = std::find_if(files.begin(), files.end(), [](const ReportFile& f) { return f.name == "report.pdf"; });
   const std::string text = pdf_text(pdf->content);
   std::string page = text.substr(0, text.find('\f'));  // the summary page, its lines joined
@@ -154,7 +154,7 @@ TEST(Report, RendersAppearOnTheirPage) {
   overlay.caption = "Deviations magnified 50x.";
   overlay.png = bytes;
   overlay.legend = {{"calibrated", "#0072b2"}};
-  const auto with = make_report(parse_result(test::fixture().dump()), {overlay}, kPdfOnly);
+  const auto with = make_report(test::fixture(), {overlay}, kPdfOnly);
   const std::string text = pdf_text(with.front().content);
   EXPECT_TRUE(contains(text, "Deviations magnified 50x."));
   EXPECT_FALSE(contains(text, "No render"));

@@ -2,7 +2,7 @@
 // page that has data (figures/NAME.png, and .svg on request).
 #pragma once
 
-#include "poecal/reports/result_data.hpp"
+#include "poecal/record/result_record.hpp"
 
 #include <cstdint>
 #include <string>
@@ -16,7 +16,7 @@ namespace poecal::reports {
 struct ReportImage {
   std::string title, caption;
   std::vector<unsigned char> png;
-  std::vector<ColorKey> legend;  // drawn as swatches under the image
+  std::vector<record::ColorKey> legend;  // drawn as swatches under the image
   /// The pixels, when the caller has them (cairo's ARGB32: premultiplied
   /// 0xAARRGGBB, top row first): an opaque image is then drawn from them,
   /// to the same result as from `png`, without decoding it.
@@ -39,7 +39,7 @@ struct ReportFile {
 
 /// Draws the report; the same inputs give the same bytes. Throws
 /// std::runtime_error when cairo fails.
-std::vector<ReportFile> make_report(const ResultData& result, const std::vector<ReportImage>& images,
+std::vector<ReportFile> make_report(const record::ResultRecord& result, const std::vector<ReportImage>& images,
                                     const ReportOptions& options = {});
 
 /// Number of PDF pages make_report writes (always the same, so that pages

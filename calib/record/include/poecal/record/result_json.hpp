@@ -1,0 +1,30 @@
+// result.json's text from a ResultRecord and back. The writer gives the bytes
+// `poecal calibrate` has always written (two-space indent, keys in the
+// schema's order, a final newline); the reader accepts older files, which
+// lack keys added later, and names the key's path when a document is not a
+// result.json it can use.
+#pragma once
+
+#include "poecal/record/record_error.hpp"
+#include "poecal/record/result_record.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poecal::record {
+
+inline constexpr std::string_view kResultSchema = "poecal.result/1";
+
+std::string to_json(const ResultRecord& result);
+
+/// Throws RecordFormatError; `source` names the file in messages.
+ResultRecord parse_result(std::string_view text, std::string_view source = "result.json");
+
+/// The result.json `text` with its references replaced by `references` (none:
+/// the key removed): read, set, written, so the bytes are those `poecal
+/// calibrate` writes for that result. Throws RecordFormatError.
+std::string with_references(std::string_view text, const std::vector<Reference>& references,
+                            std::string_view source = "result.json");
+
+}  // namespace poecal::record

@@ -1,0 +1,4 @@
+poecal_add_test(pipeline_tests
+  SOURCES
+    test_option_values.cpp
+  LIBS poecal::pipeline GTest::gmock)
