@@ -1,24 +1,23 @@
+# poecal::render: offscreen OSMesa rendering of scenes (robots as link
+# placements with their meshes, tool triads, markers) through assimp meshes,
+# into images of poecal::image.
+add_subdirectory(image)
+
 find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(poecal_render
   src/assets.cpp
   src/camera.cpp
   src/draw_list.cpp
-  src/figures.cpp
   src/gl_functions.cpp
   src/gpu_mesh.cpp
-  src/magnify.cpp
   src/mesh_loader.cpp
   src/osmesa_context.cpp
-  src/png.cpp
   src/primitives.cpp
   src/composite.cpp
   src/renderer.cpp
-  src/scene.cpp
   src/shaders.cpp
 )
 add_library(poecal::render ALIAS poecal_render)
@@ -29,5 +28,5 @@ target_compile_definitions(poecal_render PRIVATE POECAL_DEFAULT_ASSETS_DIR="${PR
 # libOSMesa is opened with dlopen when the first renderer is made (src/gl.hpp):
 # only its headers are needed at build time.
 target_link_libraries(poecal_render
-  PUBLIC poecal::core
-  PRIVATE assimp::assimp ${CMAKE_DL_LIBS} PkgConfig::CAIRO PkgConfig::PNG fmt::fmt poecal_warnings)
+  PUBLIC poecal::core poecal::image
+  PRIVATE assimp::assimp ${CMAKE_DL_LIBS} fmt::fmt poecal_warnings)

@@ -1,11 +1,9 @@
 # poecal::reports: PDF pages and PNG/SVG figures of a calibration result, drawn
-# with cairo and pango. Its input is result.json's content (plus renders as PNG
+# with cairo and pango. Its input is result.json's record (plus renders as PNG
 # bytes), so `poecal report` and `poecal calibrate` draw from the same values.
 find_package(PkgConfig REQUIRED)
 # GLOBAL: the plotting tests include the internal headers and need cairo too.
 pkg_check_modules(POECAL_CAIRO REQUIRED IMPORTED_TARGET GLOBAL pangocairo cairo)
-# libpng (cairo's own dependency) directly, for a faster PNG writer (png_encoder.hpp).
-pkg_check_modules(POECAL_PNG REQUIRED IMPORTED_TARGET libpng zlib)
 
 add_library(poecal_reports
   src/axes.cpp
@@ -25,7 +23,6 @@ add_library(poecal_reports
   src/page_renders.cpp
   src/page_summary.cpp
   src/plots.cpp
-  src/png_encoder.cpp
   src/report.cpp
   src/scale.cpp
   src/summary_comparison.cpp
@@ -36,4 +33,4 @@ add_library(poecal::reports ALIAS poecal_reports)
 target_include_directories(poecal_reports PUBLIC include PRIVATE src)
 target_link_libraries(poecal_reports
   PUBLIC poecal::record
-  PRIVATE PkgConfig::POECAL_CAIRO PkgConfig::POECAL_PNG fmt::fmt poecal_warnings)
+  PRIVATE poecal::image PkgConfig::POECAL_CAIRO fmt::fmt poecal_warnings)

@@ -1,75 +1,109 @@
-// The subcommands of `poecal`: each parses nothing itself (main.cpp does) and
-// returns the process exit code.
+// The subcommands of `poecal`: each adds its options to the command line,
+// parsed into the pipeline's typed options, and runs: it calls the pipeline,
+// prints what the run did and returns the process exit code.
 #pragma once
 
-#include "robot_option.hpp"
+#include "cli_options.hpp"
 
-#include "poecal/estimate/identification.hpp"
+#include "poecal/pipeline/calibrate.hpp"
+#include "poecal/pipeline/compare.hpp"
+#include "poecal/pipeline/compensate.hpp"
+#include "poecal/pipeline/demo.hpp"
+#include "poecal/pipeline/export_model.hpp"
+#include "poecal/pipeline/plan.hpp"
+#include "poecal/pipeline/render_robots.hpp"
+#include "poecal/pipeline/report.hpp"
+#include "poecal/pipeline/simulate.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <string>
 
-namespace poecal::app {
+namespace poecal::cli {
 
-struct CalibrateOptions {
-  std::string robot;
-  UrdfChainOptions urdf;
-  std::string calibration;
-  std::string verification;  // empty: none
-  std::string method = "ml";
-  std::string sigma;         // "SP,SR" or empty
-  int max_iterations = 20;
-  std::string actual;        // model file of the true robot, or empty
+struct CalibrateArgs {
+  RobotArgs robot;
+  pipeline::CalibrateOptions options;
+  bool no_report = false, no_render = false;
+  bool register_frames = false, no_register = false;
+};
+
+struct DemoArgs {
+  RobotArgs robot;  // empty: the bundled UR5 data
+  pipeline::DemoOptions options;
+  bool no_report = false, no_render = false;
+};
+
+struct SimulateArgs {
+  RobotArgs robot;
+  pipeline::SimulateOptions options;
+  std::string kind = "pose", noise = "none";  // as given, for the summary line
+};
+
+struct RenderArgs {
+  RobotArgs robot;
+  pipeline::RenderCommandOptions options;
+  std::pair<int, int> size{1280, 960};  // --size, in options.render when run
+};
+
+struct ReportArgs {
+  pipeline::ReportCommandOptions options;
+  std::vector<record::Reference> references;  // --reference: replace the file's
+};
+
+struct CompareArgs {
+  RobotArgs robot{"kr500", {}, {}, {}, false};
+  pipeline::CompareOptions options;
+  std::string methods;  // comma-separated; empty: all
+  std::string noise = "gauss:0.0005,0.005";  // the paper's Calibration II, as given
   bool no_report = false;
-  bool no_render = false;
-  std::string out = "poecal-out";
-  bool force = false;  // --force: write into a folder poecal did not write
-  bool register_frames = false;     // --register
-  bool no_register = false;         // --no-register
-  std::vector<std::string> references;  // --reference LABEL=RMS_MM
 };
 
-struct SimulateOptions {
-  std::string robot;
-  UrdfChainOptions urdf;
-  std::string kind = "pose";
-  int points = 4;  // k of --kind points
-  int poses = 50;
-  std::string noise = "none";
-  std::uint64_t seed = 1;
-  std::uint64_t actual_seed = 1;
-  std::string out;
-  std::string write_actual;  // empty: not written
+struct CompensateArgs {
+  RobotArgs robot;
+  pipeline::CompensateOptions options;
 };
 
-struct DemoOptions {
-  std::string robot;  // empty: the bundled UR5 data; else simulated data of this robot
-  UrdfChainOptions urdf;
-  std::string out = "poecal-demo";
-  bool force = false;
-  bool no_report = false;
-  bool no_render = false;
+struct PlanArgs {
+  RobotArgs robot;
+  pipeline::PlanCommandOptions options;
+  std::string kind = "pose", criterion = "o1";  // as given, for the summary line
 };
 
-struct ReportCommandOptions {
-  std::string result;  // path of a result.json
-  std::string out;
-  int dpi = 150;
-  bool svg = false;
-  bool force = false;
-  std::vector<std::string> references;  // --reference LABEL=RMS_MM: replace result.json's
+struct ExportArgs {
+  RobotArgs model;
+  pipeline::ExportCommandOptions options;
+  std::string format = "poe";  // as given, for the summary line
 };
 
-void add_calibrate_command(CLI::App& app, CalibrateOptions& options);
-void add_simulate_command(CLI::App& app, SimulateOptions& options);
-void add_demo_command(CLI::App& app, DemoOptions& options);
-void add_report_command(CLI::App& app, ReportCommandOptions& options);
+void add_calibrate_command(CLI::App& app, CalibrateArgs& args);
+void add_demo_command(CLI::App& app, DemoArgs& args);
+void add_simulate_command(CLI::App& app, SimulateArgs& args);
+void add_render_command(CLI::App& app, RenderArgs& args);
+void add_report_command(CLI::App& app, ReportArgs& args);
+void add_compare_command(CLI::App& app, CompareArgs& args);
+void add_compensate_command(CLI::App& app, CompensateArgs& args);
+void add_plan_command(CLI::App& app, PlanArgs& args);
+void add_export_command(CLI::App& app, ExportArgs& args);
 
-int run_calibrate(const CalibrateOptions& options);
-int run_simulate(const SimulateOptions& options);
-int run_demo(const DemoOptions& options);
-int run_report(const ReportCommandOptions& options);
+int run_calibrate(CalibrateArgs& args);
+int run_demo(DemoArgs& args);
+int run_simulate(SimulateArgs& args);
+int run_render(RenderArgs& args);
+int run_report(ReportArgs& args);
+int run_compare(CompareArgs& args);
+int run_compensate(CompensateArgs& args);
+int run_plan(PlanArgs& args);
+int run_export(ExportArgs& args);
 
-}  // namespace poecal::app
+/// Adds --noise SPEC, parsed into `target`, with the text as given in `text`
+/// (whose value is the default shown).
+CLI::Option* add_noise_option(CLI::App& command, NoiseModel& target, std::string& text);
+
+/// Adds --reference (repeatable) storing the parsed figures into `target`.
+CLI::Option* add_reference_option(CLI::App& command, std::vector<record::Reference>& target);
+
+/// What `calibrate` and `demo` print after a run: the full report, the files.
+void print_calibration_run(const pipeline::CalibrationRun& run);
+
+}  // namespace poecal::cli

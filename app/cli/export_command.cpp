@@ -1,63 +1,38 @@
-#include "export_command.hpp"
-#include "input_guard.hpp"
-#include "output.hpp"
-
-#include "poecal/io/model_export.hpp"
-#include "poecal/io/model_file.hpp"
-#include "poecal/io/urdf_export.hpp"
-#include "poecal/io/urdf_model.hpp"
+// `poecal export`: a model as a DH or MDH table, POE screw axes or a URDF.
+#include "commands.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstdio>
-#include <string>
-#include <vector>
 
-namespace poecal::app {
+namespace poecal::cli {
 
-namespace {
-
-/// Random configurations the written file is compared on.
-constexpr int kCheckConfigurations = 1000;
-
-/// The written text read back as the model it describes.
-Model read_back(const std::string& text, ExportFormat format, const std::string& out, const Model& model) {
-  if (format != ExportFormat::urdf) return parse_model_json(text, out);
-  return parse_urdf(text, out, exported_urdf_chain(model)).model;
-}
-
-}  // namespace
-
-void add_export_command(CLI::App& app, ExportCommandOptions& o) {
+void add_export_command(CLI::App& app, ExportArgs& a) {
   CLI::App* c = app.add_subcommand("export", "Write a model (calibrated.json) as a DH or MDH table, POE screw axes or a URDF");
-  c->add_option("--model,--robot", o.model, "Model file (calibrated.json), URDF or built-in robot")->required();
-  add_urdf_options(*c, o.urdf);
-  const auto& names = export_format_names();
-  c->add_option("--format", o.format,
-                "dh, mdh (nearest table; what it cannot represent is reported), poe, or urdf (joint origins and axes "
-                "that reproduce the model's kinematics; the link and joint names of the URDF the model came from, else link_0 ... "
-                "tool)")
-      ->check(CLI::IsMember(std::vector<std::string>(names.begin(), names.end())))
-      ->capture_default_str();
-  c->add_option("--out", o.out, "File to write (JSON model, or URDF)")->required();
+  add_robot_options(*c, a.model, "Model file (calibrated.json), URDF or built-in robot", "--model,--robot")->required();
+  std::vector<std::pair<std::string, ExportFormat>> formats;
+  for (std::string_view name : export_format_names()) formats.emplace_back(std::string(name), *parse_export_format(name));
+  add_named_option(*c, "--format", a.options.format, formats,
+                   "dh, mdh (nearest table; what it cannot represent is reported), poe, or urdf (joint origins and axes "
+                   "that reproduce the model's kinematics; the link and joint names of the URDF the model came from, "
+                   "else link_0 ... tool)",
+                   &a.format)
+      ->default_str(a.format);
+  c->add_option("--out", a.options.out, "File to write (JSON model, or URDF)")->required();
 }
 
-int run_export(const ExportCommandOptions& o) {
-  refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.model}});
-  const Model model = load_robot(o.model, o.urdf);
-  const ExportFormat format = *parse_export_format(o.format);
-  const ModelExport e = export_model(model, format);
-  // The check reads what is written, not the table in memory.
-  const ExportResidual r = compare_models(model, read_back(e.text, format, o.out, model), kCheckConfigurations, 1);
-  for (std::size_t i = 0; i < e.unrepresented_angle.size(); ++i)
-    if (std::abs(e.unrepresented_angle[i]) > 0)
-      fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2, o.format,
-                 e.unrepresented_angle[i] * 1e3);
-  write_file_atomically(o.out, e.text);
+int run_export(ExportArgs& a) {
+  pipeline::ExportCommandOptions& o = a.options;
+  o.model = robot_source(a.model);
+  const pipeline::ExportRun run = pipeline::run_export(o, console_log());
+  for (std::size_t i = 0; i < run.unrepresented_angle.size(); ++i)
+    if (std::abs(run.unrepresented_angle[i]) > 0)
+      fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2, a.format,
+                 run.unrepresented_angle[i] * 1e3);
   fmt::print("wrote {} model of {} to {}; loaded back, largest difference over {} configurations: {:.3g} mm, {:.3g} mrad\n",
-             o.format, model.name, o.out, kCheckConfigurations, r.position * 1e3, r.orientation * 1e3);
+             a.format, run.robot, o.out, pipeline::kExportCheckConfigurations, run.residual.position * 1e3,
+             run.residual.orientation * 1e3);
   return 0;
 }
 
-}  // namespace poecal::app
+}  // namespace poecal::cli

@@ -1,12 +1,7 @@
 // poecal: robot kinematic calibration with the POE minimal-parameter model.
-// main parses the command line and maps failures to exit codes (DESIGN.md):
-// 0 ok, 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
+// main parses the command line and maps failures to exit codes: 0 ok,
+// 2 usage, 3 bad input data, 4 not identifiable / diverged, 1 internal.
 #include "commands.hpp"
-#include "compare_command.hpp"
-#include "compensate_command.hpp"
-#include "export_command.hpp"
-#include "plan_command.hpp"
-#include "render_command.hpp"
 
 #include "poecal/core/error.hpp"
 
@@ -23,30 +18,53 @@ constexpr int kBadInput = 3;
 constexpr int kNotIdentifiable = 4;
 constexpr int kInternal = 1;
 
+/// Every subcommand's options, filled by the parse.
+struct Commands {
+  poecal::cli::CalibrateArgs calibrate;
+  poecal::cli::SimulateArgs simulate;
+  poecal::cli::DemoArgs demo;
+  poecal::cli::RenderArgs render;
+  poecal::cli::ReportArgs report;
+  poecal::cli::CompensateArgs compensate;
+  poecal::cli::PlanArgs plan;
+  poecal::cli::ExportArgs export_model;
+  poecal::cli::CompareArgs compare;
+};
+
+void add_commands(CLI::App& app, Commands& c) {
+  using namespace poecal::cli;
+  add_calibrate_command(app, c.calibrate);
+  add_simulate_command(app, c.simulate);
+  add_demo_command(app, c.demo);
+  add_render_command(app, c.render);
+  add_report_command(app, c.report);
+  add_compensate_command(app, c.compensate);
+  add_plan_command(app, c.plan);
+  add_export_command(app, c.export_model);
+  add_compare_command(app, c.compare);
+}
+
+int run(const CLI::App& app, Commands& c) {
+  using namespace poecal::cli;
+  if (app.got_subcommand("calibrate")) return run_calibrate(c.calibrate);
+  if (app.got_subcommand("simulate")) return run_simulate(c.simulate);
+  if (app.got_subcommand("demo")) return run_demo(c.demo);
+  if (app.got_subcommand("render")) return run_render(c.render);
+  if (app.got_subcommand("report")) return run_report(c.report);
+  if (app.got_subcommand("compensate")) return run_compensate(c.compensate);
+  if (app.got_subcommand("plan")) return run_plan(c.plan);
+  if (app.got_subcommand("export")) return run_export(c.export_model);
+  if (app.got_subcommand("compare")) return run_compare(c.compare);
+  return kInternal;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace poecal::app;
   CLI::App app{"poecal: kinematic calibration of serial robots (product of exponentials, minimal parameters)"};
   app.require_subcommand(1);
-  CalibrateOptions calibrate;
-  SimulateOptions simulate;
-  DemoOptions demo;
-  ReportCommandOptions report;
-  add_calibrate_command(app, calibrate);
-  add_simulate_command(app, simulate);
-  add_demo_command(app, demo);
-  RenderCommandOptions render;
-  add_render_command(app, render);
-  add_report_command(app, report);
-  CompensateOptions compensate;
-  add_compensate_command(app, compensate);
-  PlanCommandOptions plan;
-  add_plan_command(app, plan);
-  ExportCommandOptions export_options;
-  add_export_command(app, export_options);
-  CompareOptions compare;
-  add_compare_command(app, compare);
+  Commands commands;
+  add_commands(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,15 +72,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kUsage;
   }
   try {
-    if (app.got_subcommand("calibrate")) return run_calibrate(calibrate);
-    if (app.got_subcommand("simulate")) return run_simulate(simulate);
-    if (app.got_subcommand("demo")) return run_demo(demo);
-    if (app.got_subcommand("render")) return run_render(render);
-    if (app.got_subcommand("report")) return run_report(report);
-    if (app.got_subcommand("compensate")) return run_compensate(compensate);
-    if (app.got_subcommand("plan")) return run_plan(plan);
-    if (app.got_subcommand("export")) return run_export(export_options);
-    if (app.got_subcommand("compare")) return run_compare(compare);
+    return run(app, commands);
   } catch (const poecal::UsageError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kUsage;
@@ -76,5 +86,4 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "poecal: internal error: {}\n", e.what());
     return kInternal;
   }
-  return kInternal;
 }

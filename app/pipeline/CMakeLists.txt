@@ -2,13 +2,36 @@
 # options (calibrate, demo, simulate, render, report, compare, compensate,
 # plan, export), writing staged output folders, so that every command can be
 # called and tested from C++; the records of its results; the figures.
+
+# The demo data is compiled in, so `poecal demo` runs from any folder.
+set(POECAL_DEMO_DIR ${PROJECT_SOURCE_DIR}/assets/demo)
+file(READ ${POECAL_DEMO_DIR}/ur5_calibration.csv POECAL_DEMO_CALIBRATION)
+file(READ ${POECAL_DEMO_DIR}/ur5_verification.csv POECAL_DEMO_VERIFICATION)
+file(READ ${POECAL_DEMO_DIR}/ur5_actual.json POECAL_DEMO_ACTUAL)
+configure_file(src/demo_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${POECAL_DEMO_DIR}/ur5_calibration.csv ${POECAL_DEMO_DIR}/ur5_verification.csv ${POECAL_DEMO_DIR}/ur5_actual.json)
+
 add_library(poecal_pipeline
+  src/calibrate.cpp
+  src/compare.cpp
   src/compare_record.cpp
+  src/comparison.cpp
+  src/compensate.cpp
+  src/demo.cpp
+  src/export_model.cpp
+  src/figures.cpp
   src/option_values.cpp
+  src/plan.cpp
+  src/render_robots.cpp
+  src/report.cpp
   src/result_record.cpp
+  src/robot_source.cpp
+  src/simulate.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp
 )
 add_library(poecal::pipeline ALIAS poecal_pipeline)
 target_include_directories(poecal_pipeline PUBLIC include PRIVATE src)
 target_link_libraries(poecal_pipeline
   PUBLIC poecal::io poecal::record poecal::render poecal::reports
-  PRIVATE fmt::fmt poecal_warnings)
+  PRIVATE poecal::image fmt::fmt poecal_warnings)

@@ -5,6 +5,8 @@ add_library(poecal_core
   src/auxiliary_frames.cpp
   src/builtin_robots.cpp
   src/joint_limits.cpp
+  src/kinematics.cpp
+  src/magnify.cpp
   src/measurement.cpp
   src/minimal_model.cpp
   src/model.cpp

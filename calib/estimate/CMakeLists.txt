@@ -5,6 +5,7 @@ add_library(poecal_estimate
   src/baseline_identification.cpp
   src/baseline_models.cpp
   src/calibration.cpp
+  src/calibration_report.cpp
   src/group_solve.cpp
   src/identifiability_hint.cpp
   src/identification.cpp
@@ -16,6 +17,7 @@ add_library(poecal_estimate
   src/least_squares.cpp
   src/method.cpp
   src/method_study.cpp
+  src/method_study_report.cpp
   src/method_study_summary.cpp
   src/observability.cpp
   src/pose_plan.cpp

@@ -1,5 +1,5 @@
 # poecal::io: measurement CSV, model JSON, URDF (urdfdom, which reads the XML
-# with tinyxml), number parsing.
+# with tinyxml), number parsing, staged output folders.
 add_library(poecal_io
   src/csv_lines.cpp
   src/json_document.cpp
@@ -8,7 +8,10 @@ add_library(poecal_io
   src/model_export.cpp
   src/model_file.cpp
   src/model_file_write.cpp
+  src/folder_swap.cpp
+  src/input_guard.cpp
   src/numbers.cpp
+  src/output_folder.cpp
   src/urdf_export.cpp
   src/urdf_joint_graph.cpp
   src/urdf_meshes.cpp

@@ -1,6 +1,6 @@
 #include "poecal/render/assets.hpp"
 
-#include "poecal/core/model.hpp"
+#include "poecal/core/visual.hpp"
 
 #include <cstdlib>
 

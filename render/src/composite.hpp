@@ -5,7 +5,6 @@
 // pixel, which llvmpipe made a quarter of the frame time.
 #pragma once
 
-#include "poecal/render/image.hpp"
 #include "poecal/render/renderer.hpp"
 
 #include <cstdint>

@@ -93,7 +93,7 @@ const GpuMesh& MeshCache::sphere() {
 std::vector<std::string> mesh_files(const Scene& scene) {
   std::vector<std::string> files;
   for (const RobotInstance& robot : scene.robots)
-    for (const LinkVisual& v : robot.model.visuals) {
+    for (const LinkVisual& v : robot.visuals) {
       std::string path = resolve_asset_path(v.mesh).string();
       if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(std::move(path));
     }
@@ -103,17 +103,14 @@ std::vector<std::string> mesh_files(const Scene& scene) {
 DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   DrawList list;
   for (const RobotInstance& robot : scene.robots) {
-    if (robot.joints.size() != robot.model.dof())
-      throw InputError(fmt::format("robot '{}' has {} joints, but {} joint values were given", robot.model.name,
-                                   robot.model.dof(), robot.joints.size()));
-    const std::vector<SE3> motions = link_motions(robot.model, robot.joints);
     auto& layer = list.layers.emplace_back();
-    for (const LinkVisual& v : robot.model.visuals) {
-      if (v.link < 0 || v.link > robot.model.dof())
-        throw InputError(fmt::format("robot '{}': a visual of link {} (expected 0 to {})", robot.model.name, v.link,
-                                     robot.model.dof()));
+    const int last_link = static_cast<int>(robot.links.size()) - 1;
+    for (const LinkVisual& v : robot.visuals) {
+      if (v.link < 0 || v.link > last_link)
+        throw InputError(fmt::format("robot '{}': a visual of link {} (expected 0 to {})", robot.name, v.link,
+                                     last_link));
       const GpuMesh& mesh = meshes.file(resolve_asset_path(v.mesh).string());
-      DrawItem item{&mesh, scaled(motions[static_cast<std::size_t>(v.link)] * v.origin, v.scale), kDefaultMeshColor,
+      DrawItem item{&mesh, scaled(robot.links[static_cast<std::size_t>(v.link)] * v.origin, v.scale), kDefaultMeshColor,
                     static_cast<float>(robot.opacity)};
       if (robot.color) item.tint = rgba(*robot.color);
       else if (v.color) item.tint = v.color->cast<float>();
@@ -129,9 +126,8 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   list.marker_radius = marker;
   list.layers.emplace_back();
   for (const RobotInstance& robot : scene.robots)
-    if (robot.tool_frame)
-      add_triad(list, meshes, forward_kinematics(robot.model, robot.joints), triad,
-                robot.color ? rgba(*robot.color) : kDefaultMeshColor);
+    if (robot.tool)
+      add_triad(list, meshes, *robot.tool, triad, robot.color ? rgba(*robot.color) : kDefaultMeshColor);
   for (const Marker& m : scene.markers) {
     const Eigen::Matrix4d model = scaled(SE3{Mat3::Identity(), m.position}, Vec3::Constant(marker));
     list.layers.back().push_back({&meshes.sphere(), model, rgba(m.color), 1.0f});

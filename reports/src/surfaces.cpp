@@ -1,6 +1,6 @@
 #include "surfaces.hpp"
 
-#include "png_encoder.hpp"
+#include "poecal/image/png.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -43,6 +43,15 @@ void draw_on(cairo_surface_t* surface, double scale, Size size, const DrawFuncti
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   check(status, "drawing");
+}
+
+/// Flat-coloured plots compress about as well with one filter and zlib level 3.
+std::string encode_png(cairo_surface_t* rgb24) {
+  cairo_surface_flush(rgb24);
+  const image::ImageView view{cairo_image_surface_get_width(rgb24), cairo_image_surface_get_height(rgb24),
+                              cairo_image_surface_get_stride(rgb24), cairo_image_surface_get_data(rgb24),
+                              image::ImageView::Format::rgb24};
+  return image::encode_png(view, {.compression_level = 3});
 }
 
 }  // namespace

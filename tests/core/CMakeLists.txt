@@ -1,6 +1,7 @@
 poecal_add_test(core_tests
   SOURCES
     test_joint_limits.cpp
+    test_kinematics.cpp
     test_lie.cpp
     test_minimal_model.cpp
-  LIBS poecal::estimate GTest::gmock)
+  LIBS poecal::io GTest::gmock)

@@ -1,4 +1,5 @@
 poecal_add_test(pipeline_tests
   SOURCES
+    test_figures.cpp
     test_option_values.cpp
   LIBS poecal::pipeline GTest::gmock)

@@ -2,15 +2,15 @@ poecal_add_test(render_tests
   SOURCES
     render_test_support.cpp
     test_mesh_loading.cpp
-    test_robot_scenes.cpp
+    test_builtin_meshes.cpp
     test_images.cpp
     test_composite.cpp
-  LIBS poecal::render poecal::io GTest::gmock)
+  LIBS poecal::render poecal::pipeline GTest::gmock)
 # the compositor is private to the library, tested without a GL context
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 
 if(POECAL_BUILD_BENCHMARKS)
   # Not a test: prints milliseconds per frame (README, Renders).
   add_executable(render_bench bench_render.cpp)
-  target_link_libraries(render_bench PRIVATE poecal::render poecal_warnings)
+  target_link_libraries(render_bench PRIVATE poecal::pipeline poecal_warnings)
 endif()

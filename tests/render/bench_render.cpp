@@ -2,8 +2,8 @@
 // meshes (nominal, actual, calibrated UR5 and their triads), iso view.
 // Run with LP_NUM_THREADS=1 or 2 to choose llvmpipe's threads.
 #include "poecal/core/minimal_model.hpp"
-#include "poecal/render/figures.hpp"
-#include "poecal/render/image.hpp"
+#include "poecal/image/png.hpp"
+#include "poecal/pipeline/comparison.hpp"
 #include "poecal/render/renderer.hpp"
 
 #include <fmt/format.h>
@@ -18,12 +18,12 @@ int main(int argc, char** argv) {
   const MinimalModel minimal(nominal);
   const Model actual = minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 1e-3), "actual");
   const Model calibrated = minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 8e-4), "calibrated");
-  render::Comparison c;
+  pipeline::Comparison c;
   c.actual = &actual;
   c.calibrated = &calibrated;
   Eigen::VectorXd q(6);
   q << 0.4, -1.1, 1.3, -0.9, -1.4, 0.3;
-  const render::Scene scene = render::comparison_scene(nominal, c, q, 20);
+  const render::Scene scene = pipeline::comparison_scene(nominal, c, q, 20);
   render::RenderOptions options;  // 1280 x 960, iso
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < frames; ++i) renderer.render(scene, options);
   const auto t2 = std::chrono::steady_clock::now();
   std::string png;
-  for (int i = 0; i < frames; ++i) png = render::encode_png(renderer.render(scene, options));
+  for (int i = 0; i < frames; ++i) png = image::encode_png(renderer.render(scene, options));
   const auto t3 = std::chrono::steady_clock::now();
   const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
   const char* threads = std::getenv("LP_NUM_THREADS");

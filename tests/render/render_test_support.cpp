@@ -1,5 +1,8 @@
 #include "render_test_support.hpp"
 
+#include "poecal/image/image_compare.hpp"
+#include "poecal/image/png.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -13,12 +16,11 @@ Renderer& shared_renderer() {
 
 RobotInstance mesh_instance(const std::string& mesh_path) {
   RobotInstance r;
-  r.model.name = "mesh";
+  r.name = "mesh";
+  r.links = {SE3::identity()};
   LinkVisual v;
   v.mesh = mesh_path;
-  r.model.visuals.push_back(v);
-  r.joints = Eigen::VectorXd(0);
-  r.tool_frame = false;
+  r.visuals.push_back(v);
   return r;
 }
 
@@ -30,24 +32,10 @@ RenderOptions test_options(View view) {
   return o;
 }
 
-double image_difference(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height) return 1;
-  double sum = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    int largest = 0;
-    for (int shift = 0; shift < 32; shift += 8) {
-      const int ca = static_cast<int>((a.pixels[i] >> shift) & 0xff), cb = static_cast<int>((b.pixels[i] >> shift) & 0xff);
-      largest = std::max(largest, std::abs(ca - cb));
-    }
-    sum += largest / 255.0;
-  }
-  return sum / static_cast<double>(a.pixels.size());
-}
-
 namespace {
 
 void write_png(const std::filesystem::path& path, const Image& image) {
-  const std::string bytes = encode_png(image);
+  const std::string bytes = image::encode_png(image);
   std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
@@ -64,7 +52,7 @@ void write_png(const std::filesystem::path& path, const Image& image) {
     write_png(actual, image);
     return ::testing::AssertionFailure() << "no baseline " << baseline << "; the render is in " << actual;
   }
-  const double difference = image_difference(image, read_png(baseline));
+  const double difference = image::image_difference(image, image::read_png(baseline));
   if (difference > kBaselineThreshold) {
     write_png(actual, image);
     return ::testing::AssertionFailure() << name << " differs from its baseline by " << difference << " (threshold "

@@ -2,11 +2,6 @@
 // whole suite, and baseline comparison.
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include "poecal/core/model.hpp"
-#include "poecal/render/image.hpp"
 #include "poecal/render/renderer.hpp"
 #include "poecal/render/scene.hpp"
 
@@ -14,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace poecal::render::test {
 
@@ -32,11 +28,6 @@ Renderer& shared_renderer();
 RobotInstance mesh_instance(const std::string& mesh_path);
 
 RenderOptions test_options(View view = View::iso);
-
-/// Per pixel, the largest difference of its four premultiplied ARGB channels
-/// in [0, 1]; the image's difference is the mean over its pixels. 0 is equal;
-/// a shape shifted by one pixel along its outline gives about 0.003 here.
-double image_difference(const Image& a, const Image& b);
 
 /// Image tests (as f3d's RenderTest): compare with baselines/<name>.png;
 /// above the threshold, or when the sizes differ, the actual image is written

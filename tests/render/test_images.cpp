@@ -5,7 +5,9 @@
 #include "poecal/io/model_file.hpp"
 #include "poecal/render/camera.hpp"
 #include "poecal/render/colors.hpp"
-#include "poecal/render/figures.hpp"
+#include "poecal/image/image_compare.hpp"
+#include "poecal/image/png.hpp"
+#include "poecal/pipeline/comparison.hpp"
 #include "render_test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -13,13 +15,17 @@
 
 #include <cmath>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace poecal::render {
 namespace {
 
 using ::testing::HasSubstr;
+using image::encode_png;
+using image::Rgba8;
+using image::image_difference;
+using pipeline::Comparison;
+using pipeline::comparison_scene;
 using test::kDataDir;
 using test::matches_baseline;
 using test::mesh_instance;
@@ -203,9 +209,9 @@ TEST(Images, BandsDoNotChangeTheImage) {
   RenderOptions bands = whole;
   bands.band_rows = 40;  // 64 rows: 8 bands, the last one short
   const Image a = shared_renderer().render(scene, whole), b = shared_renderer().render(scene, bands);
-  EXPECT_LT(test::image_difference(a, b), 1e-4);
+  EXPECT_LT(image_difference(a, b), 1e-4);
   bands.layout = whole.layout = Layout::side_by_side;
-  EXPECT_LT(test::image_difference(shared_renderer().render(scene, whole), shared_renderer().render(scene, bands)), 1e-4);
+  EXPECT_LT(image_difference(shared_renderer().render(scene, whole), shared_renderer().render(scene, bands)), 1e-4);
 }
 
 TEST(Images, SizeAndBackgroundAreAsAsked) {
@@ -256,40 +262,6 @@ TEST(Images, TinyOrHugeSizeIsAnError) {
   o.height = 100000;  // prepare() allocates no 40 GB of frames for it first
   Renderer prepared;
   EXPECT_THROW(prepared.prepare(cube_scene("cube.obj"), o, 2), InputError);
-}
-
-TEST(Images, CalibrationFiguresArePngsWithTheFactorInTheCaption) {
-  const Model nominal = *builtin_robot("ur5");
-  const Model actual = load_model_file(kDemoActual);
-  FigureOptions o;
-  o.width = 160;
-  o.height = 120;
-  const auto figures = render_calibration_figures(nominal, &actual, actual, Eigen::VectorXd::Constant(6, 0.5), 50, o);
-  ASSERT_GE(figures.size(), 2u);
-  EXPECT_EQ(figures[0].name, "robot_overlay_iso");
-  EXPECT_EQ(figures[1].name, "robot_overlay_tool");
-  for (const auto& f : figures) {
-    EXPECT_EQ(f.png.substr(1, 3), "PNG");
-    EXPECT_THAT(f.caption, HasSubstr("50 times larger"));
-    EXPECT_EQ(f.magnification, 50);
-  }
-}
-
-// prepared on one thread, drawn on another: the same figures, byte for byte
-TEST(Images, PreparedRendererDrawsTheSameFigures) {
-  const Model nominal = *builtin_robot("ur5");
-  const Model actual = load_model_file(kDemoActual);
-  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.5);
-  FigureOptions o;
-  o.width = 160;
-  o.height = 300;  // two bands
-  const auto fresh = render_calibration_figures(nominal, &actual, actual, q, 50, o);
-  Renderer prepared;
-  std::thread([&] { prepare_calibration_figures(prepared, nominal, o); }).join();
-  o.renderer = &prepared;
-  const auto figures = render_calibration_figures(nominal, &actual, actual, q, 50, o);
-  ASSERT_EQ(figures.size(), fresh.size());
-  for (std::size_t i = 0; i < figures.size(); ++i) EXPECT_EQ(figures[i].png, fresh[i].png) << figures[i].name;
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 // The plotting layer: scales and ticks, and data drawn where it belongs.
 #include "axes.hpp"
 #include "plots.hpp"
-#include "png_encoder.hpp"
 #include "png_support.hpp"
 #include "scale.hpp"
 #include "surfaces.hpp"
 #include "theme.hpp"
 
 #include "poecal/reports/report.hpp"
+#include "poecal/image/png.hpp"
 
 #include <gtest/gtest.h>
 
@@ -131,10 +131,9 @@ TEST(Plots, APictureFromOpaquePixelsDrawsAsFromItsPng) {
     for (int x = 0; x < kW; ++x)
       image.argb.push_back(0xff000000u | static_cast<std::uint32_t>(6 * x) << 16 | static_cast<std::uint32_t>(8 * y) << 8 |
                            0x40u);
-  cairo_surface_t* surface = cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image.argb.data()),
-                                                                 CAIRO_FORMAT_RGB24, kW, kH, 4 * kW);
-  const std::string png = encode_png(surface);
-  cairo_surface_destroy(surface);
+  image::Image pixels(kW, kH);
+  pixels.pixels = image.argb;
+  const std::string png = image::encode_png(pixels);
   image.png.assign(png.begin(), png.end());
   ReportImage png_only = image;
   png_only.argb.clear();

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
+
 #include <vector>
 
 namespace poecal::pipeline {
@@ -56,6 +58,63 @@ record::Reference parse_reference(std::string_view spec, std::string_view option
   if (!n) throw InputError(fmt::format("{} '{}': RMS_MM: {}", option, spec, number_error_text(n.error, value)));
   if (n.value < 0) throw InputError(fmt::format("{} '{}': RMS_MM must be >= 0 (mm), got {}", option, spec, n.value));
   return {std::string(spec.substr(0, eq)), n.value * 1e-3};
+}
+
+NoiseSigma parse_sigma(std::string_view text) {
+  const std::size_t comma = text.find(',');
+  double v[2];
+  const std::string_view parts[2] = {text.substr(0, comma), comma == text.npos ? "" : text.substr(comma + 1)};
+  for (int i = 0; i < 2; ++i) {
+    const ParsedNumber n = parse_number(parts[i]);
+    if (comma == text.npos || !n || n.value <= 0) throw InputError("expected SP,SR: two positive numbers (m, rad)");
+    v[i] = n.value;
+  }
+  return {v[0], v[1]};
+}
+
+std::pair<int, int> parse_size(std::string_view text) {
+  const std::size_t x = text.find('x');
+  int w = 0, h = 0;
+  const auto a = std::from_chars(text.data(), text.data() + (x == text.npos ? text.size() : x), w);
+  if (x != text.npos) {
+    const auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+    if (a.ec == std::errc() && a.ptr == text.data() + x && b.ec == std::errc() && b.ptr == text.data() + text.size() &&
+        w > 0 && h > 0)
+      return {w, h};
+  }
+  throw InputError(fmt::format("'{}' is not a size WIDTHxHEIGHT in pixels, e.g. 1280x960", text));
+}
+
+double parse_magnify(std::string_view text) {
+  if (text == "auto") return 0;
+  std::string_view trimmed = text;
+  while (!trimmed.empty() && trimmed.front() == ' ') trimmed.remove_prefix(1);
+  while (!trimmed.empty() && trimmed.back() == ' ') trimmed.remove_suffix(1);
+  const ParsedNumber k = parse_number(trimmed);
+  if (!k || k.value <= 0) throw InputError(fmt::format("'{}' is not a positive factor or 'auto'", text));
+  return k.value;
+}
+
+std::string method_names() {
+  std::string names;
+  for (Method m : all_methods()) names += fmt::format("{}{}", names.empty() ? "" : ", ", method_name(m));
+  return names;
+}
+
+std::vector<Method> parse_method_list(std::string_view list) {
+  std::vector<Method> methods;
+  if (list.empty() || list == "all") return methods;
+  while (true) {
+    const std::size_t comma = list.find(',');
+    const std::string_view name = list.substr(0, comma);
+    const std::optional<Method> m = parse_method(name);
+    if (!m)
+      throw UsageError(fmt::format("--methods: unknown method '{}'; expected a comma-separated list of {} (or all)",
+                                   name, method_names()));
+    methods.push_back(*m);
+    if (comma == std::string_view::npos) return methods;
+    list.remove_prefix(comma + 1);
+  }
 }
 
 }  // namespace poecal::pipeline

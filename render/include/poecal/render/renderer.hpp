@@ -2,15 +2,17 @@
 // window system) with its shaders and loaded meshes, owned by one object.
 #pragma once
 
+#include "poecal/image/image.hpp"
 #include "poecal/render/camera.hpp"
-#include "poecal/render/image.hpp"
+#include "poecal/render/render_error.hpp"
 #include "poecal/render/scene.hpp"
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 namespace poecal::render {
+
+using image::Image;
 
 enum class Background { white, transparent };
 
@@ -60,13 +62,6 @@ class Renderer {
   struct Impl;
   Impl& impl() const;
   mutable std::unique_ptr<Impl> impl_;
-};
-
-/// The GL context or a GL resource could not be made (exit code 1: the
-/// system, not the user's input).
-class RenderError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 }  // namespace poecal::render

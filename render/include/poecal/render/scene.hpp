@@ -1,12 +1,11 @@
-// What a render shows: robots placed by their own kinematics, tool-frame
-// triads and measured points. No GL here; Renderer draws it.
+// What a render shows: robots as link placements with the visuals they carry,
+// tool-frame triads and measured points. No kinematics and no GL here: the
+// placements come from poecal/core/kinematics.hpp, Renderer draws the scene.
 #pragma once
 
 #include "poecal/core/lie.hpp"
-#include "poecal/core/model.hpp"
+#include "poecal/core/visual.hpp"
 #include "poecal/render/colors.hpp"
-
-#include <Eigen/Core>
 
 #include <optional>
 #include <string>
@@ -14,13 +13,14 @@
 
 namespace poecal::render {
 
-/// One robot at one configuration, drawn with `model.visuals`.
+/// One robot at one configuration.
 struct RobotInstance {
-  Model model;
-  Eigen::VectorXd joints;
-  std::optional<Rgb> color;  // every link in this colour; none: the meshes' own colours
-  double opacity = 1;        // below 1 the robot is see-through (overlays)
-  bool tool_frame = true;    // f(q) drawn as an axis triad
+  std::string name;                 // for messages
+  std::vector<SE3> links;           // P_0 .. P_n: each link's motion from q = 0
+  std::vector<LinkVisual> visuals;  // visual v drawn at links[v.link] * v.origin
+  std::optional<SE3> tool;          // the tool frame f(q), drawn as an axis triad
+  std::optional<Rgb> color;         // every link in this colour; none: the meshes' own colours
+  double opacity = 1;               // below 1 the robot is see-through (overlays)
 };
 
 /// A measured tool position (a small sphere), and its frame when measured.
@@ -36,10 +36,5 @@ struct Scene {
   double triad_length = 0;   // metres; 0: 12% of the robots' size
   double marker_radius = 0;  // metres; 0: 1.5% of the robots' size
 };
-
-/// P_0 = I and P_i = exp(hat(xi_1) q_1) ... exp(hat(xi_i) q_i), i = 1..n: the
-/// motion of link i from q = 0 (METHOD.md, Nominal model), which carries its
-/// visuals: link i's mesh is drawn at P_i origin.
-std::vector<SE3> link_motions(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace poecal::render

@@ -7,6 +7,7 @@
 #include "poecal/core/model.hpp"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace poecal {
@@ -24,5 +25,10 @@ struct JointLimitViolation {
 /// Every (pose, joint) of `set` far outside the limits of `model`; joints
 /// without limits (lower == upper) are skipped.
 std::vector<JointLimitViolation> joint_limit_violations(const MeasurementSet& set, const Model& model);
+
+/// A warning per violation, "cal.csv:12: column 'q2': 7.1 is far outside the
+/// limits [-3.14159, 3.14159] of joint 2 of 'ur5'", the first `shown` of them
+/// and one line for the rest: a whole file in degrees would bury the output.
+std::vector<std::string> joint_limit_warnings(const MeasurementSet& set, const Model& model, std::size_t shown = 10);
 
 }  // namespace poecal

@@ -69,6 +69,17 @@ struct CalibrationResult {
   std::optional<SetReport> verification;
   std::optional<RegistrationReport> registration;
   std::optional<FloorReport> floor;
+
+  /// "ur5: 30 parameters, method ml, converged after 4 iterations (step below
+  /// tolerance)", as Ceres' Solver::Summary::BriefReport.
+  std::string brief_report() const;
+  /// The registration when one was applied, brief_report() and the
+  /// before/after table of both sets in mm and mrad (one line each, ending in
+  /// a newline).
+  std::string full_report() const;
+  /// Not converged; each parameter combination the data does not determine;
+  /// each bad pose of smr3 and points data, with its file and line.
+  std::vector<std::string> warnings() const;
 };
 
 /// Identifies eta from `calibration` and evaluates both sets. The verification

@@ -106,6 +106,11 @@ struct MethodStudy {
   std::optional<NoiseSigma> sigma;  // of the floor
   std::vector<TrialResult> trials;  // by trial index
   int threads = 1;                  // used (not in compare.json: the results do not depend on it)
+
+  /// The settings, then per method the median [quartiles] of the verification
+  /// errors, the median ratio to the floor, iterations and failures, the
+  /// floor, and the skipped methods (one line each, ending in a newline).
+  std::string full_report() const;
 };
 
 /// Called after each finished trial with the number done so far (from worker

@@ -1,0 +1,42 @@
+#include "cli_options.hpp"
+
+#include "progress.hpp"
+
+#include "poecal/io/urdf_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+
+namespace poecal::cli {
+
+CLI::Option* add_robot_options(CLI::App& command, RobotArgs& a, const std::string& robot_help,
+                               const std::string& robot_names) {
+  CLI::Option* robot = command.add_option(robot_names, a.robot, robot_help);
+  command.add_option("--base-link", a.base_link, "URDF robots: the link of {S} (default: the root link)");
+  command.add_option("--tip-link", a.tip_link, "URDF robots: the link of {T} (default: the end of the longest chain)");
+  command.add_option("--package-path", a.package_path,
+                     "URDF robots: DIR[:DIR...] searched for package:// meshes (a folder NAME, or one whose "
+                     "package.xml names it), before the URDF's own folder and its parents");
+  command.add_flag("--allow-any-path", a.allow_any_path,
+                   "URDF robots: read meshes from anywhere; otherwise only from the package path, the URDF's folder "
+                   "and ROS packages above it (a package.xml naming them)");
+  return robot;
+}
+
+pipeline::RobotSource robot_source(const RobotArgs& a) {
+  pipeline::RobotSource s{a.robot, {a.base_link, a.tip_link, {}, a.allow_any_path}};
+  // With a robot that is not a URDF, the loader names the options it cannot use.
+  if (is_urdf_path(a.robot)) s.urdf.package_path = split_package_path(a.package_path);
+  else if (!a.package_path.empty()) s.urdf.package_path = {a.package_path};
+  return s;
+}
+
+pipeline::Log console_log() {
+  auto progress = std::make_shared<ProgressReport>(stderr, "trials");
+  return {[](std::string_view message) { fmt::print(stderr, "poecal: warning: {}\n", message); },
+          [progress](int done, int total) { progress->update(done, total); }};
+}
+
+}  // namespace poecal::cli

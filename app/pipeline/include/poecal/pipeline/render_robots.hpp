@@ -1,0 +1,33 @@
+// `poecal render`: the nominal robot, and the actual and calibrated models
+// given, at given joint values, into one PNG file.
+#pragma once
+
+#include "poecal/pipeline/log.hpp"
+#include "poecal/pipeline/robot_source.hpp"
+#include "poecal/render/renderer.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace poecal::pipeline {
+
+struct RenderCommandOptions {
+  RobotSource robot;
+  std::string actual;      // model file; empty: none
+  std::string calibrated;  // model file; empty: none
+  std::optional<std::vector<double>> joints;  // one per joint; none: all zero
+  double magnify = 0;                         // > 0: the factor; 0: suggested_magnification
+  render::RenderOptions render;
+  std::string out;  // PNG file
+};
+
+struct RenderRun {
+  double magnification = 1;
+  std::string caption;
+};
+
+/// Refuses (UsageError) an --out that is one of the files it reads.
+RenderRun run_render(const RenderCommandOptions& options, const Log& log = {});
+
+}  // namespace poecal::pipeline

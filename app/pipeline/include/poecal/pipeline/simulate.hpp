@@ -1,0 +1,36 @@
+// `poecal simulate`: synthetic measurements as in the paper's simulations, of
+// an actual robot made from the nominal one with random kinematic errors,
+// written as a measurement file (and the actual robot as a model file).
+#pragma once
+
+#include "poecal/core/measurement.hpp"
+#include "poecal/estimate/simulation.hpp"
+#include "poecal/pipeline/log.hpp"
+#include "poecal/pipeline/robot_source.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace poecal::pipeline {
+
+struct SimulateOptions {
+  RobotSource robot;
+  MeasurementKind kind = MeasurementKind::pose;
+  std::size_t points = kSimulatedBodyPoints;  // k of points data
+  int poses = 50;
+  NoiseModel noise;
+  std::uint64_t seed = 1;         // joint values and noise
+  std::uint64_t actual_seed = 1;  // the actual robot's kinematic errors
+  std::string out;                // measurement CSV
+  std::string write_actual;       // model file of the actual robot; empty: not written
+};
+
+struct SimulationRun {
+  MeasurementSet set;
+  Model actual;
+};
+
+/// Refuses (UsageError) an --out that is one of the files it reads or writes.
+SimulationRun run_simulation(const SimulateOptions& options, const Log& log = {});
+
+}  // namespace poecal::pipeline

@@ -1,0 +1,107 @@
+#include "poecal/pipeline/calibrate.hpp"
+
+#include "poecal/core/joint_limits.hpp"
+#include "poecal/estimate/registration.hpp"
+#include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/model_file.hpp"
+#include "poecal/io/output_folder.hpp"
+#include "poecal/pipeline/comparison.hpp"
+#include "poecal/pipeline/figures.hpp"
+#include "poecal/pipeline/report.hpp"
+#include "poecal/pipeline/result_record.hpp"
+#include "poecal/record/result_json.hpp"
+
+#include <fmt/format.h>
+
+#include <optional>
+
+namespace poecal::pipeline {
+
+namespace {
+
+using PreparedRenderer = std::future<std::unique_ptr<render::Renderer>>;
+
+reports::ReportImage report_image(RenderedFigure& f, const std::vector<record::ColorKey>& legend) {
+  reports::ReportImage image;
+  image.title = f.title;
+  image.caption = f.caption;
+  image.png.assign(f.png.begin(), f.png.end());
+  image.legend = legend;
+  image.argb = std::move(f.image.pixels);  // the report draws these instead of decoding the PNG
+  image.width = f.image.width;
+  image.height = f.image.height;
+  return image;
+}
+
+/// Renders into `dir` and into `records`; returns them for the report.
+std::vector<reports::ReportImage> write_renders(OutputDir& dir, const CalibrationResult& result,
+                                                const CalibrationInput& in, PreparedRenderer& prepared,
+                                                std::vector<record::RenderRecord>& records, const Log& log) {
+  std::vector<reports::ReportImage> images;
+  try {
+    const MeasurementSet& shown = in.verification ? *in.verification : in.calibration;
+    const SetReport& errors = in.verification ? *result.verification : result.calibration;
+    const std::unique_ptr<render::Renderer> renderer = prepared.get();
+    for (RenderedFigure& f : render_result_figures(result, shown, errors, in.actual, renderer.get())) {
+      const std::string file = "figures/" + f.name + ".png";
+      dir.write(file, f.png);
+      const std::vector<record::ColorKey> legend = color_keys(f.legend);
+      records.push_back({file, f.title, f.caption, f.magnification, legend});
+      images.push_back(report_image(f, legend));
+    }
+  } catch (const std::exception& e) {
+    log.warn(fmt::format("no renders: {}", e.what()));
+    records.clear();
+    images.clear();
+  }
+  return images;
+}
+
+void warn_joint_limits(const MeasurementSet& set, const Model& nominal, const Log& log) {
+  for (const std::string& w : joint_limit_warnings(set, nominal)) log.warn(w);
+}
+
+}  // namespace
+
+CalibrationRun calibrate_and_write(const CalibrationInput& in, const IdentificationOptions& identification,
+                                   RegistrationMode registration, const OutputOptions& output,
+                                   const std::filesystem::path& out, const Log& log) {
+  warn_joint_limits(in.calibration, in.nominal, log);
+  if (in.verification) warn_joint_limits(*in.verification, in.nominal, log);
+  PreparedRenderer renderer;
+  if (output.render) renderer = prepare_renderer(in.nominal);
+  CalibrationRun run;
+  run.result = calibrate_registered(in.nominal, in.calibration, in.verification, identification, registration);
+  const CalibrationResult& result = run.result;
+  OutputDir dir(out, output.force);
+  std::vector<reports::ReportImage> images;
+  std::vector<record::RenderRecord> renders;
+  if (output.render) images = write_renders(dir, result, in, renderer, renders, log);
+  run.record = result_record(result, renders, output.references);
+  dir.write("result.json", record::to_json(run.record));
+  dir.write("calibrated.json", model_to_json(result.calibrated));
+  // calibrated.json is in the measurement frame; this one in the robot's own base frame
+  if (result.registration)
+    dir.write("calibrated_base_frame.json",
+              model_to_json(registered_model(result.calibrated, {result.registration->transforms.base.inverse(), {}})));
+  if (output.report) write_report(dir, run.record, images);
+  dir.commit();
+  for (const std::string& w : result.warnings()) log.warn(w);
+  run.folder = dir.target();
+  run.report = output.report;
+  return run;
+}
+
+CalibrationRun run_calibration(const CalibrateOptions& o, const Log& log) {
+  const Model nominal = load_robot(o.robot, log);
+  const MeasurementSet calibration = read_measurements(o.calibration);
+  std::optional<MeasurementSet> verification;
+  if (!o.verification.empty()) verification = read_measurements(o.verification);
+  std::optional<Model> actual;
+  if (!o.actual.empty()) actual = load_model_file(o.actual);
+  const CalibrationInput input{nominal, calibration, verification ? &*verification : nullptr,
+                               actual ? &*actual : nullptr};
+  return calibrate_and_write(input, o.identification, o.registration, o.output, o.out, log);
+}
+
+}  // namespace poecal::pipeline

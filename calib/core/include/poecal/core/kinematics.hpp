@@ -1,0 +1,18 @@
+// Where a robot's links are at a configuration: the motion of every link
+// from q = 0, which carries the link's visuals, and the tool pose f(q).
+#pragma once
+
+#include "poecal/core/model.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace poecal {
+
+/// P_0 = I and P_i = exp(hat(xi_1) q_1) ... exp(hat(xi_i) q_i), i = 1..n: the
+/// motion of link i from q = 0 (the product of exponentials), so that link i's
+/// visual is drawn at P_i origin. InputError unless q has one value per joint.
+std::vector<SE3> link_placements(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+}  // namespace poecal

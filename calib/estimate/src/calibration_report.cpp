@@ -1,0 +1,101 @@
+// The text a calibration result reports of itself: the tables `poecal
+// calibrate` prints, and its warnings.
+#include "poecal/estimate/calibration.hpp"
+
+#include "poecal/core/rigid_body.hpp"
+
+#include <fmt/format.h>
+
+#include <iterator>
+
+namespace poecal {
+
+namespace {
+
+using Text = fmt::memory_buffer;
+
+std::string pose_text(const SE3& x) {
+  const Vec4 q = quaternion_from_rotation(x.R);
+  return fmt::format("p = ({:.6f}, {:.6f}, {:.6f}) m, q = ({:.6f}, {:.6f}, {:.6f}, {:.6f})", x.p.x(), x.p.y(), x.p.z(),
+                     q[0], q[1], q[2], q[3]);
+}
+
+void add_registration(Text& out, const RegistrationReport& g, MeasurementKind kind) {
+  const auto to = std::back_inserter(out);
+  fmt::format_to(to, "registration ({}, {} Gauss-Newton iterations):\n", g.requested ? "--register" : "automatic",
+                 g.transforms.iterations);
+  fmt::format_to(to, "  {{S}} in the measurement frame: {}\n", pose_text(g.transforms.base));
+  if (kind == MeasurementKind::point)
+    fmt::format_to(to, "  measured point in {{T}}: ({:.6f}, {:.6f}, {:.6f}) m\n", g.transforms.tool.p.x(),
+                   g.transforms.tool.p.y(), g.transforms.tool.p.z());
+  else
+    fmt::format_to(to, "  measured frame in {{T}}: {}\n", pose_text(g.transforms.tool));
+  fmt::format_to(to, "  position RMS without registration: calibration {:.3f} mm", 1e3 * g.calibration_unregistered.position.rms);
+  if (g.verification_unregistered)
+    fmt::format_to(to, ", verification {:.3f} mm", 1e3 * g.verification_unregistered->position.rms);
+  fmt::format_to(to, "; 'before' below is with registration only\n");
+}
+
+void add_rows(Text& out, std::string_view set, const SetReport& r) {
+  const auto row = [&](std::string_view label, std::string_view when, const SetStatistics& s) {
+    std::string orientation = "       -        -        -";
+    if (s.orientation)
+      orientation = fmt::format("{:8.4f} {:8.4f} {:8.4f}", s.orientation->mean * 1e3, s.orientation->max * 1e3,
+                                s.orientation->rms * 1e3);
+    fmt::format_to(std::back_inserter(out), "{:<13}{:>6} {:<7}{:9.4f} {:8.4f} {:8.4f}   {}\n", label,
+                   when == "before" ? fmt::format("{}", r.poses) : "", when, s.position.mean * 1e3,
+                   s.position.max * 1e3, s.position.rms * 1e3, orientation);
+  };
+  row(set, "before", r.before_stats);
+  row("", "after", r.after_stats);
+}
+
+void add_bad_poses(std::vector<std::string>& warnings, const SetReport& set) {
+  for (const BadPose& b : set.bad_poses)
+    warnings.push_back(fmt::format(
+        "{}:{}: pose {}: bad pose: its points are {:.4f} mm RMS from the body's shape, more than {}x the median and {} "
+        "sigma above it (a marker lost, swapped or moved?)",
+        set.file, b.line, b.index + 1, 1e3 * b.rigidity, kBadPoseMedianFactor, kBadPoseSigmas));
+}
+
+}  // namespace
+
+std::string CalibrationResult::brief_report() const {
+  const IdentificationResult& id = identification;
+  const std::size_t updates = id.iterations.empty() ? 0 : id.iterations.size() - 1;
+  return fmt::format("{}: {} parameters, method {}, {} after {} iterations ({})", nominal.name, id.identified.size(),
+                     method_name(id.method), id.converged ? "converged" : "NOT converged", updates,
+                     stop_reason_name(id.stop_reason));
+}
+
+std::string CalibrationResult::full_report() const {
+  Text out;
+  const auto to = std::back_inserter(out);
+  if (registration) add_registration(out, *registration, calibration.kind);
+  fmt::format_to(to, "{}\n", brief_report());
+  fmt::format_to(to, "{:<13}{:>6} {:<7}{:>27}   {:>26}\n", "", "", "", "position (mm)", "orientation (mrad)");
+  fmt::format_to(to, "{:<13}{:>6} {:<7}{:>9} {:>8} {:>8}   {:>8} {:>8} {:>8}\n", "set", "poses", "", "mean", "max",
+                 "rms", "mean", "max", "rms");
+  add_rows(out, "calibration", calibration);
+  if (verification) add_rows(out, "verification", *verification);
+  return fmt::to_string(out);
+}
+
+std::vector<std::string> CalibrationResult::warnings() const {
+  std::vector<std::string> w;
+  if (!identification.converged)
+    w.push_back(fmt::format("not converged after {} iterations; the result is the last iterate",
+                            identification.iterations.size() - 1));
+  for (const UnidentifiableCombination& u : identification.identifiability.unidentifiable) {
+    std::string terms;
+    for (const auto& [k, weight] : u.terms)
+      terms += fmt::format("{}{:.3f} {}", terms.empty() ? "" : " ", weight, parameter_names[static_cast<std::size_t>(k)]);
+    w.push_back(fmt::format("the data does not determine the combination [{}]; it stays nominal{}", terms,
+                            u.hint.empty() ? "" : fmt::format(" ({})", u.hint)));
+  }
+  add_bad_poses(w, calibration);
+  if (verification) add_bad_poses(w, *verification);
+  return w;
+}
+
+}  // namespace poecal

@@ -1,0 +1,3 @@
+poecal_add_test(image_tests
+  SOURCES test_png.cpp
+  LIBS poecal::image GTest::gmock)
