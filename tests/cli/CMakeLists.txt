@@ -1,27 +1,27 @@
 # End-to-end tests of the `poecal` executable: each case runs the binary in a
 # fresh temporary folder and checks exit code, messages and written files.
-poecal_add_test(app_cli_tests
+poecal_add_test(cli_tests
   SOURCES test_cli.cpp test_cli_inputs.cpp cli_support.cpp
   LIBS poecal::io nlohmann_json::nlohmann_json GTest::gmock)
-target_compile_definitions(app_cli_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
-add_dependencies(app_cli_tests poecal)
+target_compile_definitions(cli_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
+add_dependencies(cli_tests poecal)
 
 # Crash-safe output (SIGKILL during demo), --force, locale, and byte-identical reruns.
-poecal_add_test(app_reliability_tests
+poecal_add_test(cli_reliability_tests
   SOURCES test_output_safety.cpp test_reproducibility.cpp test_numerical_guards.cpp cli_support.cpp
   LIBS poecal::io nlohmann_json::nlohmann_json)
-target_compile_definitions(app_reliability_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
-add_dependencies(app_reliability_tests poecal)
+target_compile_definitions(cli_reliability_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
+add_dependencies(cli_reliability_tests poecal)
 
-poecal_add_test(app_cli_urdf_tests
+poecal_add_test(cli_urdf_tests
   SOURCES test_cli_urdf.cpp test_cli_urdf_paths.cpp cli_support.cpp
   LIBS fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
-target_compile_definitions(app_cli_urdf_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
-add_dependencies(app_cli_urdf_tests poecal)
+target_compile_definitions(cli_urdf_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
+add_dependencies(cli_urdf_tests poecal)
 
 # `poecal compare`: files, agreement with simulate + calibrate, reruns, bad input.
-poecal_add_test(app_compare_tests
+poecal_add_test(cli_compare_tests
   SOURCES test_compare.cpp cli_support.cpp
   LIBS fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
-target_compile_definitions(app_compare_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
-add_dependencies(app_compare_tests poecal)
+target_compile_definitions(cli_compare_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
+add_dependencies(cli_compare_tests poecal)
