@@ -1,9 +1,11 @@
 # poecal::core: Lie group, robot models (POE, DH/MDH, built-in robots),
 # auxiliary frames, the minimal model and its identification Jacobian,
+# Jacobian checks by central differences,
 # measurement data, rigid bodies, joint limits, seeded random numbers.
 add_library(poecal_core
   src/auxiliary_frames.cpp
   src/builtin_robots.cpp
+  src/jacobian_check.cpp
   src/joint_limits.cpp
   src/measurement.cpp
   src/minimal_model.cpp

@@ -113,15 +113,16 @@ SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q,
   const int o = offset_[static_cast<std::size_t>(dof())];
   const Vec3 phi = eta.segment<3>(o);
   const Vec3 t = eta.segment<3>(o + 3);
+  Mat3 Jl;
+  const Mat3 R = exp_so3(phi, WithJacobian ? &Jl : nullptr);
   if constexpr (WithJacobian) {
-    const Mat3 Jl = left_jacobian_so3(phi);
     for (int k = 0; k < 3; ++k) {
       const Vec3 j = Jl.col(k);
       J->col(o + k) = Ad_apply(T, twist(j, t.cross(j)));
       J->col(o + 3 + k) << Vec3::Zero(), T.R.col(k);
     }
   }
-  return T * SE3{exp_so3(phi), t};
+  return T * SE3{R, t};
 }
 
 SE3 MinimalModel::forward_kinematics(const Eigen::Ref<const Eigen::VectorXd>& q,

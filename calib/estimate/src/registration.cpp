@@ -147,12 +147,13 @@ PoseTerm pose_term(const Registration& reg, const SE3& B, const SE3& measured, b
     return t;
   }
   const SE3 P = reg.base * B * reg.tool;
-  const Vec3 e = log_so3(measured.R * P.R.transpose());
+  Mat3 Jr_inv;  // d e / d d at d = 0 for e = log(R_measured P.R^T exp(hat(d))): Jr(e)^-1
+  const Vec3 e = log_so3(measured.R * P.R.transpose(), &Jr_inv);
   t.r << measured.p - P.p, kRegistrationLever * e;
   Mat6 D = Mat6::Zero();  // d r / d eps, eps the left perturbation of P
   D.block<3, 3>(0, 0) = hat(P.p);
   D.block<3, 3>(0, 3) = -Mat3::Identity();
-  D.block<3, 3>(3, 0) = -kRegistrationLever * left_jacobian_so3_inverse(-e);
+  D.block<3, 3>(3, 0) = -kRegistrationLever * Jr_inv;  // P.R^T exp(-hat(eps)): d = -eps
   t.J.leftCols<6>() = D;
   t.J.rightCols<6>() = D * Ad(P);  // eps = dx + Ad(P) dy
   return t;

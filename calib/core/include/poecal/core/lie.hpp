@@ -1,5 +1,7 @@
-// SO(3) and SE(3): hat, vee, exp, log, adjoints and left Jacobians.
-// Twist coordinates put rotation first, xi = [w; v] (METHOD.md, Notation).
+// SO(3) and SE(3), the geometry of the kinematics: hat, vee, exp and log (exp
+// gives its left Jacobian, log_so3 its right-perturbation Jacobian, as optional
+// outputs), adjoints. Twist coordinates put rotation first, xi = [w; v]
+// (METHOD.md, Notation).
 #pragma once
 
 #include <Eigen/Core>
@@ -98,22 +100,26 @@ struct RotationCoefficients {
   }
 };
 
-/// exp(hat(phi)) = I + A W + B W^2 (Rodrigues).
-inline Mat3 exp_so3(const Vec3& phi) {
+namespace detail {
+/// Jl(phi) = I + B W + C W^2, W = hat(phi), from the coefficients of t = |phi|.
+inline Mat3 so3_left_jacobian(const RotationCoefficients& c, const Mat3& W) {
+  return Mat3::Identity() + c.B * W + c.C * W * W;
+}
+}  // namespace detail
+
+/// exp(hat(phi)) = I + A W + B W^2 (Rodrigues), W = hat(phi).
+/// J_left, if given, receives the SO(3) left Jacobian Jl(phi) = I + B W + C W^2,
+/// the derivative of exp in phi under left perturbation:
+/// exp(hat(phi + e)) = exp(hat(Jl(phi) e)) exp(hat(phi)) to first order in e.
+inline Mat3 exp_so3(const Vec3& phi, Mat3* J_left = nullptr) {
   const RotationCoefficients c(phi.norm());
   const Mat3 W = hat(phi);
+  if (J_left) *J_left = detail::so3_left_jacobian(c, W);
   return Mat3::Identity() + c.A * W + c.B * W * W;
 }
 
-/// SO(3) left Jacobian Jl(phi) = I + B W + C W^2, so that
-/// exp(hat(phi + e)) exp(-hat(phi)) = exp(hat(Jl(phi) e)) to first order.
-inline Mat3 left_jacobian_so3(const Vec3& phi) {
-  const RotationCoefficients c(phi.norm());
-  const Mat3 W = hat(phi);
-  return Mat3::Identity() + c.B * W + c.C * W * W;
-}
-
-/// Jl(phi)^-1 = I - W/2 + D W^2, D = (1 - (t/2) cot(t/2)) / t^2 -> 1/12.
+/// Jl(phi)^-1 = I - W/2 + D W^2, W = hat(phi), D = (1 - (t/2) cot(t/2)) / t^2 -> 1/12,
+/// t = |phi|: the inverse of the left Jacobian exp_so3 gives.
 inline Mat3 left_jacobian_so3_inverse(const Vec3& phi) {
   const double t = phi.norm();
   const double t2 = t * t;
@@ -123,9 +129,10 @@ inline Mat3 left_jacobian_so3_inverse(const Vec3& phi) {
   return Mat3::Identity() - 0.5 * W + D * W * W;
 }
 
+namespace detail {
 /// log of a rotation: the angle is atan2(|u|, (tr R - 1)/2), u = vee(R - R^T)/2,
 /// with the axis taken from the symmetric part of R near a half turn.
-inline Vec3 log_so3(const Mat3& R) {
+inline Vec3 rotation_log(const Mat3& R) {
   const Vec3 u = vee(R);
   const double s = u.norm();
   const double c = 0.5 * (R.trace() - 1);
@@ -140,13 +147,68 @@ inline Vec3 log_so3(const Mat3& R) {
   if (w.dot(u) < 0) w = -w;
   return t * w.normalized();
 }
+}  // namespace detail
 
-/// exp(hat(xi)) for any twist coordinates: R = exp(hat(w)), p = Jl_SO3(w) v.
-inline SE3 exp_se3(const Vec6& xi) {
+/// w = log(R), the rotation vector with exp(hat(w)) = R and |w| <= pi (angle
+/// atan2(|u|, (tr R - 1)/2), u = vee(R - R^T)/2; axis from R + R^T near a half turn).
+/// J_right_inverse, if given, receives Jr(w)^-1 = Jl(-w)^-1 = I + W/2 + D W^2
+/// (W = hat(w), D as in left_jacobian_so3_inverse), the derivative of log under
+/// right perturbation of R: log(R exp(hat(e))) = w + Jr(w)^-1 e to first order in e.
+inline Vec3 log_so3(const Mat3& R, Mat3* J_right_inverse = nullptr) {
+  const Vec3 w = detail::rotation_log(R);
+  if (J_right_inverse) *J_right_inverse = left_jacobian_so3_inverse(-w);
+  return w;
+}
+
+namespace detail {
+/// The SE(3) left Jacobian [[Jl_SO3, 0], [Q, Jl_SO3]] of xi = [w; v], from the
+/// coefficients of t = |w|, W = hat(w) and V = hat(v) (see exp_se3).
+inline Mat6 se3_left_jacobian(const RotationCoefficients& rc, const Mat3& W, const Mat3& V, double t) {
+  const double t2 = t * t;
+  // Barfoot's coefficients: c1 = (t - sin t)/t^3, c2 = (t^2 + 2 cos t - 2)/(2 t^4),
+  // c3 = (2 t - 3 sin t + t cos t)/(2 t^5).
+  const double c1 = rc.C;
+  double c2, c3;
+  if (t < kSeriesAngle) {
+    constexpr double s2[] = {1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
+                             -1.0 / 87178291200};
+    constexpr double s3[] = {1.0 / 120, -2.0 / 5040, 3.0 / 362880, -4.0 / 39916800,
+                             5.0 / 6227020800, -6.0 / 1307674368000};
+    c2 = horner(s2, t2);
+    c3 = horner(s3, t2);
+  } else {
+    const double s = std::sin(t), c = std::cos(t);
+    c2 = (t2 + 2 * c - 2) / (2 * t2 * t2);
+    c3 = (2 * t - 3 * s + t * c) / (2 * t2 * t2 * t);
+  }
+  const Mat3 WV = W * V, VW = V * W, WVW = WV * W, WW = W * W;
+  const Mat3 Q = 0.5 * V + c1 * (WV + VW + WVW) + c2 * (WW * V + VW * W - 3 * WVW) +
+                 c3 * (WVW * W + W * WVW);
+  Mat6 J;
+  const Mat3 Jr = so3_left_jacobian(rc, W);
+  J.topLeftCorner<3, 3>() = Jr;
+  J.topRightCorner<3, 3>().setZero();
+  J.bottomLeftCorner<3, 3>() = Q;
+  J.bottomRightCorner<3, 3>() = Jr;
+  return J;
+}
+}  // namespace detail
+
+/// exp(hat(xi)) for any twist coordinates xi = [w; v]: R = exp(hat(w)) = I + A W + B W^2,
+/// p = Jl_SO3(w) v = (I + B W + C W^2) v, W = hat(w).
+/// J_left, if given, receives the SE(3) left Jacobian, the derivative of exp under
+/// left perturbation: exp(hat(xi + e)) = exp(hat(Jl(xi) e)) exp(hat(xi)) to first
+/// order in e. Jl(xi) = sum_k ad(xi)^k / (k+1)! = [[Jl_SO3(w), 0], [Q, Jl_SO3(w)]] with
+/// Barfoot's closed form (rotation-first ordering), V = hat(v):
+/// Q = V/2 + c1 (W V + V W + W V W) + c2 (W^2 V + V W^2 - 3 W V W) + c3 (W V W^2 + W^2 V W),
+/// c1 = (t - sin t)/t^3, c2 = (t^2 + 2 cos t - 2)/(2 t^4), c3 = (2 t - 3 sin t + t cos t)/(2 t^5),
+/// t = |w|, from their series below kSeriesAngle.
+inline SE3 exp_se3(const Vec6& xi, Mat6* J_left = nullptr) {
   const Vec3 w = xi.head<3>();
   const RotationCoefficients c(w.norm());
   const Mat3 W = hat(w);
   const Mat3 W2 = W * W;
+  if (J_left) *J_left = detail::se3_left_jacobian(c, W, hat(Vec3(xi.tail<3>())), w.norm());
   return {Mat3::Identity() + c.A * W + c.B * W2,
           (Mat3::Identity() + c.B * W + c.C * W2) * xi.tail<3>()};
 }
@@ -188,43 +250,6 @@ inline Mat6 ad(const Vec6& xi) {
   m.bottomLeftCorner<3, 3>() = hat(Vec3(xi.tail<3>()));
   m.bottomRightCorner<3, 3>() = W;
   return m;
-}
-
-/// SE(3) left Jacobian Jl(xi) = sum_k ad(xi)^k / (k+1)! = [[Jl_SO3, 0], [Q, Jl_SO3]]
-/// (Barfoot's closed form for Q, rotation-first ordering), so that
-/// exp(hat(xi + e)) exp(-hat(xi)) = exp(hat(Jl(xi) e)) to first order.
-inline Mat6 left_jacobian_se3(const Vec6& xi) {
-  const Vec3 w = xi.head<3>();
-  const double t = w.norm();
-  const double t2 = t * t;
-  const Mat3 W = hat(w);
-  const Mat3 V = hat(Vec3(xi.tail<3>()));
-  // Barfoot's coefficients: c1 = (t - sin t)/t^3, c2 = (t^2 + 2 cos t - 2)/(2 t^4),
-  // c3 = (2 t - 3 sin t + t cos t)/(2 t^5).
-  const double c1 = RotationCoefficients(t).C;
-  double c2, c3;
-  if (t < kSeriesAngle) {
-    constexpr double s2[] = {1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
-                             -1.0 / 87178291200};
-    constexpr double s3[] = {1.0 / 120, -2.0 / 5040, 3.0 / 362880, -4.0 / 39916800,
-                             5.0 / 6227020800, -6.0 / 1307674368000};
-    c2 = detail::horner(s2, t2);
-    c3 = detail::horner(s3, t2);
-  } else {
-    const double s = std::sin(t), c = std::cos(t);
-    c2 = (t2 + 2 * c - 2) / (2 * t2 * t2);
-    c3 = (2 * t - 3 * s + t * c) / (2 * t2 * t2 * t);
-  }
-  const Mat3 WV = W * V, VW = V * W, WVW = WV * W, WW = W * W;
-  const Mat3 Q = 0.5 * V + c1 * (WV + VW + WVW) + c2 * (WW * V + VW * W - 3 * WVW) +
-                 c3 * (WVW * W + W * WVW);
-  Mat6 J;
-  const Mat3 Jr = left_jacobian_so3(w);
-  J.topLeftCorner<3, 3>() = Jr;
-  J.topRightCorner<3, 3>().setZero();
-  J.bottomLeftCorner<3, 3>() = Q;
-  J.bottomRightCorner<3, 3>() = Jr;
-  return J;
 }
 
 /// Rotation from a unit quaternion (w, x, y, z).
