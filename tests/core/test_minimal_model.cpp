@@ -1,6 +1,7 @@
 // Auxiliary frames, minimal parameters, actual kinematics and the
 // identification Jacobian (METHOD.md).
 #include "poecal/core/auxiliary_frames.hpp"
+#include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/least_squares.hpp"
 #include "poecal/core/minimal_model.hpp"
 
@@ -12,8 +13,6 @@ namespace poecal {
 namespace {
 
 using test::builtin;
-using test::kDiffStep;
-using test::kDiffTolerance;
 
 Vec6 zeta(JointType type) {
   Vec6 z = Vec6::Zero();
@@ -96,7 +95,7 @@ TEST_P(EveryRobot, ActualModelEqualsMinimalKinematics) {
 }
 
 TEST_P(EveryRobot, IdentificationJacobianAgainstCentralDifferences) {
-  // J e_k = d/dh vee(log(f^a(eta + h e_k) f^a(eta)^-1)) at h = 0.
+  // f^a(eta + d) = exp(hat(J d)) f^a(eta) to first order: the checker's left form.
   const Model nominal = builtin(GetParam());
   const MinimalModel m(nominal);
   Random rng(3);
@@ -107,16 +106,11 @@ TEST_P(EveryRobot, IdentificationJacobianAgainstCentralDifferences) {
     const SE3 f = m.identification_jacobian(q, eta, J);
     // The same product in another order of operations: rounding of a few eps on a 2 m arm.
     EXPECT_LT(test::pose_distance(f, m.forward_kinematics(q, eta)), 20 * test::kEps);
-    const SE3 f_inv = f.inverse();
-    for (int k = 0; k < m.parameter_count(); ++k) {
-      Eigen::VectorXd plus = eta, minus = eta;
-      plus[k] += kDiffStep;
-      minus[k] -= kDiffStep;
-      const Vec6 d = (log_se3(m.forward_kinematics(q, plus) * f_inv) - log_se3(m.forward_kinematics(q, minus) * f_inv)) /
-                     (2 * kDiffStep);
-      EXPECT_LT((d - J.col(k)).norm(), kDiffTolerance * std::max(1.0, J.col(k).norm()))
-          << GetParam() << " " << m.parameter_label(k);
-    }
+    const JacobianCheck c =
+        check_pose_jacobian([&](const Eigen::VectorXd& e) { return m.forward_kinematics(q, e); }, eta, J);
+    // |J e_k - N e_k| < tolerance max(1, |J e_k|) in every column.
+    EXPECT_LT(c.max_relative_error, kCentralDifferenceTolerance)
+        << GetParam() << " " << m.parameter_label(static_cast<int>(c.worst_relative_column)) << ": " << c.summary();
   }
 }
 

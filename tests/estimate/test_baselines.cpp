@@ -4,6 +4,7 @@
 
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 
@@ -49,16 +50,16 @@ TEST_P(BaselineJacobian, MatchesCentralDifferencesOfItsUpdate) {
     PoseJacobian J(6, n);
     const SE3 f = m->jacobian(q, J);
     PoseJacobian scratch(6, n);
-    for (int k = 0; k < n; ++k) {
-      Vec6 side[2];
-      for (int s = 0; s < 2; ++s) {
-        std::unique_ptr<detail::BaselineModel> moved = m->clone();
-        moved->update(Eigen::VectorXd::Unit(n, k) * (s == 0 ? test::kDiffStep : -test::kDiffStep));
-        side[s] = log_se3(moved->jacobian(q, scratch) * f.inverse());
-      }
-      const Vec6 numeric = (side[0] - side[1]) / (2 * test::kDiffStep);
-      EXPECT_LT((J.col(k) - numeric).norm(), test::kDiffTolerance) << "column " << k;
-    }
+    // The pose after the update d: f(d) = exp(hat(J d)) f(0) to first order.
+    const auto updated = [&](const Eigen::VectorXd& step) {
+      std::unique_ptr<detail::BaselineModel> moved = m->clone();
+      moved->update(step);
+      return moved->jacobian(q, scratch);
+    };
+    const JacobianCheck c = check_pose_jacobian(updated, Eigen::VectorXd::Zero(n), J);
+    EXPECT_LT(c.max_absolute_error, kCentralDifferenceTolerance) << c.summary();
+    // The update by zero is the model itself, to the rounding of a 3 m arm.
+    EXPECT_LT(test::pose_distance(updated(Eigen::VectorXd::Zero(n)), f), 100 * test::kEps);
   }
 }
 

@@ -1,6 +1,7 @@
 // Compensation: damped least-squares Newton on a calibrated model reaches
 // random reachable targets to 1e-9 m and 1e-9 rad, and names the rest.
 #include "poecal/estimate/inverse_kinematics.hpp"
+#include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/simulation.hpp"
 
 #include "test_support.hpp"
@@ -65,17 +66,16 @@ TEST(InverseKinematics, ToolJacobianMatchesCentralDifferences) {
   const Eigen::VectorXd q = test::random_joint_vector(model, rng);
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, model.dof());
   const SE3 f = ik.tool_jacobian(q, J);
-  for (int i = 0; i < model.dof(); ++i) {
-    Eigen::VectorXd qp = q, qm = q;
-    qp[i] += test::kDiffStep;
-    qm[i] -= test::kDiffStep;
-    const SE3 fp = forward_kinematics(model, qp), fm = forward_kinematics(model, qm);
+  // Column i: [w; dp/dq_i], the rotation's left derivative and the position's.
+  const auto minus = [](const SE3& a, const SE3& b) {
     Vec6 d;
-    d.head<3>() = log_so3(fp.R * fm.R.transpose());
-    d.tail<3>() = fp.p - fm.p;
-    d /= 2 * test::kDiffStep;
-    EXPECT_LT((J.col(i) - d).norm(), test::kDiffTolerance * (1 + f.p.norm())) << "joint " << i + 1;
-  }
+    d << log_so3(a.R * b.R.transpose()), a.p - b.p;
+    return d;
+  };
+  const auto fk = [&model](const Eigen::VectorXd& x) { return forward_kinematics(model, x); };
+  const JacobianCheck c = check_jacobian_with(fk, q, J, minus);
+  EXPECT_LT(c.max_absolute_error, kCentralDifferenceTolerance * (1 + f.p.norm()))
+      << "joint " << c.worst_absolute_column + 1 << ": " << c.summary();
 }
 
 TEST(InverseKinematics, FarTargetIsUnreachable) {

@@ -5,6 +5,7 @@
 
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/pipeline/option_values.hpp"
 #include "test_support.hpp"
@@ -73,14 +74,12 @@ INSTANTIATE_TEST_SUITE_P(AllKinds, RegistrationKinds,
                          ::testing::Values(MeasurementKind::pose, MeasurementKind::smr3, MeasurementKind::point),
                          [](const auto& info) { return std::string(kind_name(info.param)); });
 
-/// The cost after perturbing the base on the left and the tool on the right
-/// (point data: the tool point) along coordinate `i`.
-double perturbed_cost(const Model& nominal, const MeasurementSet& data, Registration r, int i, double h) {
-  Vec6 d = Vec6::Zero();
-  d[i % 6] = h;
-  if (i < 6) r.base = exp_se3(d) * r.base;
-  else if (data.kind == MeasurementKind::point) r.tool.p[i - 6] += h;
-  else r.tool = r.tool * exp_se3(d);
+/// The cost after perturbing the base on the left by d[0..5] and the tool on
+/// the right by d[6..11] (point data: moving the tool point by d[6..8]).
+double perturbed_cost(const Model& nominal, const MeasurementSet& data, Registration r, const Eigen::VectorXd& d) {
+  r.base = exp_se3(Vec6(d.head<6>())) * r.base;
+  if (data.kind == MeasurementKind::point) r.tool.p += d.segment<3>(6);
+  else r.tool = r.tool * exp_se3(Vec6(d.tail<6>()));
   return registration_cost(nominal, data, r);
 }
 
@@ -97,11 +96,12 @@ TEST_P(RegistrationKinds, NoisyResultIsAStationaryPointOfTheCost) {
   // difference of the gradient errs by O(poses h^2) too: 4e-8 at h = 1e-5,
   // while the gradient at a point 1e-6 off the minimum is about 1e-4.
   constexpr double h = 1e-5, tolerance = 1e-6;
-  for (int i = 0; i < n; ++i) {
-    const double gradient = (perturbed_cost(nominal, data, r, i, h) - perturbed_cost(nominal, data, r, i, -h)) / (2 * h);
-    EXPECT_LT(std::abs(gradient), tolerance) << "coordinate " << i << ", cost " << cost;
-    EXPECT_GT(perturbed_cost(nominal, data, r, i, 1e-4), cost) << "coordinate " << i;
-  }
+  const auto f = [&](const Eigen::VectorXd& d) { return perturbed_cost(nominal, data, r, d); };
+  // The gradient is zero: the checker's error is |dC/dd_i|.
+  const JacobianCheck c = check_jacobian(f, Eigen::VectorXd::Zero(n), Eigen::RowVectorXd::Zero(n), h);
+  EXPECT_LT(c.max_absolute_error, tolerance) << "cost " << cost << ": " << c.summary();
+  for (int i = 0; i < n; ++i)
+    EXPECT_GT(perturbed_cost(nominal, data, r, Eigen::VectorXd::Unit(n, i) * 1e-4), cost) << "coordinate " << i;
 }
 
 TEST(Registration, PosesThatAreAllTheSameDetermineNothing) {

@@ -3,6 +3,7 @@
 // central differences, and smr3 as the case k = 3.
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/core/jacobian_check.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/rigid_body.hpp"
 #include "poecal/estimate/simulation.hpp"
@@ -203,21 +204,26 @@ TEST(RigidBody, PointsRowsMatchCentralDifferences) {
     const auto rows = static_cast<Eigen::Index>(3 * c.size() * data.size());
     Eigen::MatrixXd A(rows, n);
     Eigen::VectorXd y(rows);
-    const double h = test::kDiffStep;
+    const std::vector<int>& active = pass.active();
+    Eigen::VectorXd x(n);  // the active parameters
+    for (Eigen::Index j = 0; j < n; ++j) x[j] = eta[active[static_cast<std::size_t>(j)]];
+    const auto m = static_cast<Eigen::Index>(3 * c.size());
     for (std::size_t k = 0; k < data.size(); ++k) {
       const auto q = data.joints.col(static_cast<Eigen::Index>(k));
+      // The body's points f(q; eta) c_i, stacked, as a function of the active parameters.
+      const auto points = [&](const Eigen::VectorXd& active_eta) {
+        Eigen::VectorXd e = eta;
+        for (Eigen::Index j = 0; j < n; ++j) e[active[static_cast<std::size_t>(j)]] = active_eta[j];
+        const SE3 g = model.forward_kinematics(q, e);
+        Eigen::VectorXd p(m);
+        for (std::size_t i = 0; i < c.size(); ++i) p.segment<3>(static_cast<Eigen::Index>(3 * i)) = g * c[i];
+        return p;
+      };
+      const auto r0 = static_cast<Eigen::Index>(k) * m;
+      A.middleRows(r0, m) = central_differences(points, x, VectorMinus{}, m);
       const SE3 f = model.forward_kinematics(q, eta);
-      for (std::size_t i = 0; i < c.size(); ++i) {
-        const auto r0 = static_cast<Eigen::Index>(3 * (k * c.size() + i));
-        y.segment<3>(r0) = data.body_points(k)[i] - f * c[i];
-        for (Eigen::Index j = 0; j < n; ++j) {
-          Eigen::VectorXd plus = eta, minus = eta;
-          plus[pass.active()[static_cast<std::size_t>(j)]] += h;
-          minus[pass.active()[static_cast<std::size_t>(j)]] -= h;
-          A.block<3, 1>(r0, j) =
-              (model.forward_kinematics(q, plus) * c[i] - model.forward_kinematics(q, minus) * c[i]) / (2 * h);
-        }
-      }
+      for (std::size_t i = 0; i < c.size(); ++i)
+        y.segment<3>(r0 + static_cast<Eigen::Index>(3 * i)) = data.body_points(k)[i] - f * c[i];
     }
     const Eigen::MatrixXd R = acc.qr().R();
     const Eigen::MatrixXd normal = R.transpose() * R, fd_normal = A.transpose() * A;

@@ -34,10 +34,8 @@ std::string input_error_message(F&& f) {
 }
 
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
-/// Central differences with step h err by h^2 (truncation) + eps/h (rounding):
-/// h = eps^(1/3) balances them at about eps^(2/3) = 4e-11 per unit of scale.
-inline const double kDiffStep = std::cbrt(kEps);
-inline const double kDiffTolerance = 1e3 * std::pow(kEps, 2.0 / 3.0);
+// Central differences: check_jacobian and its step and tolerance in
+// poecal/core/jacobian_check.hpp.
 
 inline Vec3 random_vec3(Random& rng, double scale) {
   return {rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale)};
