@@ -52,7 +52,7 @@ void add_calibrate_command(CLI::App& app, CalibrateArgs& a) {
                     "SP,SR: noise sigmas (m, rad) that fix ML's weights instead of estimating them")
       ->type_name("SP,SR");
   c->add_option("--max-iterations", o.identification.max_iterations, "Most updates of the parameters")
-      ->check(CLI::Range(1, 1000))
+      ->check(CLI::Range(1, IdentificationOptions::kMaxIterations))
       ->capture_default_str();
   c->add_option("--actual", o.actual, "The true robot as a model file (simulated data), drawn in the renders");
   c->add_flag("--no-report", a.no_report, "Do not write report.pdf and figures/*.png");

@@ -9,8 +9,6 @@ namespace poecal::cli {
 
 namespace {
 
-constexpr int kMaxTrials = 100000;
-
 const std::vector<std::pair<std::string, MeasurementKind>> kKinds{
     {"pose", MeasurementKind::pose}, {"smr3", MeasurementKind::smr3}, {"point", MeasurementKind::point}};
 
@@ -25,22 +23,22 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   add_named_option(*c, "--kind", s.kind, kKinds, "Calibration data: pose, smr3 or point")->default_str("pose");
   add_noise_option(*c, s.noise, a.noise);
   c->add_option("--poses", s.calibration_poses, "Calibration poses per trial")
-      ->check(CLI::Range(1, pipeline::kMaxStudyPoses))
+      ->check(CLI::Range(1, StudySettings::kMaxPoses))
       ->capture_default_str();
   c->add_option("--verification", s.verification_poses, "Noise-free verification poses per trial")
-      ->check(CLI::Range(1, pipeline::kMaxStudyPoses))
+      ->check(CLI::Range(1, StudySettings::kMaxPoses))
       ->capture_default_str();
-  c->add_option("--trials", s.trials, "Trials")->check(CLI::Range(1, kMaxTrials))->capture_default_str();
+  c->add_option("--trials", s.trials, "Trials")->check(CLI::Range(1, StudySettings::kMaxTrials))->capture_default_str();
   c->add_option("--methods", a.methods, "Comma-separated methods (" + pipeline::method_names() +
                                             "); default: all that can handle the data kind");
   c->add_option("--seed", s.seed, "Seed of the study: each trial's robot, poses and noise derive from it and the "
                                   "trial's index")
       ->capture_default_str();
   c->add_option("--threads", s.threads, "Worker threads (0: one per core); the results do not depend on it")
-      ->check(CLI::Range(0, 256))
+      ->check(CLI::Range(0, StudySettings::kMaxThreads))
       ->capture_default_str();
   c->add_option("--max-iterations", s.max_iterations, "Most updates of the parameters per calibration")
-      ->check(CLI::Range(1, 1000))
+      ->check(CLI::Range(1, IdentificationOptions::kMaxIterations))
       ->capture_default_str();
   c->add_option("--out", a.options.out, "Output folder")->capture_default_str();
   c->add_flag("--force", a.options.force, std::string(kForceHelp));

@@ -15,6 +15,7 @@
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
 #include "poecal/pipeline/result_record.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -3,6 +3,7 @@
 #include "poecal/estimate/inverse_kinematics.hpp"
 #include "poecal/estimate/pose_plan.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <benchmark/benchmark.h>
 

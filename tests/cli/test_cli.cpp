@@ -9,6 +9,7 @@
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include "cli_support.hpp"
 

@@ -4,6 +4,7 @@
 #include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/least_squares.hpp"
 #include "poecal/core/minimal_model.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include "test_support.hpp"
 

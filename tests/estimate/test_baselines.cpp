@@ -7,6 +7,7 @@
 #include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include "test_support.hpp"
 

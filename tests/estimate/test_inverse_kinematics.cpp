@@ -3,6 +3,7 @@
 #include "poecal/estimate/inverse_kinematics.hpp"
 #include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include "test_support.hpp"
 

@@ -8,6 +8,7 @@
 #include "poecal/core/jacobian_check.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/pipeline/option_values.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>

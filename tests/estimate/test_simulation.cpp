@@ -3,6 +3,7 @@
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistics.hpp"
 #include "poecal/pipeline/option_values.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include "test_support.hpp"
 

@@ -5,6 +5,7 @@
 #include "poecal/core/error.hpp"
 #include "poecal/core/lie.hpp"
 #include "poecal/core/model.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -7,6 +7,7 @@
 #include "poecal/estimate/registration.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/urdf_model.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>

@@ -5,6 +5,7 @@
 
 #include "poecal/core/error.hpp"
 #include "poecal/io/model_file.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>

@@ -19,7 +19,7 @@ void check_poses(const StudySettings& s, const Model& nominal) {
   if (s.calibration_poses < fewest)
     throw UsageError(fmt::format("--poses: {} poses of {} data cannot determine the {} parameters of {}; expected {} to {}",
                                  s.calibration_poses, kind_name(s.kind), MinimalModel(nominal).parameter_count(),
-                                 nominal.name, fewest, kMaxStudyPoses));
+                                 nominal.name, fewest, StudySettings::kMaxPoses));
 }
 
 }  // namespace

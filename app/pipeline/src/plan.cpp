@@ -5,6 +5,7 @@
 #include "poecal/io/input_guard.hpp"
 #include "poecal/io/measurement_csv.hpp"
 #include "poecal/io/output_folder.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,7 @@
 #include "poecal/core/minimal_model.hpp"
 
 #include "poecal/core/auxiliary_frames.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <fmt/format.h>
 

@@ -100,19 +100,4 @@ Model model_from_dh(std::string name, const DhTable& table) {
   return model;
 }
 
-SE3 joint_exp(const Joint& joint, double q) {
-  if (joint.type == JointType::prismatic) return {Mat3::Identity(), joint.twist.tail<3>() * q};
-  // Rotation about the unit axis w through p: (R, (I - R) p).
-  const Vec3 w = joint.twist.head<3>();
-  const Vec3 p = joint_axis_point(joint);
-  const Mat3 R = Eigen::AngleAxisd(q, w).toRotationMatrix();
-  return {R, p - R * p};
-}
-
-SE3 forward_kinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
-  SE3 g;
-  for (int i = 0; i < model.dof(); ++i) g = g * joint_exp(model.joints[static_cast<std::size_t>(i)], q[i]);
-  return g * model.home;
-}
-
 }  // namespace poecal

@@ -1,6 +1,7 @@
 #include "baseline_models.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <fmt/format.h>
 

@@ -15,6 +15,7 @@ std::array<Vec3, 3> smr_layout(const MeasurementSet& data) {
 
 IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
                               const IdentificationOptions& options) {
+  options.validate();
   detail::Identifier identifier(model, data, options);
   if (!is_baseline(options.method)) return identifier.run();
   identifier.check();

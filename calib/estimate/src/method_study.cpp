@@ -142,6 +142,7 @@ int thread_count(const StudySettings& s) {
 }  // namespace
 
 MethodStudy run_method_study(const Model& nominal, const StudySettings& settings, const StudyProgress& progress) {
+  settings.validate();
   MethodStudy study;
   study.robot = nominal.name;
   study.settings = settings;

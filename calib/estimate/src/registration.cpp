@@ -1,6 +1,7 @@
 #include "poecal/estimate/registration.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

@@ -1,6 +1,7 @@
 #include "poecal/estimate/simulation.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>

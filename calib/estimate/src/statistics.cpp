@@ -1,4 +1,5 @@
 #include "poecal/estimate/statistics.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>

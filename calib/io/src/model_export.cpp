@@ -4,6 +4,7 @@
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/urdf_export.hpp"
+#include "poecal/core/kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>

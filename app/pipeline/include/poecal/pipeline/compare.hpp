@@ -12,9 +12,6 @@
 
 namespace poecal::pipeline {
 
-/// The most calibration or verification poses a trial may ask for.
-inline constexpr int kMaxStudyPoses = 100000;
-
 struct CompareOptions {
   RobotSource robot{"kr500", {}};
   StudySettings settings;  // the paper's Calibration II on pose data, 100 trials, every method

@@ -97,12 +97,6 @@ struct Model {
 /// or of frame i (modified) at q = 0, in {S}; f(0) is the chain at q = 0.
 Model model_from_dh(std::string name, const DhTable& table);
 
-/// f(q) = prod exp(hat(xi_i) q_i) f(0) (METHOD.md, Nominal model).
-SE3 forward_kinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
-
-/// exp(hat(xi) q) for a joint twist: unit rotation axis (revolute) or w = 0 (prismatic).
-SE3 joint_exp(const Joint& joint, double q);
-
 /// The built-in robots of DESIGN.md: "ur5", "kr500", "scara".
 const std::vector<std::string>& builtin_robot_names();
 std::optional<Model> builtin_robot(std::string_view name);

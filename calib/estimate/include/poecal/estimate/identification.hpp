@@ -38,6 +38,13 @@ struct IdentificationOptions {
   /// Levenberg-Marquardt: damp any step that would raise the cost (off only to
   /// show what plain Gauss-Newton does).
   bool damping = true;
+
+  /// The most updates anyone may ask for (the command line's bound too).
+  static constexpr int kMaxIterations = 1000;
+  /// UsageError naming the member unless max_iterations is 1..kMaxIterations,
+  /// the tolerances are positive and finite and a given sigma's position is
+  /// positive (its orientation may be 0 for point data); identify() checks.
+  void validate() const;
 };
 
 /// RMS errors of the calibration set at one iterate (index 0 = nominal).

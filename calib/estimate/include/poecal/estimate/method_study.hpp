@@ -32,6 +32,14 @@ struct StudySettings {
   std::uint64_t seed = 1;
   int threads = 0;  // 0: one per core
   int max_iterations = 20;
+
+  static constexpr int kMaxTrials = 100000;
+  static constexpr int kMaxPoses = 100000;  // per set
+  static constexpr int kMaxThreads = 256;
+  /// UsageError naming the member unless every count is in its range (trials
+  /// 1..kMaxTrials, poses 1..kMaxPoses, threads 0..kMaxThreads, iterations as
+  /// IdentificationOptions); run_method_study() checks.
+  void validate() const;
 };
 
 /// Why `method` cannot calibrate `kind` data of `nominal`, or nothing if it can.
