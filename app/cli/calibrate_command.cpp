@@ -41,12 +41,14 @@ void add_calibrate_command(CLI::App& app, CalibrateArgs& a) {
   CLI::App* c = app.add_subcommand("calibrate", "Identify the robot's minimal parameters from measurements; "
                                                 "write result.json and calibrated.json");
   add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
-  c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3, point or points)")->required();
+  c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3, point or points)")
+      ->required();
   c->add_option("--verification", o.verification, "Measurement CSV to verify the result on");
-  add_named_option(*c, "--method", o.identification.method, method_values(),
-                   "ml (maximum likelihood), mim (the paper's modified method), tim, robust (ML with Huber weights), or "
-                   "a baseline: cm2 (adjoint error model), cm3 / cm4 (local POE with / without redundancy), dh (DH with "
-                   "Hayati's beta)")
+  add_named_option(
+      *c, "--method", o.identification.method, method_values(),
+      "ml (maximum likelihood), mim (the paper's modified method), tim, robust (ML with Huber weights), or "
+      "a baseline: cm2 (adjoint error model), cm3 / cm4 (local POE with / without redundancy), dh (DH with "
+      "Hayati's beta)")
       ->default_str("ml");
   add_parsed_option(*c, "--sigma", o.identification.sigma, pipeline::parse_sigma,
                     "SP,SR: noise sigmas (m, rad) that fix ML's weights instead of estimating them")

@@ -54,7 +54,7 @@ struct ReportArgs {
 struct CompareArgs {
   RobotArgs robot{"kr500", {}, {}, {}, false};
   pipeline::CompareOptions options;
-  std::string methods;  // comma-separated; empty: all
+  std::string methods;                       // comma-separated; empty: all
   std::string noise = "gauss:0.0005,0.005";  // the paper's Calibration II, as given
   bool no_report = false;
 };

@@ -9,8 +9,9 @@ namespace poecal::cli {
 
 namespace {
 
-const std::vector<std::pair<std::string, MeasurementKind>> kKinds{
-    {"pose", MeasurementKind::pose}, {"smr3", MeasurementKind::smr3}, {"point", MeasurementKind::point}};
+const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
+                                                                  {"smr3", MeasurementKind::smr3},
+                                                                  {"point", MeasurementKind::point}};
 
 }  // namespace
 
@@ -19,7 +20,8 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   CLI::App* c = app.add_subcommand(
       "compare", "Compare the identification methods in a Monte Carlo study of simulated calibrations (each trial "
                  "its own actual robot and noise); write compare.json, compare.pdf and figures/*.png");
-  add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->capture_default_str();
+  add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")
+      ->capture_default_str();
   add_named_option(*c, "--kind", s.kind, kKinds, "Calibration data: pose, smr3 or point")->default_str("pose");
   add_noise_option(*c, s.noise, a.noise);
   c->add_option("--poses", s.calibration_poses, "Calibration poses per trial")
@@ -29,10 +31,12 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
       ->check(CLI::Range(1, StudySettings::kMaxPoses))
       ->capture_default_str();
   c->add_option("--trials", s.trials, "Trials")->check(CLI::Range(1, StudySettings::kMaxTrials))->capture_default_str();
-  c->add_option("--methods", a.methods, "Comma-separated methods (" + pipeline::method_names() +
-                                            "); default: all that can handle the data kind");
-  c->add_option("--seed", s.seed, "Seed of the study: each trial's robot, poses and noise derive from it and the "
-                                  "trial's index")
+  c->add_option("--methods", a.methods,
+                "Comma-separated methods (" + pipeline::method_names() +
+                    "); default: all that can handle the data kind");
+  c->add_option("--seed", s.seed,
+                "Seed of the study: each trial's robot, poses and noise derive from it and the "
+                "trial's index")
       ->capture_default_str();
   c->add_option("--threads", s.threads, "Worker threads (0: one per core); the results do not depend on it")
       ->check(CLI::Range(0, StudySettings::kMaxThreads))

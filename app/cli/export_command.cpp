@@ -8,15 +8,18 @@
 namespace poecal::cli {
 
 void add_export_command(CLI::App& app, ExportArgs& a) {
-  CLI::App* c = app.add_subcommand("export", "Write a model (calibrated.json) as a DH or MDH table, POE screw axes or a URDF");
+  CLI::App* c =
+      app.add_subcommand("export", "Write a model (calibrated.json) as a DH or MDH table, POE screw axes or a URDF");
   add_robot_options(*c, a.model, "Model file (calibrated.json), URDF or built-in robot", "--model,--robot")->required();
   std::vector<std::pair<std::string, ExportFormat>> formats;
-  for (std::string_view name : export_format_names()) formats.emplace_back(std::string(name), *parse_export_format(name));
-  add_named_option(*c, "--format", a.options.format, formats,
-                   "dh, mdh (nearest table; what it cannot represent is reported), poe, or urdf (joint origins and axes "
-                   "that reproduce the model's kinematics; the link and joint names of the URDF the model came from, "
-                   "else link_0 ... tool)",
-                   &a.format)
+  for (std::string_view name : export_format_names())
+    formats.emplace_back(std::string(name), *parse_export_format(name));
+  add_named_option(
+      *c, "--format", a.options.format, formats,
+      "dh, mdh (nearest table; what it cannot represent is reported), poe, or urdf (joint origins and axes "
+      "that reproduce the model's kinematics; the link and joint names of the URDF the model came from, "
+      "else link_0 ... tool)",
+      &a.format)
       ->default_str(a.format);
   c->add_option("--out", a.options.out, "File to write (JSON model, or URDF)")->required();
 }
@@ -27,11 +30,12 @@ int run_export(ExportArgs& a) {
   const pipeline::ExportRun run = pipeline::run_export(o, console_log());
   for (std::size_t i = 0; i < run.unrepresented_angle.size(); ++i)
     if (std::abs(run.unrepresented_angle[i]) > 0)
-      fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2, a.format,
-                 run.unrepresented_angle[i] * 1e3);
-  fmt::print("wrote {} model of {} to {}; loaded back, largest difference over {} configurations: {:.3g} mm, {:.3g} mrad\n",
-             a.format, run.robot, o.out, pipeline::kExportCheckConfigurations, run.residual.position * 1e3,
-             run.residual.orientation * 1e3);
+      fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2,
+                 a.format, run.unrepresented_angle[i] * 1e3);
+  fmt::print(
+      "wrote {} model of {} to {}; loaded back, largest difference over {} configurations: {:.3g} mm, {:.3g} mrad\n",
+      a.format, run.robot, o.out, pipeline::kExportCheckConfigurations, run.residual.position * 1e3,
+      run.residual.orientation * 1e3);
   return 0;
 }
 

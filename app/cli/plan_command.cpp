@@ -9,14 +9,16 @@ namespace poecal::cli {
 
 namespace {
 
-const std::vector<std::pair<std::string, MeasurementKind>> kKinds{
-    {"pose", MeasurementKind::pose}, {"smr3", MeasurementKind::smr3}, {"point", MeasurementKind::point}};
-const std::vector<std::pair<std::string, PlanCriterion>> kCriteria{
-    {"o1", PlanCriterion::o1}, {"d", PlanCriterion::d}, {"o5", PlanCriterion::o5}};
+const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
+                                                                  {"smr3", MeasurementKind::smr3},
+                                                                  {"point", MeasurementKind::point}};
+const std::vector<std::pair<std::string, PlanCriterion>> kCriteria{{"o1", PlanCriterion::o1},
+                                                                   {"d", PlanCriterion::d},
+                                                                   {"o5", PlanCriterion::o5}};
 
 void print_row(const char* name, const Observability& o, const StatisticalFloor& f) {
-  fmt::print("  {:<10} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>12.4g}", name, o.log_det, o.o1, o.o5, o.condition_number,
-             f.position_rms * 1e3);
+  fmt::print("  {:<10} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>12.4g}", name, o.log_det, o.o1, o.o5,
+             o.condition_number, f.position_rms * 1e3);
   if (f.orientation_rms) fmt::print(" {:>12.4g}", *f.orientation_rms * 1e3);
   fmt::print("\n");
 }
@@ -38,8 +40,9 @@ void add_plan_command(CLI::App& app, PlanArgs& a) {
   add_named_option(*c, "--criterion", o.plan.criterion, kCriteria,
                    "o1 (Borm and Menq), d (log det J^T J) or o5 (noise amplification)", &a.criterion)
       ->default_str(a.criterion);
-  c->add_option("--limits", o.limits, "Joint limits: CSV q1..qn with the lower limits in row 1 and the upper in row 2 "
-                                      "(default: the model's)");
+  c->add_option("--limits", o.limits,
+                "Joint limits: CSV q1..qn with the lower limits in row 1 and the upper in row 2 "
+                "(default: the model's)");
   c->add_option("--z-min", o.z_min, "Keep candidates whose tool origin is above this plane z (m, in {S})");
   add_parsed_option(*c, "--sigma", o.plan.sigma, pipeline::parse_sigma,
                     "SP,SR: noise sigmas (m, rad) that weight the rows and predict the floor")

@@ -25,7 +25,8 @@ const std::vector<std::pair<std::string, render::Layout>> kLayouts{{"overlay", r
 void add_render_command(CLI::App& app, RenderArgs& a) {
   pipeline::RenderCommandOptions& o = a.options;
   render::RenderOptions& r = o.render;
-  CLI::App* c = app.add_subcommand("render", "Draw the nominal robot, and the actual and calibrated models given, into a PNG");
+  CLI::App* c =
+      app.add_subcommand("render", "Draw the nominal robot, and the actual and calibrated models given, into a PNG");
   add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF: the nominal robot")
       ->required();
   c->add_option("--actual", o.actual, "Model file of the actual robot (e.g. simulate --write-actual)");
@@ -33,7 +34,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   add_parsed_option(*c, "--joints", o.joints, parse_joint_list,
                     "Joint values q1,...,qn (rad, m for prismatic joints); default all zero")
       ->type_name("Q1,...,QN");
-  add_named_option(*c, "--view", r.view, kViews, "iso, front, side, top or tool (close-up of the tool)")->default_str("iso");
+  add_named_option(*c, "--view", r.view, kViews, "iso, front, side, top or tool (close-up of the tool)")
+      ->default_str("iso");
   add_parsed_option(*c, "--magnify", o.magnify, pipeline::parse_magnify,
                     "Draw each model's deviation from the nominal K times larger; 'auto' makes the largest about 4% of "
                     "the robot")
@@ -53,8 +55,8 @@ int run_render(RenderArgs& a) {
   o.robot = robot_source(a.robot);
   std::tie(o.render.width, o.render.height) = a.size;
   const pipeline::RenderRun run = pipeline::run_render(o, console_log());
-  fmt::print("wrote {} ({}x{}, {} view): {}\n", o.out, o.render.width, o.render.height, render::view_name(o.render.view),
-             run.caption);
+  fmt::print("wrote {} ({}x{}, {} view): {}\n", o.out, o.render.width, o.render.height,
+             render::view_name(o.render.view), run.caption);
   return 0;
 }
 

@@ -10,7 +10,9 @@ void add_report_command(CLI::App& app, ReportArgs& a) {
   CLI::App* c = app.add_subcommand("report", "Draw report.pdf and figures/*.png from a result.json");
   c->add_option("--result", o.result, "result.json written by calibrate or demo")->required()->check(CLI::ExistingFile);
   c->add_option("--out", o.out, "Output folder")->required();
-  c->add_option("--dpi", o.report.dpi, "Resolution of the PNG figures")->check(CLI::IsMember({150, 300}))->capture_default_str();
+  c->add_option("--dpi", o.report.dpi, "Resolution of the PNG figures")
+      ->check(CLI::IsMember({150, 300}))
+      ->capture_default_str();
   c->add_flag("--svg", o.report.svg, "Also write each figure as SVG");
   c->add_flag("--force", o.force, std::string(kForceHelp));
   add_reference_option(*c, a.references);

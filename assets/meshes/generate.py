@@ -5,7 +5,7 @@ Each robot is built from its nominal DH table (DESIGN.md, Robots) at q = 0:
 joint housings are bevelled cylinders on the joint axes, links are capsules
 along the DH offsets d_i (on axis i) and a_i (the common normal), the last
 link ends in a flange whose face is the tool frame. Link i's mesh is written in
-DH frame i, which is where calib/src/builtin_robots.cpp places it.
+DH frame i, which is where calib/core/src/builtin_robots.cpp places it.
 
 Pure Python 3, no dependencies; the output is deterministic. Run it from any
 folder: python3 assets/meshes/generate.py

@@ -1,5 +1,10 @@
 # poecal::io: measurement CSV, model JSON, URDF (urdfdom, which reads the XML
 # with tinyxml), number parsing, staged output folders.
+# The URDF joint-graph check reads the XML itself, before urdfdom links the
+# joints (urdf_joint_graph.cpp): tinyxml, the library urdfdom reads it with.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POECAL_TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
 add_library(poecal_io
   src/csv_lines.cpp
   src/json_document.cpp
@@ -21,4 +26,4 @@ add_library(poecal::io ALIAS poecal_io)
 target_include_directories(poecal_io PUBLIC include PRIVATE src)
 target_link_libraries(poecal_io
   PUBLIC poecal::estimate
-  PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model poecal_warnings)
+  PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model PkgConfig::POECAL_TINYXML poecal_warnings)

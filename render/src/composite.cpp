@@ -87,7 +87,8 @@ std::vector<Rect> TileMask::rectangles() const {
 Rect bounding(std::span<const Rect> rectangles) {
   if (rectangles.empty()) return {};
   Rect b = rectangles.front();
-  for (const Rect& r : rectangles) b = {std::min(b.x0, r.x0), std::min(b.y0, r.y0), std::max(b.x1, r.x1), std::max(b.y1, r.y1)};
+  for (const Rect& r : rectangles)
+    b = {std::min(b.x0, r.x0), std::min(b.y0, r.y0), std::max(b.x1, r.x1), std::max(b.y1, r.y1)};
   return b;
 }
 
@@ -117,12 +118,13 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
   const int width = image.width, height = image.height;
   std::array<Fragment, kMaxLayers> fragments{};
   for (int y = tile.y0; y < tile.y1; ++y) {
-    std::uint32_t* row = image.pixels.data() + static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width);
+    std::uint32_t* row = image.pixels.data() +
+                         static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width);
     for (int x = tile.x0; x < tile.x1; ++x) {
       std::size_t n = 0;
       for (const LayerPixels* layer : layers) {
-        const std::size_t i =
-            static_cast<std::size_t>(y - layer->row0) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+        const std::size_t i = static_cast<std::size_t>(y - layer->row0) * static_cast<std::size_t>(width) +
+                              static_cast<std::size_t>(x);
         const std::uint8_t* rgba = layer->rgba.data() + 4 * i;
         if (rgba[3] == 0) continue;
         const Fragment f{distance(layer->depth.data()[i]), rgba};

@@ -8,8 +8,8 @@
 #include "poecal/render/renderer.hpp"
 
 #include <cstdint>
-#include <utility>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace poecal::render {

@@ -13,7 +13,7 @@ namespace poecal::render {
 
 namespace {
 
-constexpr double kTriadFraction = 0.10;   // of the robots' bounding-box diagonal
+constexpr double kTriadFraction = 0.10;  // of the robots' bounding-box diagonal
 constexpr double kMarkerFraction = 0.012;
 constexpr double kTriadOriginRadius = 0.07;  // of the triad length
 constexpr double kToolRegion = 1.25;         // tool close-up: this many triad lengths around each tool
@@ -37,18 +37,16 @@ void add_points(std::vector<Vec3>& points, const GpuMesh& mesh, const Eigen::Mat
 /// Rotations taking the arrow's +z onto x, y and z.
 const std::array<Mat3, 3>& axis_rotations() {
   static const std::array<Mat3, 3> r{Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()).toRotationMatrix(),
-                                     Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()).toRotationMatrix(),
-                                     Mat3::Identity()};
+                                     Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()).toRotationMatrix(), Mat3::Identity()};
   return r;
 }
 
-void add_triad(DrawList& list, MeshCache& meshes, const SE3& pose, double length,
-               const Eigen::Vector4f& origin_color) {
+void add_triad(DrawList& list, MeshCache& meshes, const SE3& pose, double length, const Eigen::Vector4f& origin_color) {
   static const std::array<Rgb, 3> colors{kAxisXColor, kAxisYColor, kAxisZColor};
   auto& layer = list.layers.back();
   for (int a = 0; a < 3; ++a) {
-    const Eigen::Matrix4d model = scaled(pose * SE3{axis_rotations()[static_cast<std::size_t>(a)], Vec3::Zero()},
-                                         Vec3::Constant(length));
+    const Eigen::Matrix4d model =
+        scaled(pose * SE3{axis_rotations()[static_cast<std::size_t>(a)], Vec3::Zero()}, Vec3::Constant(length));
     layer.push_back({&meshes.arrow(), model, rgba(colors[static_cast<std::size_t>(a)]), 1.0f});
     add_points(list.points, meshes.arrow(), model);
   }
@@ -126,15 +124,15 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   list.marker_radius = marker;
   list.layers.emplace_back();
   for (const RobotInstance& robot : scene.robots)
-    if (robot.tool)
-      add_triad(list, meshes, *robot.tool, triad, robot.color ? rgba(*robot.color) : kDefaultMeshColor);
+    if (robot.tool) add_triad(list, meshes, *robot.tool, triad, robot.color ? rgba(*robot.color) : kDefaultMeshColor);
   for (const Marker& m : scene.markers) {
     const Eigen::Matrix4d model = scaled(SE3{Mat3::Identity(), m.position}, Vec3::Constant(marker));
     list.layers.back().push_back({&meshes.sphere(), model, rgba(m.color), 1.0f});
     add_points(list.points, meshes.sphere(), model);
     if (m.orientation) add_triad(list, meshes, SE3{*m.orientation, m.position}, 0.8 * triad, rgba(m.color));
     for (int a = 0; a < 3; ++a)
-      for (const double s : {-kToolRegion, kToolRegion}) list.tool_points.push_back(m.position + s * triad * Vec3::Unit(a));
+      for (const double s : {-kToolRegion, kToolRegion})
+        list.tool_points.push_back(m.position + s * triad * Vec3::Unit(a));
   }
   if (list.layers.back().empty()) list.layers.pop_back();
   return list;

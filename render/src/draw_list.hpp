@@ -34,9 +34,9 @@ struct DrawItem {
 };
 
 struct DrawList {
-  std::vector<std::vector<DrawItem>> layers;  // one per robot, then one for triads and markers
-  std::vector<Vec3> points;                   // everything drawn
-  std::vector<Vec3> tool_points;              // the region of the tool close-up
+  std::vector<std::vector<DrawItem>> layers;   // one per robot, then one for triads and markers
+  std::vector<Vec3> points;                    // everything drawn
+  std::vector<Vec3> tool_points;               // the region of the tool close-up
   double triad_length = 0, marker_radius = 0;  // as drawn
 };
 

@@ -11,8 +11,8 @@ POECAL_GL_FUNCTIONS(POECAL_GL_DEFINE)
 #undef POECAL_GL_DEFINE
 
 void load_gl_functions(GlProcLookup lookup) {
-#define POECAL_GL_LOAD(type, name)                                                           \
-  name = reinterpret_cast<type>(lookup(#name));                                              \
+#define POECAL_GL_LOAD(type, name) \
+  name = reinterpret_cast<type>(lookup(#name)); \
   if (!name) throw RenderError(fmt::format("OSMesa has no OpenGL entry point {}", #name));
   POECAL_GL_FUNCTIONS(POECAL_GL_LOAD)
 #undef POECAL_GL_LOAD

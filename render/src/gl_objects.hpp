@@ -38,17 +38,39 @@ using GlTexture = GlName<&glDeleteTextures>;
 using GlFramebuffer = GlName<&glDeleteFramebuffers>;
 using GlRenderbuffer = GlName<&glDeleteRenderbuffers>;
 
-inline GlBuffer make_buffer() { GLuint id = 0; glGenBuffers(1, &id); return GlBuffer(id); }
-inline GlVertexArray make_vertex_array() { GLuint id = 0; glGenVertexArrays(1, &id); return GlVertexArray(id); }
-inline GlTexture make_texture() { GLuint id = 0; glGenTextures(1, &id); return GlTexture(id); }
-inline GlFramebuffer make_framebuffer() { GLuint id = 0; glGenFramebuffers(1, &id); return GlFramebuffer(id); }
-inline GlRenderbuffer make_renderbuffer() { GLuint id = 0; glGenRenderbuffers(1, &id); return GlRenderbuffer(id); }
+inline GlBuffer make_buffer() {
+  GLuint id = 0;
+  glGenBuffers(1, &id);
+  return GlBuffer(id);
+}
+inline GlVertexArray make_vertex_array() {
+  GLuint id = 0;
+  glGenVertexArrays(1, &id);
+  return GlVertexArray(id);
+}
+inline GlTexture make_texture() {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  return GlTexture(id);
+}
+inline GlFramebuffer make_framebuffer() {
+  GLuint id = 0;
+  glGenFramebuffers(1, &id);
+  return GlFramebuffer(id);
+}
+inline GlRenderbuffer make_renderbuffer() {
+  GLuint id = 0;
+  glGenRenderbuffers(1, &id);
+  return GlRenderbuffer(id);
+}
 
 class GlProgram {
  public:
   GlProgram() = default;
   explicit GlProgram(GLuint id) : id_(id) {}
-  ~GlProgram() { if (id_) glDeleteProgram(id_); }
+  ~GlProgram() {
+    if (id_) glDeleteProgram(id_);
+  }
   GlProgram(GlProgram&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
   GlProgram& operator=(GlProgram&& o) noexcept {
     if (this != &o) {

@@ -31,9 +31,15 @@ Eigen::Vector3d corner(const TriangleMesh& m, bool upper) {
 }  // namespace
 
 GpuMesh::GpuMesh(const TriangleMesh& mesh)
-    : vao(make_vertex_array()), vertices(make_buffer()), indices(make_buffer()),
-      index_count(static_cast<GLsizei>(mesh.indices.size())), positions(mesh.positions), lo(corner(mesh, false)), hi(corner(mesh, true)),
-      center((0.5 * (lo + hi)).homogeneous()), has_colors(mesh.has_colors),
+    : vao(make_vertex_array()),
+      vertices(make_buffer()),
+      indices(make_buffer()),
+      index_count(static_cast<GLsizei>(mesh.indices.size())),
+      positions(mesh.positions),
+      lo(corner(mesh, false)),
+      hi(corner(mesh, true)),
+      center((0.5 * (lo + hi)).homogeneous()),
+      has_colors(mesh.has_colors),
       closed_outward(winding_agrees_with_normals(mesh)) {
   std::vector<float> data;
   data.reserve(mesh.positions.size() * kFloatsPerVertex);

@@ -28,7 +28,8 @@ constexpr float kMinNormalLength = 1e-6f;
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -66,8 +67,40 @@ void repair_normals(TriangleMesh& mesh) {
         (mesh.positions[i1] - mesh.positions[i0]).cross(mesh.positions[i2] - mesh.positions[i0]);
     for (const std::uint32_t i : {i0, i1, i2}) {
       Eigen::Vector3f& n = mesh.normals[i];
-      if (!n.allFinite() || n.norm() < kMinNormalLength) n = face.norm() > 0 ? face.normalized() : Eigen::Vector3f::UnitZ();
+      if (!n.allFinite() || n.norm() < kMinNormalLength)
+        n = face.norm() > 0 ? face.normalized() : Eigen::Vector3f::UnitZ();
     }
+  }
+}
+
+/// Appends one assimp mesh's triangles, turned z up and with sRGB colours.
+void append_mesh(TriangleMesh& out, const aiScene& scene, const aiMesh& mesh, bool y_up, bool linear) {
+  Eigen::Vector4f material_rgba(1, 1, 1, 1);
+  const bool has_material = mesh.mMaterialIndex < scene.mNumMaterials &&
+                            material_color(scene.mMaterials[mesh.mMaterialIndex], material_rgba);
+  const bool has_vertex_colors = mesh.HasVertexColors(0);
+  out.has_colors = out.has_colors || has_material || has_vertex_colors;
+  const auto base = static_cast<std::uint32_t>(out.positions.size());
+  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    const aiVector3D& p = mesh.mVertices[v];
+    const aiVector3D n = mesh.HasNormals() ? mesh.mNormals[v] : aiVector3D(0, 0, 0);
+    // y up -> z up: (x, y, z) -> (x, -z, y), a quarter turn about x
+    out.positions.push_back(y_up ? Eigen::Vector3f(p.x, -p.z, p.y) : Eigen::Vector3f(p.x, p.y, p.z));
+    out.normals.push_back(y_up ? Eigen::Vector3f(n.x, -n.z, n.y) : Eigen::Vector3f(n.x, n.y, n.z));
+    Eigen::Vector4f c = material_rgba;
+    if (has_vertex_colors) {
+      const aiColor4D& vc = mesh.mColors[0][v];
+      c = {vc.r, vc.g, vc.b, vc.a};
+    } else if (!has_material) {
+      c = {0.7f, 0.7f, 0.7f, 1.0f};
+    }
+    if (linear) c.head<3>() = c.head<3>().unaryExpr([](float x) { return linear_to_srgb(x); });
+    out.colors.push_back(c);
+  }
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices != 3) continue;
+    for (unsigned k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
   }
 }
 
@@ -76,7 +109,8 @@ void repair_normals(TriangleMesh& mesh) {
 TriangleMesh load_mesh(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw_input_error(path.string(), 0, "", "no such mesh file");
-  if (std::filesystem::is_directory(path, ec)) throw_input_error(path.string(), 0, "", "is a directory, expected a mesh file");
+  if (std::filesystem::is_directory(path, ec))
+    throw_input_error(path.string(), 0, "", "is a directory, expected a mesh file");
 
   // One importer per thread: making one registers every format's reader and
   // every post-processing step, which cost more than reading a robot's meshes.
@@ -87,9 +121,10 @@ TriangleMesh load_mesh(const std::filesystem::path& path) {
     Assimp::Importer& importer;
     ~FreeScene() { importer.FreeScene(); }
   } free_scene{importer};
-  const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                         aiProcess_PreTransformVertices | aiProcess_SortByPType | aiProcess_FindDegenerates);
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                              aiProcess_GenSmoothNormals |
+                                                              aiProcess_PreTransformVertices | aiProcess_SortByPType |
+                                                              aiProcess_FindDegenerates);
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw_input_error(path.string(), 0, "", "cannot read the mesh: {}", importer.GetErrorString());
 
@@ -99,34 +134,7 @@ TriangleMesh load_mesh(const std::filesystem::path& path) {
   TriangleMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
-    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-    Eigen::Vector4f material_rgba(1, 1, 1, 1);
-    const bool has_material = mesh->mMaterialIndex < scene->mNumMaterials &&
-                              material_color(scene->mMaterials[mesh->mMaterialIndex], material_rgba);
-    const bool has_vertex_colors = mesh->HasVertexColors(0);
-    out.has_colors = out.has_colors || has_material || has_vertex_colors;
-    const auto base = static_cast<std::uint32_t>(out.positions.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[v] : aiVector3D(0, 0, 0);
-      // y up -> z up: (x, y, z) -> (x, -z, y), a quarter turn about x
-      out.positions.push_back(y_up ? Eigen::Vector3f(p.x, -p.z, p.y) : Eigen::Vector3f(p.x, p.y, p.z));
-      out.normals.push_back(y_up ? Eigen::Vector3f(n.x, -n.z, n.y) : Eigen::Vector3f(n.x, n.y, n.z));
-      Eigen::Vector4f c = material_rgba;
-      if (has_vertex_colors) {
-        const aiColor4D& vc = mesh->mColors[0][v];
-        c = {vc.r, vc.g, vc.b, vc.a};
-      } else if (!has_material) {
-        c = {0.7f, 0.7f, 0.7f, 1.0f};
-      }
-      if (linear) c.head<3>() = c.head<3>().unaryExpr([](float x) { return linear_to_srgb(x); });
-      out.colors.push_back(c);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      for (unsigned k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
-    }
+    if (mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) append_mesh(out, *scene, *mesh, y_up, linear);
   }
   if (out.indices.empty()) throw_input_error(path.string(), 0, "", "the mesh has no triangles");
   repair_normals(out);

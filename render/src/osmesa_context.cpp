@@ -62,14 +62,23 @@ std::string gl_string(GLenum name) {
 }  // namespace
 
 OsMesaContext::OsMesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                            OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   context_ = osmesa().create(attributes, nullptr);
   if (!context_)
-    throw RenderError(
-        "cannot create an offscreen OpenGL 3.3 core profile context with OSMesa (libOSMesa, Mesa's "
-        "llvmpipe); check that libosmesa6 is installed and GALLIUM_DRIVER, if set, names llvmpipe");
+    throw RenderError("cannot create an offscreen OpenGL 3.3 core profile context with OSMesa (libOSMesa, Mesa's "
+                      "llvmpipe); check that libosmesa6 is installed and GALLIUM_DRIVER, if set, names llvmpipe");
   make_current();
   description_ = fmt::format("{}, OpenGL {}", gl_string(GL_RENDERER), gl_string(GL_VERSION));
 }

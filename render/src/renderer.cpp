@@ -72,7 +72,8 @@ void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_
     const Eigen::Matrix4d m = view_projection * item.model;
     double x0 = width, y0 = height, x1 = 0, y1 = 0;
     for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(), (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
+      const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
+                                   (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
                                    (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
       const Eigen::Vector4d clip = m * corner;
       if (clip.w() <= 1e-9) return tiles.mark({0, 0, width, height});
@@ -135,7 +136,8 @@ struct Targets {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, width);
     for (const Rect& r : rectangles) {
-      const std::size_t first = static_cast<std::size_t>(r.y0) * static_cast<std::size_t>(width) + static_cast<std::size_t>(r.x0);
+      const std::size_t first = static_cast<std::size_t>(r.y0) * static_cast<std::size_t>(width) +
+                                static_cast<std::size_t>(r.x0);
       glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, layer.rgba.data() + 4 * first);
       glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_DEPTH_COMPONENT, GL_FLOAT, layer.depth.data() + first);
     }
@@ -399,8 +401,8 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
                                  impl.max_size));
   const DrawList all = build_draw_list(scene, impl.meshes);
   if (all.points.empty()) throw InputError("nothing to render: the scene has no meshes, triads or markers");
-  const std::vector<Vec3>& framed =
-      options.view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
+  const std::vector<Vec3>& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points
+                                                                                           : all.points;
 
   if (options.layout == Layout::overlay || scene.robots.size() < 2) {
     const Camera camera = frame_points(framed, options.view, static_cast<double>(width) / height);

@@ -13,7 +13,7 @@ namespace poecal::reports {
 
 struct AxisSpec {
   Scale scale = Scale::linear(0, 1);
-  std::string title;               // with its unit: "position error (mm)"
+  std::string title;                       // with its unit: "position error (mm)"
   std::optional<std::vector<Tick>> ticks;  // default: the scale's
   bool grid = false;
 };

@@ -64,8 +64,7 @@ std::string markup_escape(std::string_view text) {
   return out;
 }
 
-Canvas::Canvas(cairo_t* cr)
-    : cr_(cr), layout_(pango_cairo_create_layout(cr)), font_(pango_font_description_new()) {
+Canvas::Canvas(cairo_t* cr) : cr_(cr), layout_(pango_cairo_create_layout(cr)), font_(pango_font_description_new()) {
   pango_font_description_set_family(font_, kFontFamily);
   pin_font_options(layout_);
 }
@@ -85,8 +84,7 @@ void Canvas::apply_style(const TextStyle& s, std::string_view text) {
   pango_layout_set_alignment(layout_, s.h == Align::center ? PANGO_ALIGN_CENTER
                                       : s.h == Align::end  ? PANGO_ALIGN_RIGHT
                                                            : PANGO_ALIGN_LEFT);
-  if (s.markup)
-    pango_layout_set_markup(layout_, text.data(), static_cast<int>(text.size()));
+  if (s.markup) pango_layout_set_markup(layout_, text.data(), static_cast<int>(text.size()));
   else {
     // set_text keeps the attributes of earlier markup (a <sup> would stay on
     // the same character range): clear them.
@@ -151,7 +149,10 @@ void Canvas::marker(Point p, Marker shape, double size, const Color& c) {
   const double h = size / 2;
   switch (shape) {
     case Marker::none: return;
-    case Marker::circle: cairo_new_sub_path(cr_); cairo_arc(cr_, p.x, p.y, h, 0, 2 * std::numbers::pi); break;
+    case Marker::circle:
+      cairo_new_sub_path(cr_);
+      cairo_arc(cr_, p.x, p.y, h, 0, 2 * std::numbers::pi);
+      break;
     case Marker::square: cairo_rectangle(cr_, p.x - h, p.y - h, size, size); break;
     case Marker::diamond:
       cairo_move_to(cr_, p.x, p.y - h * 1.3);

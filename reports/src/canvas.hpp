@@ -38,11 +38,11 @@ struct TextStyle {
   bool bold = false;
   bool italic = false;
   Color color{0.1, 0.1, 0.1};
-  Align h = Align::start;   // of the anchor within the text box
+  Align h = Align::start;  // of the anchor within the text box
   Align v = Align::start;
-  double rotate_deg = 0;    // counter-clockwise, about the anchor
-  double wrap_width = -1;   // points; < 0: one line
-  bool markup = false;      // text is pango markup (<sup>, <i>, ...)
+  double rotate_deg = 0;   // counter-clockwise, about the anchor
+  double wrap_width = -1;  // points; < 0: one line
+  bool markup = false;     // text is pango markup (<sup>, <i>, ...)
 };
 
 enum class Marker { none, circle, square, diamond };

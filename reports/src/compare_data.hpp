@@ -21,7 +21,7 @@ struct MethodData {
   SpreadData position_rms, iterations;
   std::optional<SpreadData> orientation_rms, floor_ratio, orientation_floor_ratio;
   std::vector<SpreadData> convergence_position, convergence_orientation;  // per iteration
-  std::optional<SpreadData> seconds;  // from the run log
+  std::optional<SpreadData> seconds;                                      // from the run log
 };
 
 struct CompareData {

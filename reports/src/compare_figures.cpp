@@ -169,19 +169,19 @@ std::optional<SpreadData> scaled_spread(const std::optional<SpreadData>& s, doub
 
 Figure compare_convergence_figure(const CompareData& c) {
   Figure f{"convergence", "Convergence", "", 2 * kPanelHeight + 10, {}, !c.methods.empty()};
-  f.caption = fmt::format("RMS of the calibration set's errors after each update of the parameters: median over the "
-                          "{} trials (line) and quartiles (band), up to the largest upper quartile of the iteration counts; "
-                          "a trial that stopped earlier keeps its last value. Methods whose medians agree to 1% share "
-                          "a line (\"tim = cm2\"). Iteration 0 is the nominal model (the paper's Fig. 8).",
-                          c.trials);
+  f.caption =
+      fmt::format("RMS of the calibration set's errors after each update of the parameters: median over the "
+                  "{} trials (line) and quartiles (band), up to the largest upper quartile of the iteration counts; "
+                  "a trial that stopped earlier keeps its last value. Methods whose medians agree to 1% share "
+                  "a line (\"tim = cm2\"). Iteration 0 is the nominal model (the paper's Fig. 8).",
+                  c.trials);
   f.draw = [&c](Canvas& canvas) {
     const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
     if (c.methods.empty()) return draw_note(canvas, plot_area(top), "No method was run.");
     draw_convergence_panel(canvas, top, c, false, "(a) Position", "position RMS (mm)");
     if (c.has_orientation())
       draw_convergence_panel(canvas, bottom, c, true, "(b) Orientation", "orientation RMS (mrad)");
-    else
-      draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
+    else draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
   };
   return f;
 }
@@ -195,15 +195,17 @@ Figure compare_errors_figure(const CompareData& c) {
       c.verification_poses, c.trials);
   f.draw = [&c](Canvas& canvas) {
     const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
-    BoxPanel p = method_boxes(c, [](const MethodData& m) { return scaled_spread(m.position_rms, kToMilli); },
-                              scaled_spread(c.before_position, kToMilli));
+    BoxPanel p = method_boxes(
+        c, [](const MethodData& m) { return scaled_spread(m.position_rms, kToMilli); },
+        scaled_spread(c.before_position, kToMilli));
     if (c.floor_position) p.reference = c.floor_position->median * kToMilli;
     p.reference_label = "statistical floor";
     draw_box_panel(canvas, top, p, "(a) Position", "verification position RMS (mm)");
     if (!c.has_orientation())
       return draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
-    BoxPanel r = method_boxes(c, [](const MethodData& m) { return scaled_spread(m.orientation_rms, kToMilli); },
-                              scaled_spread(c.before_orientation, kToMilli));
+    BoxPanel r = method_boxes(
+        c, [](const MethodData& m) { return scaled_spread(m.orientation_rms, kToMilli); },
+        scaled_spread(c.before_orientation, kToMilli));
     if (c.floor_orientation) r.reference = c.floor_orientation->median * kToMilli;
     r.reference_label = "statistical floor";
     draw_box_panel(canvas, bottom, r, "(b) Orientation", "verification orientation RMS (mrad)");
@@ -223,11 +225,13 @@ Figure compare_floor_figure(const CompareData& c) {
       return draw_note(canvas, plot_area(top),
                        "No floor: the noise is zero, or (pose frames built from SMR points) not independent per "
                        "coordinate.");
-    BoxPanel p = method_boxes(c, [](const MethodData& m) { return m.floor_ratio; }, std::nullopt);
+    BoxPanel p = method_boxes(
+        c, [](const MethodData& m) { return m.floor_ratio; }, std::nullopt);
     p.reference = 1;
     p.reference_label = "floor";
     draw_box_panel(canvas, top, p, "(a) Position", "verification RMS / floor");
-    BoxPanel r = method_boxes(c, [](const MethodData& m) { return m.orientation_floor_ratio; }, std::nullopt);
+    BoxPanel r = method_boxes(
+        c, [](const MethodData& m) { return m.orientation_floor_ratio; }, std::nullopt);
     if (r.boxes.empty())
       return draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
     r.reference = 1;
@@ -245,18 +249,20 @@ Figure compare_cost_figure(const CompareData& c) {
                           c.threads);
   f.draw = [&c](Canvas& canvas) {
     const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
-    BoxPanel p = method_boxes(c, [](const MethodData& m) { return m.iterations; }, std::nullopt);
+    BoxPanel p = method_boxes(
+        c, [](const MethodData& m) { return m.iterations; }, std::nullopt);
     p.from_zero = true;
     draw_box_panel(canvas, top, p, "(a) Iterations", "iterations");
-    const BoxPanel t = method_boxes(c, [](const MethodData& m) { return scaled_spread(m.seconds, 1e3); }, std::nullopt);
+    const BoxPanel t = method_boxes(
+        c, [](const MethodData& m) { return scaled_spread(m.seconds, 1e3); }, std::nullopt);
     draw_box_panel(canvas, bottom, t, "(b) Run time per calibration", "run time (ms)");
   };
   return f;
 }
 
 std::vector<Figure> compare_figures(const CompareData& c) {
-  return {compare_summary_figure(c), compare_convergence_figure(c), compare_errors_figure(c),
-          compare_floor_figure(c), compare_cost_figure(c)};
+  return {compare_summary_figure(c), compare_convergence_figure(c), compare_errors_figure(c), compare_floor_figure(c),
+          compare_cost_figure(c)};
 }
 
 }  // namespace poecal::reports

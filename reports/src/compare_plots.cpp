@@ -9,14 +9,14 @@ namespace poecal::reports {
 
 Color method_color(const std::string& method) {
   static const std::map<std::string, Color> colors{
-      {"tim", {0.835, 0.369, 0.000}},    // vermillion
-      {"mim", {0.902, 0.624, 0.000}},    // orange
-      {"ml", {0.000, 0.447, 0.698}},     // blue
-      {"robust", {0.000, 0.620, 0.451}}, // bluish green
-      {"cm2", {0.337, 0.706, 0.914}},    // sky blue
-      {"cm3", {0.800, 0.475, 0.655}},    // reddish purple
-      {"cm4", {0.941, 0.894, 0.259}},    // yellow
-      {"dh", {0.25, 0.25, 0.25}},        // near black
+      {"tim", {0.835, 0.369, 0.000}},     // vermillion
+      {"mim", {0.902, 0.624, 0.000}},     // orange
+      {"ml", {0.000, 0.447, 0.698}},      // blue
+      {"robust", {0.000, 0.620, 0.451}},  // bluish green
+      {"cm2", {0.337, 0.706, 0.914}},     // sky blue
+      {"cm3", {0.800, 0.475, 0.655}},     // reddish purple
+      {"cm4", {0.941, 0.894, 0.259}},     // yellow
+      {"dh", {0.25, 0.25, 0.25}},         // near black
   };
   const auto it = colors.find(method);
   return it == colors.end() ? theme::kNeutral : it->second;

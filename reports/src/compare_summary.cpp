@@ -22,7 +22,8 @@ constexpr const char* kDash = "\u2013";
 
 std::string noise_description(const CompareData& c) {
   if (c.noise_type == "none") return "none";
-  if (c.noise_type == "smr") return fmt::format("Gaussian, {} mm per SMR point coordinate", format_mm(c.noise_position));
+  if (c.noise_type == "smr")
+    return fmt::format("Gaussian, {} mm per SMR point coordinate", format_mm(c.noise_position));
   const char* type = c.noise_type == "uniform" ? "uniform, half-width" : "Gaussian, sigma";
   if (c.kind != "pose") return fmt::format("{} {} mm per coordinate", type, format_mm(c.noise_position));
   return fmt::format("{} {} mm per coordinate and {} mrad per axis", type, format_mm(c.noise_position),
@@ -51,8 +52,8 @@ std::string ranking(const CompareData& c) {
 std::vector<std::pair<std::string, std::string>> info_rows(const CompareData& c) {
   std::vector<std::pair<std::string, std::string>> rows{
       {"Robot", c.robot},
-      {"Trials", fmt::format("{}, each with its own actual robot (random kinematic errors) and noise; seed {}", c.trials,
-                             c.seed)},
+      {"Trials", fmt::format("{}, each with its own actual robot (random kinematic errors) and noise; seed {}",
+                             c.trials, c.seed)},
       {"Calibration data", fmt::format("{} poses of {} data per trial", c.calibration_poses, c.kind)},
       {"Noise", noise_description(c)},
       {"Verification", fmt::format("{} noise-free poses of the actual robot per trial", c.verification_poses)},
@@ -99,7 +100,8 @@ Table method_table(const CompareData& c) {
 
 Figure compare_summary_figure(const CompareData& c) {
   // Room for the settings (a wrapped line now and then) and the table's rows.
-  const double height = 15.0 * static_cast<double>(info_rows(c).size() + 1) + 32 + 13.5 * static_cast<double>(c.methods.size() + 5);
+  const double height = 15.0 * static_cast<double>(info_rows(c).size() + 1) + 32 +
+                        13.5 * static_cast<double>(c.methods.size() + 5);
   Figure f{"summary", "Summary", "", height, {}, false};
   f.caption = fmt::format(
       "Verification RMS errors over the {} trials: median and quartiles; nominal is the uncalibrated model, floor "

@@ -15,9 +15,8 @@ std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images) {
 }
 
 std::vector<Figure> report_figures(const ResultRecord& r, const std::vector<ReportPicture>& renders) {
-  return {summary_figure(r, renders),   convergence_figure(r),   per_pose_figure(r, false),
-          per_pose_figure(r, true),    distributions_figure(r), parameters_figure(r),
-          identifiability_figure(r),   renders_figure(renders)};
+  return {summary_figure(r, renders), convergence_figure(r), per_pose_figure(r, false), per_pose_figure(r, true),
+          distributions_figure(r),    parameters_figure(r),  identifiability_figure(r), renders_figure(renders)};
 }
 
 void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f, int number, int pages) {
@@ -39,7 +38,8 @@ void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f
               {.size = 7.5, .color = kMuted, .h = Align::center});
 }
 
-void add_figure_files(std::vector<ReportFile>& files, const std::vector<Figure>& figures, const ReportOptions& options) {
+void add_figure_files(std::vector<ReportFile>& files, const std::vector<Figure>& figures,
+                      const ReportOptions& options) {
   for (const Figure& f : figures) {
     if (!f.write_file) continue;
     const Size size{theme::kFigureWidth, f.height};

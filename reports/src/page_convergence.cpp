@@ -43,8 +43,7 @@ Figure convergence_figure(const ResultRecord& r) {
     draw_rms_panel(canvas, top, "(a) Position", "position RMS (mm)", x, position);
     if (orientation.size() == x.size())
       draw_rms_panel(canvas, bottom, "(b) Orientation", "orientation RMS (mrad)", x, orientation);
-    else
-      draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
+    else draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
   };
   return f;
 }

@@ -51,8 +51,7 @@ Figure distributions_figure(const ResultRecord& r) {
     draw_cdf_panel(canvas, top, r, &PoseErrors::position_m, "(a) Position", "position error (mm)");
     if (r.calibration.has_orientation() && !r.calibration.per_pose_before.orientation_rad.empty())
       draw_cdf_panel(canvas, bottom, r, &PoseErrors::orientation_rad, "(b) Orientation", "orientation error (mrad)");
-    else
-      draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
+    else draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
   };
   return f;
 }

@@ -32,7 +32,8 @@ void draw_singular_values(Canvas& canvas, const Rect& panel, const Identifiabili
   for (const BarSeries& s : {within, beyond}) draw_grouped_bars(canvas, axes, {s});
   axes.draw_frame(canvas);
   std::vector<LegendEntry> legend{{"within the rank", {theme::kAfter, 1, {}}, Marker::none, true}};
-  if (id.rank < n) legend.push_back({"beyond the rank (not identified)", {theme::kUnidentified, 1, {}}, Marker::none, true});
+  if (id.rank < n)
+    legend.push_back({"beyond the rank (not identified)", {theme::kUnidentified, 1, {}}, Marker::none, true});
   draw_legend(canvas, plot, Corner::above, legend);
 }
 
@@ -41,7 +42,8 @@ Table unidentifiable_table(const Identifiability& id) {
   t.columns = {{"Singular value", 90}, {"Combination of parameters (weights)", theme::kFigureWidth - 90, Align::start}};
   for (const UnidentifiableCombination& u : id.unidentifiable) {
     std::string terms;
-    for (const auto& [name, weight] : u.terms) terms += fmt::format("{}{:+.3f} {}", terms.empty() ? "" : "  ", weight, name);
+    for (const auto& [name, weight] : u.terms)
+      terms += fmt::format("{}{:+.3f} {}", terms.empty() ? "" : "  ", weight, name);
     if (!u.hint.empty()) terms += fmt::format(" ({})", u.hint);
     t.rows.push_back({format_general(u.singular_value), terms});
   }
@@ -82,9 +84,9 @@ Figure identifiability_figure(const ResultRecord& r) {
     }
     draw_singular_values(canvas, panel, id);
     double y = kPanelHeight + 14;
-    const std::string summary = fmt::format(
-        "Rank {} of {} parameters; condition number {}.", id.rank, id.singular_values.size(),
-        id.condition_number ? format_general(*id.condition_number) : "infinite (the Jacobian is singular)");
+    const std::string summary =
+        fmt::format("Rank {} of {} parameters; condition number {}.", id.rank, id.singular_values.size(),
+                    id.condition_number ? format_general(*id.condition_number) : "infinite (the Jacobian is singular)");
     canvas.text({0, y}, summary, {.size = theme::kBodyFont});
     y += 20;
     if (id.column_scaled) {
@@ -98,8 +100,7 @@ Figure identifiability_figure(const ResultRecord& r) {
     } else {
       y += draw_table(canvas, {0, y}, unidentifiable_table(id)) + 10;
     }
-    if (!id.correlations.empty())
-      draw_table(canvas, {0, y}, correlation_table(id));
+    if (!id.correlations.empty()) draw_table(canvas, {0, y}, correlation_table(id));
   };
   return f;
 }

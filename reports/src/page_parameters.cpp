@@ -61,7 +61,8 @@ void draw_parameter_panel(Canvas& canvas, const Rect& panel, const std::string& 
   double lo = 0, hi = 0;
   for (int i = 0; i < n; ++i) {
     ticks.push_back({double(i), bars[static_cast<std::size_t>(i)].label});
-    lo = std::min(lo, bars[static_cast<std::size_t>(i)].value), hi = std::max(hi, bars[static_cast<std::size_t>(i)].value);
+    lo = std::min(lo, bars[static_cast<std::size_t>(i)].value),
+    hi = std::max(hi, bars[static_cast<std::size_t>(i)].value);
   }
   const Axes axes(plot_area(panel), {Scale::linear(-0.5, n - 0.5), "", ticks, false},
                   {Scale::nice_linear(lo, hi), axis_title, std::nullopt, true});
@@ -86,13 +87,21 @@ std::string vec_cell(const std::array<double, 3>& v, std::size_t i, double facto
 Table axes_table(const ResultRecord& r) {
   Table t;
   t.font_size = 7.5;
-  t.columns = {{"Joint", 34, Align::start}, {"", 50, Align::start}, {"x", 44}, {"y", 44}, {"z", 44},
-               {"x", 52},                   {"y", 52},              {"z", 52}, {"(mrad)", 54}, {"(mm)", 56}};
+  t.columns = {{"Joint", 34, Align::start},
+               {"", 50, Align::start},
+               {"x", 44},
+               {"y", 44},
+               {"z", 44},
+               {"x", 52},
+               {"y", 52},
+               {"z", 52},
+               {"(mrad)", 54},
+               {"(mm)", 56}};
   t.spans = {{2, 3, "direction"}, {5, 3, "point (mm)"}, {8, 1, "angle"}, {9, 1, "distance"}};
   for (const JointAxisPair& a : r.axes) {
     const auto row = [&](const char* model, const std::array<double, 3>& d, const auto& point, bool deviation) {
-      std::vector<std::string> cells{deviation ? "" : fmt::format("{} ({})", a.joint, a.type == "prismatic" ? "P" : "R"),
-                                     model};
+      std::vector<std::string> cells{
+          deviation ? "" : fmt::format("{} ({})", a.joint, a.type == "prismatic" ? "P" : "R"), model};
       for (std::size_t i = 0; i < 3; ++i) cells.push_back(vec_cell(d, i, 1, 5));
       for (std::size_t i = 0; i < 3; ++i) cells.push_back(point ? vec_cell(*point, i, kToMilli, 3) : "\u2013");
       cells.push_back(deviation ? format_mrad(a.angle_rad) : "");
@@ -116,16 +125,14 @@ Figure parameters_figure(const ResultRecord& r) {
               "angle between them and the distance from the nominal axis point to the calibrated axis.";
   f.draw = [&r](Canvas& canvas) {
     const SplitParameters split = split_parameters(r.parameters);
-    draw_parameter_panel(canvas, panel_rect(0, kPanelHeight), "(a) Direction and rotation parameters",
-                         "value (mrad)", split.angles);
-    draw_parameter_panel(canvas, panel_rect(kPanelHeight + 10, kPanelHeight), "(b) Position parameters",
-                         "value (mm)", split.lengths);
+    draw_parameter_panel(canvas, panel_rect(0, kPanelHeight), "(a) Direction and rotation parameters", "value (mrad)",
+                         split.angles);
+    draw_parameter_panel(canvas, panel_rect(kPanelHeight + 10, kPanelHeight), "(b) Position parameters", "value (mm)",
+                         split.lengths);
     const double y = 2 * kPanelHeight + 24;
     canvas.text({0, y}, "(c) Joint axes in {S}", {.size = theme::kPanelTitleFont, .bold = true});
-    if (r.axes.empty())
-      draw_note(canvas, {0, y + 18, theme::kFigureWidth, 80}, "result.json holds no joint axes.");
-    else
-      draw_table(canvas, {0, y + 18}, axes_table(r));
+    if (r.axes.empty()) draw_note(canvas, {0, y + 18, theme::kFigureWidth, 80}, "result.json holds no joint axes.");
+    else draw_table(canvas, {0, y + 18}, axes_table(r));
   };
   return f;
 }

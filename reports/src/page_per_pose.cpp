@@ -74,13 +74,14 @@ void draw_rigidity_panel(Canvas& canvas, const Rect& panel, const SetResult& set
 /// "Bad poses (rigidity residual above ...): line 12 (pose 11, 2.31 mm), ...".
 std::string bad_pose_text(const SetResult& set) {
   if (set.rigidity_m().empty()) return "";
-  std::string s = fmt::format(" (c): the rigidity residual of each pose (the RMS distance of its points from the body's shape); a pose is bad above {:.4f} mm (the largest of "
+  std::string s = fmt::format(" (c): the rigidity residual of each pose (the RMS distance of its points from the "
+                              "body's shape); a pose is bad above {:.4f} mm (the largest of "
                               "3x the median, the median + 5 sigma (1.4826 MAD) and 10 \u00b5m): ",
                               set.rigidity_threshold_m() * kToMilli);
   if (set.bad_poses().empty()) return s + "none.";
   for (std::size_t i = 0; i < set.bad_poses().size(); ++i)
-    s += fmt::format("{}line {} (pose {}, {:.4f} mm)", i ? ", " : "", set.bad_poses()[i].line, set.bad_poses()[i].index + 1,
-                     set.bad_poses()[i].rigidity_m * kToMilli);
+    s += fmt::format("{}line {} (pose {}, {:.4f} mm)", i ? ", " : "", set.bad_poses()[i].line,
+                     set.bad_poses()[i].index + 1, set.bad_poses()[i].rigidity_m * kToMilli);
   return s + ".";
 }
 
@@ -108,13 +109,12 @@ Figure per_pose_figure(const ResultRecord& r, bool verification) {
                          scaled(set->per_pose_after.position_m, kToMilli), set->before.position_m.rms * kToMilli,
                          set->after.position_m.rms * kToMilli});
     if (set->has_orientation() && !set->per_pose_before.orientation_rad.empty())
-      draw_per_pose_panel(
-          canvas, bottom,
-          {"(b) Orientation", "orientation error (mrad)", scaled(set->per_pose_before.orientation_rad, kToMilli),
-           scaled(set->per_pose_after.orientation_rad, kToMilli), set->before.orientation_rad->rms * kToMilli,
-           set->after.orientation_rad->rms * kToMilli});
-    else
-      draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
+      draw_per_pose_panel(canvas, bottom,
+                          {"(b) Orientation", "orientation error (mrad)",
+                           scaled(set->per_pose_before.orientation_rad, kToMilli),
+                           scaled(set->per_pose_after.orientation_rad, kToMilli),
+                           set->before.orientation_rad->rms * kToMilli, set->after.orientation_rad->rms * kToMilli});
+    else draw_note(canvas, plot_area(bottom), "Point data: the measurements carry no orientation.");
   };
   return f;
 }

@@ -96,8 +96,8 @@ double draw_info(Canvas& canvas, const ResultRecord& r) { return draw_key_values
 
 void add_set_rows(Table& t, const std::string& name, const SetResult& s) {
   const auto row = [&](const std::string& label, const std::string& poses, const char* when, const SetStatistics& st) {
-    std::vector<std::string> cells{label, poses, when, format_mm(st.position_m.mean), format_mm(st.position_m.max),
-                                   format_mm(st.position_m.rms)};
+    std::vector<std::string> cells{
+        label, poses, when, format_mm(st.position_m.mean), format_mm(st.position_m.max), format_mm(st.position_m.rms)};
     for (const double ErrorSummary::*m : {&ErrorSummary::mean, &ErrorSummary::max, &ErrorSummary::rms})
       cells.push_back(st.orientation_rad ? format_mrad((*st.orientation_rad).*m) : "\u2013");
     t.rows.push_back(std::move(cells));
@@ -140,8 +140,15 @@ void add_floor_rows(Table& t, const FloorInfo& f, const SetResult& s) {
 
 Table error_table(const ResultRecord& r) {
   Table t;
-  t.columns = {{"Set", 78, Align::start}, {"Poses", 40}, {"", 50, Align::start}, {"mean", 52}, {"max", 52},
-               {"rms", 52},           {"mean", 52},   {"max", 52},                {"rms", 52}};
+  t.columns = {{"Set", 78, Align::start},
+               {"Poses", 40},
+               {"", 50, Align::start},
+               {"mean", 52},
+               {"max", 52},
+               {"rms", 52},
+               {"mean", 52},
+               {"max", 52},
+               {"rms", 52}};
   t.spans = {{3, 3, "position (mm)"}, {6, 3, "orientation (mrad)"}};
   const auto floor_of = [&](const char* configurations) {
     return r.floor && r.floor->configurations == configurations ? &*r.floor : nullptr;
@@ -162,14 +169,15 @@ void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, dou
   constexpr double kLegendRoom = 14;
   const Rect box{0, top, theme::kFigureWidth, kHeight - top - 24 - kLegendRoom};
   if (renders.empty()) {
-    draw_note(canvas, box, "No render: the renders of the nominal, actual and calibrated robot appear here "
-                           "when the render step supplies them.");
+    draw_note(canvas, box,
+              "No render: the renders of the nominal, actual and calibrated robot appear here "
+              "when the render step supplies them.");
     return;
   }
   const ReportImage& image = *renders.front().image;
   const Rect used = canvas.image(box, renders.front().pixels);
-  const TextStyle caption{.size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center,
-                          .wrap_width = theme::kFigureWidth};
+  const TextStyle caption{
+      .size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center, .wrap_width = theme::kFigureWidth};
   draw_color_keys(canvas, {used.x, used.bottom() + 3}, image.legend);
   canvas.text({theme::kFigureWidth / 2, used.bottom() + 3 + kLegendRoom}, image.title + ". " + image.caption, caption);
 }

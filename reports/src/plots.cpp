@@ -70,7 +70,7 @@ void draw_hline(Canvas& canvas, const Axes& axes, double y, const LineStyle& lin
 
 namespace {
 
-constexpr double kSample = 16;    // width of a legend's line sample
+constexpr double kSample = 16;  // width of a legend's line sample
 constexpr double kPad = 4;
 constexpr double kRowGap = 2;
 
@@ -79,10 +79,8 @@ constexpr double kRowGap = 2;
 namespace {
 
 void draw_entry_sample(Canvas& canvas, const LegendEntry& e, double x, double cy) {
-  if (e.swatch)
-    canvas.fill_rect({x, cy - 3.5, kSample, 7}, e.line.color);
-  else
-    canvas.line({x, cy}, {x + kSample, cy}, e.line);
+  if (e.swatch) canvas.fill_rect({x, cy - 3.5, kSample, 7}, e.line.color);
+  else canvas.line({x, cy}, {x + kSample, cy}, e.line);
   canvas.marker({x + kSample / 2, cy}, e.marker, 4, e.line.color);
 }
 
@@ -129,8 +127,12 @@ void draw_legend(Canvas& canvas, const Rect& plot, Corner corner, const std::vec
 
 void draw_note(Canvas& canvas, const Rect& area, const std::string& text) {
   canvas.stroke_rect(area, {theme::kGrid, 0.6, {3, 2}});
-  const TextStyle style{.size = theme::kBodyFont, .italic = true, .color = theme::kMuted, .h = Align::center,
-                        .v = Align::center, .wrap_width = area.w - 20};
+  const TextStyle style{.size = theme::kBodyFont,
+                        .italic = true,
+                        .color = theme::kMuted,
+                        .h = Align::center,
+                        .v = Align::center,
+                        .wrap_width = area.w - 20};
   canvas.text({area.x + area.w / 2, area.y + area.h / 2}, text, style);
 }
 

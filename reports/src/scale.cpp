@@ -15,10 +15,8 @@ double nice_number(double x, bool round) {
   const double exponent = std::floor(std::log10(x));
   const double f = x / std::pow(10.0, exponent);
   double nf;
-  if (round)
-    nf = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
-  else
-    nf = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
+  if (round) nf = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+  else nf = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
   return nf * std::pow(10.0, exponent);
 }
 
@@ -104,10 +102,8 @@ std::vector<Tick> category_ticks(int n, double axis_width, double label_width) {
   const bool minor = per_category >= 3;  // a tick per bar group only where they stay apart
   for (int i = 0; i < n; ++i) {
     const bool labelled = step == 1 || (i + 1) % step == 0 || (i == 0 && step * per_category >= 2 * label_width);
-    if (labelled)
-      ticks.push_back({static_cast<double>(i), fmt::format("{}", i + 1)});
-    else if (minor)
-      ticks.push_back({static_cast<double>(i), ""});
+    if (labelled) ticks.push_back({static_cast<double>(i), fmt::format("{}", i + 1)});
+    else if (minor) ticks.push_back({static_cast<double>(i), ""});
   }
   return ticks;
 }

@@ -33,8 +33,12 @@ std::optional<Table> comparison_table(const ResultRecord& r) {
   const SetResult& set = compared_set(r);
   const double ours = set.after.position_m.rms;
   Table t;
-  t.columns = {{"Compared with", 146, Align::start}, {"theirs", 62}, {"poecal", 62}, {"difference", 62},
-               {"ratio", 44}, {"", 86, Align::start}};
+  t.columns = {{"Compared with", 146, Align::start},
+               {"theirs", 62},
+               {"poecal", 62},
+               {"difference", 62},
+               {"ratio", 44},
+               {"", 86, Align::start}};
   t.spans = {{1, 3, "position, " + compared_set_name(r) + " set (mm)"}};
   const auto add = [&](const std::string& label, double other) {
     t.rows.push_back({label, format_mm(other), format_mm(ours), format_mm(ours - other),

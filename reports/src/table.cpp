@@ -8,8 +8,8 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kCellPad = 3;      // left/right inside a cell
-constexpr double kRowPad = 2.2;     // above/below a row's text
+constexpr double kCellPad = 3;   // left/right inside a cell
+constexpr double kRowPad = 2.2;  // above/below a row's text
 constexpr double kHeavyRule = 0.8;
 constexpr double kLightRule = 0.4;
 

@@ -104,7 +104,6 @@ bool is_single_colon(std::string_view s, std::size_t i) {
   return s[i] == ':' && (i + 1 >= s.size() || s[i + 1] != ':') && (i == 0 || s[i - 1] != ':');
 }
 
-
 enum class BlockKind { scope, function, initializer };
 
 struct Shape {
@@ -162,7 +161,8 @@ Shape shape_of(std::string_view raw) {
   if (!body) return {BlockKind::initializer};
   std::size_t name_end = decl.find_last_not_of(" \t\r\n", paren - 1) + 1;
   std::size_t name_start = name_end;
-  while (name_start > start && (is_word_char(decl[name_start - 1]) || decl[name_start - 1] == ':' || decl[name_start - 1] == '~'))
+  while (name_start > start &&
+         (is_word_char(decl[name_start - 1]) || decl[name_start - 1] == ':' || decl[name_start - 1] == '~'))
     --name_start;
   return {BlockKind::function, name_start, name_end};
 }
@@ -204,7 +204,8 @@ class BraceScan {
     }
     if (shape.kind == BlockKind::function) {
       const std::string name(decl.substr(shape.name_start, shape.name_end - shape.name_start));
-      found_.push_back({name, lines_.line_of(decl_start + shape.name_start), lines_.line_of(open), lines_.line_of(close)});
+      found_.push_back({name, lines_.line_of(decl_start + shape.name_start), lines_.line_of(open),
+                        lines_.line_of(close)});
     }
     if (shape.kind != BlockKind::initializer) decl_start = close + 1;
     return close;

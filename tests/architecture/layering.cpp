@@ -83,7 +83,8 @@ void check_third_party(const IncludeSite& site) {
 void check_target(const IncludeSite& site, const Target& target) {
   const Library& from = site.library;
   if (!target.library) {
-    site.report(Rule::private_header, target.description + ", of no library", "a library includes only libraries' files");
+    site.report(Rule::private_header, target.description + ", of no library",
+                "a library includes only libraries' files");
     return;
   }
   const Library& to = *target.library;

@@ -17,7 +17,8 @@ void check_file(const Library& library, const SourceFile& file, std::vector<Viol
   const std::string private_folder = library.folder + "/src/";
   if (is_public_file(library, file.path)) {
     if (!file.path.starts_with(public_folder))
-      out.push_back({Rule::file_placement, file.path, 0, "a public header of " + library.name + " outside " + public_folder,
+      out.push_back({Rule::file_placement, file.path, 0,
+                     "a public header of " + library.name + " outside " + public_folder,
                      library.name + "'s public headers live in " + public_folder});
   } else if (!file.path.starts_with(private_folder)) {
     out.push_back({Rule::file_placement, file.path, 0, "a file of " + library.name + " outside include/ and src/",

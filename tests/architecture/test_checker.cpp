@@ -50,19 +50,20 @@ TEST(Checker, AnIncludeOfAUsedLibraryIsAllowed) {
 }
 
 TEST(Checker, AnIncludeOfAnUnusedLibraryIsReportedWithItsFileAndLine) {
-  const auto found = includes_in("lib/base/src/base.cpp", "// Base.\n#include <vector>\n#include \"poecal/top/top.hpp\"\n");
+  const auto found =
+      includes_in("lib/base/src/base.cpp", "// Base.\n#include <vector>\n#include \"poecal/top/top.hpp\"\n");
   ASSERT_EQ(found.size(), 1u) << listing(found);
   EXPECT_EQ(found[0].rule, Rule::dependency);
-  EXPECT_EQ(to_string(found[0]),
-            "lib/base/src/base.cpp:3: #include \"poecal/top/top.hpp\" (a header of top) -- breaks: base may use nothing");
+  EXPECT_EQ(
+      to_string(found[0]),
+      "lib/base/src/base.cpp:3: #include \"poecal/top/top.hpp\" (a header of top) -- breaks: base may use nothing");
 }
 
 TEST(Checker, IncludesInCommentsAndStringsAreNotIncludes) {
-  const std::string text =
-      "// #include \"poecal/top/top.hpp\"\n"
-      "/* #include \"poecal/top/top.hpp\"\n"
-      "   #include <widget/w.h> */\n"
-      "const char* s = R\"(\n#include \"poecal/top/top.hpp\"\n)\";\n";
+  const std::string text = "// #include \"poecal/top/top.hpp\"\n"
+                           "/* #include \"poecal/top/top.hpp\"\n"
+                           "   #include <widget/w.h> */\n"
+                           "const char* s = R\"(\n#include \"poecal/top/top.hpp\"\n)\";\n";
   EXPECT_EQ(listing(includes_in("lib/base/src/base.cpp", text)), "");
 }
 
@@ -81,7 +82,8 @@ TEST(Checker, OwnPrivateHeadersResolveBesideTheFileOrInSrc) {
 }
 
 TEST(Checker, APublicHeaderIncludingAPrivateOneIsReported) {
-  const auto found = includes_in("lib/top/include/poecal/top/more.hpp", "// More.\n#pragma once\n#include \"detail.hpp\"\n");
+  const auto found =
+      includes_in("lib/top/include/poecal/top/more.hpp", "// More.\n#pragma once\n#include \"detail.hpp\"\n");
   ASSERT_EQ(found.size(), 1u) << listing(found);
   EXPECT_EQ(found[0].rule, Rule::private_header);
   EXPECT_EQ(found[0].line, 3u);
@@ -91,12 +93,15 @@ TEST(Checker, ThirdPartyHeadersAreConfined) {
   EXPECT_EQ(listing(includes_in("lib/top/src/top.cpp", "#include <widget/w.h>\n#include <json/j.hpp>\n")), "");
   const auto found = includes_in("lib/base/src/base.cpp", "#include <widget/w.h>\n#include \"json/j.hpp\"\n");
   ASSERT_EQ(found.size(), 2u) << listing(found);
-  EXPECT_EQ(to_string(found[0]), "lib/base/src/base.cpp:1: #include <widget/w.h> (Widget) -- breaks: only top may include Widget");
-  EXPECT_EQ(to_string(found[1]), "lib/base/src/base.cpp:2: #include \"json/j.hpp\" (JSON) -- breaks: base may not include JSON");
+  EXPECT_EQ(to_string(found[0]),
+            "lib/base/src/base.cpp:1: #include <widget/w.h> (Widget) -- breaks: only top may include Widget");
+  EXPECT_EQ(to_string(found[1]),
+            "lib/base/src/base.cpp:2: #include \"json/j.hpp\" (JSON) -- breaks: base may not include JSON");
 }
 
 TEST(Checker, IncludesItCannotPlaceAreReported) {
-  const auto found = includes_in("lib/top/src/top.cpp", "#include \"poecal/nowhere/x.hpp\"\n#include \"missing.hpp\"\n");
+  const auto found =
+      includes_in("lib/top/src/top.cpp", "#include \"poecal/nowhere/x.hpp\"\n#include \"missing.hpp\"\n");
   ASSERT_EQ(found.size(), 2u) << listing(found);
   EXPECT_EQ(found[0].rule, Rule::unresolved_include);
   EXPECT_EQ(found[1].rule, Rule::unresolved_include);
@@ -126,7 +131,8 @@ TEST(Checker, LongFilesAndFunctionsAreReported) {
   const std::string code = "int three() {\n  return 3;\n}\n\nint four() {\n  int x = 4;\n  return x;\n}\n";
   const auto functions = check_function_lengths(kMadeUp, SourceTree({{"lib/base/src/a.cpp", code}}));
   ASSERT_EQ(functions.size(), 1u) << listing(functions);
-  EXPECT_EQ(to_string(functions[0]), "lib/base/src/a.cpp:5: four: 4 lines (5-8) -- breaks: a function has at most 3 lines");
+  EXPECT_EQ(to_string(functions[0]),
+            "lib/base/src/a.cpp:5: four: 4 lines (5-8) -- breaks: a function has at most 3 lines");
 }
 
 TEST(Checker, PublicHeadersOpenWithACommentParagraph) {
@@ -136,8 +142,9 @@ TEST(Checker, PublicHeadersOpenWithACommentParagraph) {
   EXPECT_EQ(header_opening_problem("\n// What it is.\n#pragma once\n"), "the first line is no comment");
   EXPECT_EQ(header_opening_problem("// What it is.\n#include <x>\n#pragma once\n"), "line 2 comes before #pragma once");
   EXPECT_EQ(header_opening_problem("// What it is.\n"), "no #pragma once");
-  const auto found = check_header_comments(kMadeUp, made_up_tree({{"lib/top/include/poecal/top/bare.hpp", "#pragma once\n"},
-                                                                  {"lib/top/src/bare.hpp", "#pragma once\n"}}));
+  const auto found =
+      check_header_comments(kMadeUp, made_up_tree({{"lib/top/include/poecal/top/bare.hpp", "#pragma once\n"},
+                                                   {"lib/top/src/bare.hpp", "#pragma once\n"}}));
   ASSERT_EQ(found.size(), 1u) << listing(found);
   EXPECT_EQ(found[0].file, "lib/top/include/poecal/top/bare.hpp");
 }

@@ -49,19 +49,18 @@ TEST(FunctionScan, FunctionsAreFoundWithTheirLines) {
 }
 
 TEST(FunctionScan, ScopesHoldFunctionsAndInitializersAreNone) {
-  const std::string text =
-      "namespace a::b {\n"
-      "struct S : Base<int> {\n"
-      " public:\n"
-      "  int x_{0};\n"
-      "  bool operator==(const S& o) const { return x_ == o.x_; }\n"
-      "};\n"
-      "const int k[] = {1, 2};\n"
-      "const auto l = [](int v) {\n  return v;\n};\n"
-      "std::vector<int> v{1, 2};\n"
-      "enum class E { a, b };\n"
-      "template <typename T = int>\nT t() { return T{}; }\n"
-      "}  // namespace a::b\n";
+  const std::string text = "namespace a::b {\n"
+                           "struct S : Base<int> {\n"
+                           " public:\n"
+                           "  int x_{0};\n"
+                           "  bool operator==(const S& o) const { return x_ == o.x_; }\n"
+                           "};\n"
+                           "const int k[] = {1, 2};\n"
+                           "const auto l = [](int v) {\n  return v;\n};\n"
+                           "std::vector<int> v{1, 2};\n"
+                           "enum class E { a, b };\n"
+                           "template <typename T = int>\nT t() { return T{}; }\n"
+                           "}  // namespace a::b\n";
   EXPECT_EQ(spans(text), (std::vector<std::string>{"operator==:5-5", "t:14-14"}));
 }
 
@@ -71,24 +70,22 @@ TEST(FunctionScan, ConstructorInitializerListsAreNotBodies) {
 }
 
 TEST(FunctionScan, BlocksInsideAFunctionArePartOfIt) {
-  const std::string text =
-      "void f() {\n"
-      "  if (x) {\n    y();\n  }\n"
-      "  auto g = [&] {\n    return 1;\n  };\n"
-      "  struct Local { int m() { return 2; } };\n"
-      "}\n";
+  const std::string text = "void f() {\n"
+                           "  if (x) {\n    y();\n  }\n"
+                           "  auto g = [&] {\n    return 1;\n  };\n"
+                           "  struct Local { int m() { return 2; } };\n"
+                           "}\n";
   EXPECT_EQ(spans(text), (std::vector<std::string>{"f:1-9"}));
 }
 
 TEST(FunctionScan, BracesInCommentsStringsCharsAndDirectivesAreNotCode) {
-  const std::string text =
-      "#define OPEN {\n"
-      "void f() {\n"
-      "  const char* s = \"}\";  // }\n"
-      "  char c = '}';\n"
-      "  /* } */ const char* r = R\"(}\n)\";\n"
-      "}\n"
-      "void g() {}\n";
+  const std::string text = "#define OPEN {\n"
+                           "void f() {\n"
+                           "  const char* s = \"}\";  // }\n"
+                           "  char c = '}';\n"
+                           "  /* } */ const char* r = R\"(}\n)\";\n"
+                           "}\n"
+                           "void g() {}\n";
   EXPECT_EQ(spans(text), (std::vector<std::string>{"f:2-7", "g:8-8"}));
 }
 

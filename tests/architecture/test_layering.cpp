@@ -17,6 +17,8 @@
 namespace poecal::architecture {
 namespace {
 
+// The table is the architecture, laid out to be read as one.
+// clang-format off
 const Architecture kPoecal{
   .libraries = {
     // name        folder            may use (and what those may use)
@@ -36,12 +38,15 @@ const Architecture kPoecal{
     {"assimp",        {"assimp/"},         Confinement::only_in,  {"render"}},
     {"cairo/pango",   {"cairo", "pango"},  Confinement::only_in,  {"reports"}},
     {"CLI11",         {"CLI/"},            Confinement::only_in,  {"cli"}},
+    {"urdfdom",       {"urdf_", "tinyxml"}, Confinement::only_in, {"io"}},
+    {"libpng",        {"png.h", "zlib.h"}, Confinement::only_in,  {"image"}},
     {"nlohmann JSON", {"nlohmann/"},       Confinement::never_in, {"core", "estimate"}},  // io and record write JSON files
   },
   .production_roots = {"calib", "render", "reports", "app"},
   .max_file_lines = 450,
   .max_function_lines = 60,
 };
+// clang-format on
 
 std::filesystem::path source_root() {
   if (const char* root = std::getenv("POECAL_ARCHITECTURE_ROOT"); root && *root) return root;
@@ -50,13 +55,14 @@ std::filesystem::path source_root() {
 
 class Layering : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { tree_ = std::make_unique<SourceTree>(load_tree(source_root(), kPoecal.production_roots)); }
+  static void SetUpTestSuite() {
+    tree_ = std::make_unique<SourceTree>(load_tree(source_root(), kPoecal.production_roots));
+  }
   static void TearDownTestSuite() { tree_.reset(); }
   static const SourceTree& tree() { return *tree_; }
 
   static void expect_none(const std::vector<Violation>& violations, const char* heading) {
-    EXPECT_TRUE(violations.empty()) << violations.size() << " " << heading << " in " << source_root().string()
-                                    << ":\n"
+    EXPECT_TRUE(violations.empty()) << violations.size() << " " << heading << " in " << source_root().string() << ":\n"
                                     << listing(violations);
   }
 
@@ -83,7 +89,8 @@ TEST_F(Layering, TheScanSeesTheTree) {
   EXPECT_GT(tree().files().size(), 100u) << "too few files under " << source_root();
   EXPECT_GT(includes, 1000u);
   EXPECT_GT(functions, 500u);
-  for (const std::string name : {"core", "estimate", "io", "record", "render", "reports", "pipeline", "cli"})  // today's
+  for (const std::string name :
+       {"core", "estimate", "io", "record", "render", "reports", "pipeline", "cli"})  // today's
     EXPECT_TRUE(tree().has_files_under(library_named(kPoecal, name)->folder)) << name;
 }
 
@@ -111,13 +118,9 @@ TEST_F(Layering, EveryLibraryHasItsFolder) {
   expect_none(of_rule(check_placement(kPoecal, tree()), Rule::missing_library), "libraries without their folder");
 }
 
-TEST_F(Layering, FilesAreShort) {
-  expect_none(check_file_lengths(kPoecal, tree()), "files too long");
-}
+TEST_F(Layering, FilesAreShort) { expect_none(check_file_lengths(kPoecal, tree()), "files too long"); }
 
-TEST_F(Layering, FunctionsAreShort) {
-  expect_none(check_function_lengths(kPoecal, tree()), "functions too long");
-}
+TEST_F(Layering, FunctionsAreShort) { expect_none(check_function_lengths(kPoecal, tree()), "functions too long"); }
 
 TEST_F(Layering, PublicHeadersStartWithAComment) {
   expect_none(check_header_comments(kPoecal, tree()), "public headers without their opening comment");

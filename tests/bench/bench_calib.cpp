@@ -5,17 +5,17 @@
 // Run: build/release/tests/bench/poecal_bench --benchmark_min_time=0.2
 // (benchmark 1.7 takes min_time as plain seconds). Never run by ctest.
 
-#include "poecal/estimate/calibration.hpp"
-#include "poecal/estimate/identification.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/minimal_model.hpp"
 #include "poecal/core/model.hpp"
-#include "poecal/io/model_file.hpp"
 #include "poecal/core/random.hpp"
+#include "poecal/estimate/calibration.hpp"
+#include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/pipeline/result_record.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -156,7 +156,8 @@ using namespace poecal;
 class HeapWatch {
  public:
   HeapWatch()
-      : base_(g_live_bytes.load(std::memory_order_relaxed)), allocations_(g_allocations.load(std::memory_order_relaxed)) {
+      : base_(g_live_bytes.load(std::memory_order_relaxed)),
+        allocations_(g_allocations.load(std::memory_order_relaxed)) {
     g_peak_bytes.store(base_, std::memory_order_relaxed);
   }
   double peak_bytes() const { return static_cast<double>(g_peak_bytes.load(std::memory_order_relaxed) - base_); }
@@ -250,8 +251,8 @@ const MeasurementSet& simulated(const std::string& robot, MeasurementKind kind, 
     const Model actual = perturbed_robot(nominal, kActualSeed);
     Random rng(kDataSeed);
     const Eigen::MatrixXd joints = random_joints(nominal, poses, rng);
-    slot = std::make_unique<MeasurementSet>(
-        simulate_measurements(actual, joints, kind, kGauss, rng, robot + "-" + std::to_string(poses)));
+    slot = std::make_unique<MeasurementSet>(simulate_measurements(actual, joints, kind, kGauss, rng,
+                                                                  robot + "-" + std::to_string(poses)));
   }
   return *slot;
 }
@@ -295,7 +296,7 @@ void run_identify(benchmark::State& state, const std::string& robot, Measurement
   }
   const double runs = static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations() * poses);  // poses/s
-  state.counters["gn_iters"] = iterations;               // updates of eta per identify
+  state.counters["gn_iters"] = iterations;              // updates of eta per identify
   if (kCountHeap) {
     state.counters["allocs"] = heap.allocations() / runs;  // per identify
     // The most heap identify holds at once (its result included), over the data it reads.
@@ -308,10 +309,14 @@ void run_identify(benchmark::State& state, const std::string& robot, Measurement
 void BM_CalibrateML_KR500(benchmark::State& state) { run_identify(state, "kr500", MeasurementKind::pose, Method::ml); }
 BENCHMARK(BM_CalibrateML_KR500)->Arg(50)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
-void BM_CalibrateMIM_KR500(benchmark::State& state) { run_identify(state, "kr500", MeasurementKind::pose, Method::mim); }
+void BM_CalibrateMIM_KR500(benchmark::State& state) {
+  run_identify(state, "kr500", MeasurementKind::pose, Method::mim);
+}
 BENCHMARK(BM_CalibrateMIM_KR500)->Arg(1000)->Unit(benchmark::kMillisecond);
 
-void BM_CalibrateTIM_KR500(benchmark::State& state) { run_identify(state, "kr500", MeasurementKind::pose, Method::tim); }
+void BM_CalibrateTIM_KR500(benchmark::State& state) {
+  run_identify(state, "kr500", MeasurementKind::pose, Method::tim);
+}
 BENCHMARK(BM_CalibrateTIM_KR500)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_CalibrateML_KR500_SMR3(benchmark::State& state) {

@@ -1,9 +1,9 @@
 // Timings of the workflow around identification (issue: plan 50 of 5000
 // candidates for kr500 under 2 s; compensation of 1000 targets under 0.2 s).
+#include "poecal/core/kinematics.hpp"
 #include "poecal/estimate/inverse_kinematics.hpp"
 #include "poecal/estimate/pose_plan.hpp"
 #include "poecal/estimate/simulation.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include <benchmark/benchmark.h>
 

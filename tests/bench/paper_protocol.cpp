@@ -60,8 +60,8 @@ void run(const char* name, const NoiseModel& noise, int trials) {
   fmt::print("{} ({} trials, {:.2f} s on {} threads): verification errors, mean of the trials' means and max over all "
              "trials\n",
              name, trials, wall, study.threads);
-  fmt::print("  {:<8} {:>10} {:>10} {:>12} {:>12} {:>10} {:>8} {:>8} {:>6} {:>8}\n", "", "mean mm", "max mm", "mean mrad",
-             "max mrad", "RMS mm", "/floor", "median/", "iter", "ms");
+  fmt::print("  {:<8} {:>10} {:>10} {:>12} {:>12} {:>10} {:>8} {:>8} {:>6} {:>8}\n", "", "mean mm", "max mm",
+             "mean mrad", "max mrad", "RMS mm", "/floor", "median/", "iter", "ms");
   // median/: the median over the trials of each trial's RMS over its own floor.
   const auto row = [&](std::string_view label, const Figures& f, std::string_view median_ratio) {
     const double n = std::max(f.count, 1);
@@ -71,7 +71,8 @@ void run(const char* name, const NoiseModel& noise, int trials) {
   };
   row("before", before, "-");
   for (std::size_t i = 0; i < methods.size(); ++i)
-    row(method_name(study.methods[i]), methods[i], fmt::format("{:.2f}", summarize_method(study, i).floor_ratio->median));
+    row(method_name(study.methods[i]), methods[i],
+        fmt::format("{:.2f}", summarize_method(study, i).floor_ratio->median));
   fmt::print("  statistical floor (RMS): {:.4f} mm\n\n", std::sqrt(floor2) * 1e3);
 }
 

@@ -138,7 +138,6 @@ void write_text(const fs::path& path, const std::string& text) {
 
 nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_text(path)); }
 
-
 /// Every file and folder under `root` (hidden ones included), relative path ->
 /// content ("<dir>" for folders): two equal snapshots mean nothing changed.
 Snapshot snapshot(const fs::path& root) {
@@ -170,7 +169,6 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
-
 /// Entries of `dir` that look like OutputDir's staging folders.
 std::vector<std::string> staging_leftovers(const fs::path& dir) {
   std::vector<std::string> found;
@@ -180,7 +178,6 @@ std::vector<std::string> staging_leftovers(const fs::path& dir) {
   }
   return found;
 }
-
 
 void CliFolder::SetUp() {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();

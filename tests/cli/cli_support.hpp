@@ -65,8 +65,8 @@ class CliFolder : public ::testing::Test {
 }  // namespace poecal::test
 
 /// Nothing under `dir` changed since `before`.
-#define EXPECT_UNCHANGED(dir, before, context)                                                                 \
-  do {                                                                                                         \
+#define EXPECT_UNCHANGED(dir, before, context) \
+  do { \
     const std::vector<std::string> changed_ = ::poecal::test::changes((before), ::poecal::test::snapshot(dir)); \
-    EXPECT_TRUE(changed_.empty()) << "changed: " << ::poecal::test::joined(changed_) << "\n" << (context);      \
+    EXPECT_TRUE(changed_.empty()) << "changed: " << ::poecal::test::joined(changed_) << "\n" << (context); \
   } while (false)

@@ -2,14 +2,14 @@
 // result.json, exit codes). Every case runs the binary with fork/exec in its own
 // fresh temporary folder and checks the exit code, stdout, stderr and the files
 // it wrote (or did not write).
+#include "poecal/core/kinematics.hpp"
 #include "poecal/core/lie.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/model.hpp"
-#include "poecal/io/model_file.hpp"
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
-#include "poecal/core/kinematics.hpp"
+#include "poecal/io/model_file.hpp"
 
 #include "cli_support.hpp"
 
@@ -20,8 +20,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -99,10 +99,21 @@ class Cli : public CliFolder {
   /// Noise-free simulated data of a built-in robot.
   void simulate(const std::string& robot, const std::string& kind, int poses, int seed, int actual_seed,
                 const std::string& out, const std::string& write_actual = "") const {
-    std::vector<std::string> args{"simulate", "--robot", robot, "--kind", kind,
-                                  "--poses", std::to_string(poses), "--noise", "none",
-                                  "--seed", std::to_string(seed), "--actual-seed", std::to_string(actual_seed),
-                                  "--out", out};
+    std::vector<std::string> args{"simulate",
+                                  "--robot",
+                                  robot,
+                                  "--kind",
+                                  kind,
+                                  "--poses",
+                                  std::to_string(poses),
+                                  "--noise",
+                                  "none",
+                                  "--seed",
+                                  std::to_string(seed),
+                                  "--actual-seed",
+                                  std::to_string(actual_seed),
+                                  "--out",
+                                  out};
     if (!write_actual.empty()) args.insert(args.end(), {"--write-actual", write_actual});
     const ProcessResult r = poecal(args);
     ASSERT_EQ(r.exit_code, 0) << describe(r);
@@ -119,7 +130,7 @@ class Cli : public CliFolder {
     const Model actual = perturbed_robot(nominal, static_cast<std::uint64_t>(actual_seed));
     Random rng(static_cast<std::uint64_t>(seed));
     const Eigen::MatrixXd joints = random_joints(nominal, poses, rng);
-    const MeasurementKind k = kind == "pose" ? MeasurementKind::pose
+    const MeasurementKind k = kind == "pose"   ? MeasurementKind::pose
                               : kind == "smr3" ? MeasurementKind::smr3
                                                : MeasurementKind::point;
     const MeasurementSet set = simulate_measurements(actual, joints, k, NoiseModel{}, rng, out);
@@ -312,8 +323,9 @@ TEST_F(Cli, CalibratedModelReproducesTheActualRobot) {
   EXPECT_LT(max_error(e, "calibration", "before"), kExactFit);
   EXPECT_LT(max_error(e, "calibration", "after"), kExactFit);
   // calibrated.json holds joint twists, no DH table: the dh baseline cannot start from it.
-  expect_failure(dir_, {"calibrate", "--robot", "D/calibrated.json", "--calibration", "ver.csv", "--method", "dh",
-                        "--out", "F"},
+  expect_failure(dir_,
+                 {"calibrate", "--robot", "D/calibrated.json", "--calibration", "ver.csv", "--method", "dh", "--out",
+                  "F"},
                  2, {"poecal: error: method dh needs a robot with a DH table"});
   EXPECT_LT(e["calibration"]["after"]["orientation_rad"]["max"].get<double>(), kExactFit);
 }
@@ -333,8 +345,8 @@ TEST_P(CliMethod, ConvergesOnNoiseFreeData) {
   const MethodCase& c = GetParam();
   simulate("ur5", c.kind, 30, 5, 6, "cal.csv");
   write_data("ur5", c.kind, 15, 8, 6, "ver.csv");
-  const ProcessResult r = poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "ver.csv",
-                           "--method", c.method, "--out", "D"});
+  const ProcessResult r = poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification",
+                                     "ver.csv", "--method", c.method, "--out", "D"});
   const Json j = read_json(path("D/result.json"));
   EXPECT_EQ(j["method"], c.method);
   EXPECT_EQ(j["converged"], true) << describe(r);
@@ -384,7 +396,8 @@ TEST_F(Cli, MissingCalibrationFileIsBadInput) {
 TEST_F(Cli, MissingVerificationFileIsBadInput) {
   write_data("ur5", "pose", 10, 1, 2, "cal.csv");
   expect_failure(dir_,
-                 {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "nover.csv", "--out", "X"},
+                 {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--verification", "nover.csv", "--out",
+                  "X"},
                  3, {"nover.csv", "cannot open"});
 }
 
@@ -656,8 +669,7 @@ std::vector<std::string> cal_with(std::vector<std::string> extra) {
 INSTANTIATE_TEST_SUITE_P(
     Errors, CliUsage,
     ::testing::Values(
-        UsageCase{"NoSubcommand", {}, "subcommand"},
-        UsageCase{"UnknownSubcommand", {"calibrat"}, "subcommand"},
+        UsageCase{"NoSubcommand", {}, "subcommand"}, UsageCase{"UnknownSubcommand", {"calibrat"}, "subcommand"},
         UsageCase{"UnknownOption", cal_with({"--bogus"}), "--bogus"},
         UsageCase{"MissingRobot", {"calibrate", "--calibration", "cal.csv", "--out", "X"}, "--robot"},
         UsageCase{"MissingCalibration", {"calibrate", "--robot", "ur5", "--out", "X"}, "--calibration"},
@@ -665,8 +677,8 @@ INSTANTIATE_TEST_SUITE_P(
         UsageCase{"SimulateMissingOut", {"simulate", "--robot", "ur5"}, "--out"},
         UsageCase{"BadMethod", cal_with({"--method", "lsq"}), "--method"},
         UsageCase{"BadNoiseSpec", {"simulate", "--robot", "ur5", "--noise", "gauss:1", "--out", "X.csv"}, "--noise"},
-        UsageCase{"UnknownNoiseType", {"simulate", "--robot", "ur5", "--noise", "white:1", "--out", "X.csv"},
-                  "--noise"},
+        UsageCase{
+            "UnknownNoiseType", {"simulate", "--robot", "ur5", "--noise", "white:1", "--out", "X.csv"}, "--noise"},
         UsageCase{"NegativeNoise", {"simulate", "--robot", "ur5", "--noise", "smr:-1", "--out", "X.csv"}, "--noise"},
         UsageCase{"BadKind", {"simulate", "--robot", "ur5", "--kind", "poses", "--out", "X.csv"}, "--kind"},
         UsageCase{"ZeroPoses", {"simulate", "--robot", "ur5", "--poses", "0", "--out", "X.csv"}, "--poses"},
@@ -734,8 +746,9 @@ TEST_F(Cli, FailingRunLeavesAGoodOutputFolderUntouched) {
 // 5. simulate is deterministic
 
 TEST_F(Cli, SimulateIsDeterministic) {
-  const std::vector<std::string> base{"simulate", "--robot", "kr500", "--kind", "smr3", "--poses", "25",
-                                      "--noise", "gauss:0.0005,0.005", "--actual-seed", "4"};
+  const std::vector<std::string> base{
+      "simulate",           "--robot",       "kr500", "--kind", "smr3", "--poses", "25", "--noise",
+      "gauss:0.0005,0.005", "--actual-seed", "4"};
   const auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = base;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -824,7 +837,8 @@ TEST_F(Cli, PointOnTheLastAxisIsReportedNotFatal) {
 
   Random rng(17);
   const Eigen::MatrixXd joints = random_joints(nominal, 30, rng);
-  const MeasurementSet set = simulate_measurements(actual, joints, MeasurementKind::point, NoiseModel{}, rng, "cal.csv");
+  const MeasurementSet set =
+      simulate_measurements(actual, joints, MeasurementKind::point, NoiseModel{}, rng, "cal.csv");
   std::ostringstream csv;
   write_measurements(csv, set);
   write_text(path("cal.csv"), csv.str());
@@ -860,8 +874,8 @@ namespace poecal::test {
 namespace {
 
 TEST_F(Cli, PlanWritesTheSelectionAndBeatsRandom) {
-  const ProcessResult r = poecal_ok({"plan", "--robot", "ur5", "--candidates", "300", "--select", "12", "--kind", "pose",
-                                     "--seed", "3", "--out", "plan.csv"});
+  const ProcessResult r = poecal_ok({"plan", "--robot", "ur5", "--candidates", "300", "--select", "12", "--kind",
+                                     "pose", "--seed", "3", "--out", "plan.csv"});
   const Eigen::MatrixXd q = read_joints(path("plan.csv").string());
   EXPECT_EQ(q.rows(), 6);
   EXPECT_EQ(q.cols(), 12);
@@ -930,19 +944,22 @@ TEST_F(Cli, ExportRoundTripsAndReportsParallelAxes) {
   const Model actual = perturbed_robot(nominal, 3);
   Random rng(4);
   std::ostringstream data;
-  write_measurements(data, simulate_measurements(actual, random_joints(nominal, 30, rng), MeasurementKind::pose, {}, rng, "cal.csv"));
+  write_measurements(data, simulate_measurements(actual, random_joints(nominal, 30, rng), MeasurementKind::pose, {},
+                                                 rng, "cal.csv"));
   write_text(path("cal.csv"), data.str());
   poecal_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "D"});
   const Model calibrated = load_model_file(path("D/calibrated.json").string());
   for (const std::string format : {"poe", "dh", "mdh"}) {
-    const ProcessResult r = poecal_ok({"export", "--model", "D/calibrated.json", "--format", format, "--out", format + ".json"});
+    const ProcessResult r =
+        poecal_ok({"export", "--model", "D/calibrated.json", "--format", format, "--out", format + ".json"});
     const Model exported = load_model_file(path(format + ".json").string());
     EXPECT_EQ(exported.dof(), 6);
     if (format == "poe") {
       Random rng(5);
       const Eigen::MatrixXd q = random_joints(calibrated, 50, rng);
       for (Eigen::Index k = 0; k < q.cols(); ++k)
-        EXPECT_LT((forward_kinematics(calibrated, q.col(k)).p - forward_kinematics(exported, q.col(k)).p).norm(), 1e-12);
+        EXPECT_LT((forward_kinematics(calibrated, q.col(k)).p - forward_kinematics(exported, q.col(k)).p).norm(),
+                  1e-12);
     } else {
       EXPECT_NE(r.out.find("nearly parallel"), std::string::npos) << describe(r);  // ur5 joints 2-4
     }

@@ -21,14 +21,16 @@ class CliInputs : public CliFolder {
  protected:
   void SetUp() override {
     CliFolder::SetUp();
-    ASSERT_EQ(run({"simulate", "--robot", "ur5", "--poses", "6", "--out", "cal.csv", "--write-actual", "actual.json"}), 0);
+    ASSERT_EQ(run({"simulate", "--robot", "ur5", "--poses", "6", "--out", "cal.csv", "--write-actual", "actual.json"}),
+              0);
     ASSERT_EQ(run({"export", "--robot", "ur5", "--format", "poe", "--out", "ur5.json"}), 0);
   }
 
   int run(const std::vector<std::string>& args) const { return run_poecal(dir_, args).exit_code; }
 
   /// The command exits 2 naming both options, and the input is as it was.
-  void expect_refused(const std::vector<std::string>& args, const std::string& input, const std::string& message) const {
+  void expect_refused(const std::vector<std::string>& args, const std::string& input,
+                      const std::string& message) const {
     const std::string before = read_text(path(input));
     const ProcessResult r = run_poecal(dir_, args);
     EXPECT_EQ(r.exit_code, 2) << describe(r);
@@ -46,7 +48,8 @@ TEST_F(CliInputs, EachSingleFileCommandRefusesToOverwriteItsInput) {
   expect_refused({"simulate", "--robot", "ur5", "--poses", "3", "--out", "x.csv", "--write-actual", "sub/../x.csv"},
                  "cal.csv", "--out 'x.csv' is the file of --write-actual 'sub/../x.csv'");
   fs::create_symlink("cal.csv", path("alias.csv"));
-  expect_refused({"compensate", "--robot", "ur5", "--model", "actual.json", "--targets", "cal.csv", "--out", "alias.csv"},
+  expect_refused({"compensate", "--robot", "ur5", "--model", "actual.json", "--targets", "cal.csv", "--out",
+                  "alias.csv"},
                  "cal.csv", "--out 'alias.csv' is the file of --targets 'cal.csv'");
   expect_refused({"plan", "--robot", "ur5", "--limits", "cal.csv", "--out", "cal.csv"}, "cal.csv",
                  "--out 'cal.csv' is the file of --limits 'cal.csv'");

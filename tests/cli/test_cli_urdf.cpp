@@ -76,12 +76,12 @@ class CliUrdf : public ::testing::Test {
 
 TEST_F(CliUrdf, SimulatedUrdfRobotCalibratesToItsActualRobot) {
   for (const auto& [file, seed] : {std::pair{"cal.csv", "1"}, std::pair{"ver.csv", "2"}}) {
-    const RunResult s = poecal({"simulate", "--robot", "arm.urdf", "--tip-link", "tool", "--kind", "pose", "--poses", "30",
-                          "--seed", seed, "--actual-seed", "5", "--out", file});
+    const RunResult s = poecal({"simulate", "--robot", "arm.urdf", "--tip-link", "tool", "--kind", "pose", "--poses",
+                                "30", "--seed", seed, "--actual-seed", "5", "--out", file});
     ASSERT_EQ(s.exit_code, 0) << s.output;
   }
-  const RunResult c = poecal({"calibrate", "--robot", "arm.urdf", "--calibration", "cal.csv", "--verification", "ver.csv",
-                        "--no-render", "--no-report", "--out", "out"});
+  const RunResult c = poecal({"calibrate", "--robot", "arm.urdf", "--calibration", "cal.csv", "--verification",
+                              "ver.csv", "--no-render", "--no-report", "--out", "out"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
   const nlohmann::json j = result("out");
   EXPECT_EQ(j["robot"]["name"], "arm4");
@@ -90,7 +90,8 @@ TEST_F(CliUrdf, SimulatedUrdfRobotCalibratesToItsActualRobot) {
   EXPECT_LT(j["verification"]["after"]["position_m"]["rms"].get<double>(), 1e-9);
 
   // the calibrated model as a URDF: before calibration it already fits the data
-  const RunResult e = poecal({"export", "--robot", "out/calibrated.json", "--format", "urdf", "--out", "calibrated.urdf"});
+  const RunResult e =
+      poecal({"export", "--robot", "out/calibrated.json", "--format", "urdf", "--out", "calibrated.urdf"});
   ASSERT_EQ(e.exit_code, 0) << e.output;
   const RunResult again = poecal({"calibrate", "--robot", "calibrated.urdf", "--calibration", "ver.csv", "--no-render",
                                   "--no-report", "--out", "again"});
@@ -99,9 +100,10 @@ TEST_F(CliUrdf, SimulatedUrdfRobotCalibratesToItsActualRobot) {
 }
 
 TEST_F(CliUrdf, RegisterReportsBothTransformsAndTheErrorsWithout) {
-  ASSERT_EQ(poecal({"simulate", "--robot", "arm.urdf", "--kind", "point", "--poses", "40", "--out", "cal.csv"}).exit_code, 0);
-  const RunResult c = poecal({"calibrate", "--robot", "arm.urdf", "--calibration", "cal.csv", "--register", "--no-render",
-                        "--no-report", "--out", "out"});
+  ASSERT_EQ(
+      poecal({"simulate", "--robot", "arm.urdf", "--kind", "point", "--poses", "40", "--out", "cal.csv"}).exit_code, 0);
+  const RunResult c = poecal({"calibrate", "--robot", "arm.urdf", "--calibration", "cal.csv", "--register",
+                              "--no-render", "--no-report", "--out", "out"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_THAT(c.output, HasSubstr("registration (--register,"));
   const nlohmann::json j = result("out");
@@ -151,10 +153,11 @@ TEST_F(CliUrdf, TiagoTrainingSessionVerifiedOnTheNextOne) {
   const fs::path tiago = fs::path(POECAL_SHARED_DIR) / "data/real/tiago";
   if (!fs::exists(tiago / "urdf/tiago_48_schunk.urdf")) GTEST_SKIP() << "no " << tiago;
   const fs::path data = tiago / "poecal";
-  const RunResult c = poecal({"calibrate", "--robot", (tiago / "urdf/tiago_48_schunk.urdf").string(), "--tip-link",
-                        "wrist_ft_tool_link", "--calibration", (data / "qualisys_2021-11-30_static_postures_pose.csv").string(),
-                        "--verification", (data / "qualisys_2021-11-26_static_postures_pose.csv").string(), "--no-render",
-                        "--no-report", "--out", "out"});
+  const RunResult c =
+      poecal({"calibrate", "--robot", (tiago / "urdf/tiago_48_schunk.urdf").string(), "--tip-link",
+              "wrist_ft_tool_link", "--calibration", (data / "qualisys_2021-11-30_static_postures_pose.csv").string(),
+              "--verification", (data / "qualisys_2021-11-26_static_postures_pose.csv").string(), "--no-render",
+              "--no-report", "--out", "out"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
   const nlohmann::json j = result("out");
   ASSERT_TRUE(j.contains("registration"));  // the mocap frame is 0.4 m from base_footprint

@@ -23,9 +23,9 @@ constexpr const char* kSecret = "solid secret\nendsolid secret\n";
 /// Two revolute joints; l1's meshes: one in the package path, four escapes.
 std::string urdf(const fs::path& outside) {
   std::string visuals;
-  for (const std::string& m : {std::string("package://alpha/a.stl"), std::string("../../outside/s.stl"),
-                               (outside / "s.stl").string(), std::string("escape/s.stl"),
-                               "file://" + (outside / "s.stl").string()})
+  for (const std::string& m :
+       {std::string("package://alpha/a.stl"), std::string("../../outside/s.stl"), (outside / "s.stl").string(),
+        std::string("escape/s.stl"), "file://" + (outside / "s.stl").string()})
     visuals += "<visual><geometry><mesh filename=\"" + m + "\"/></geometry></visual>";
   return fmt::format(R"(<robot name="two"><link name="base"/><link name="l1">{}</link><link name="l2"/>
   <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.3"/><axis xyz="0 0 1"/>
@@ -47,8 +47,8 @@ class CliUrdfPaths : public CliFolder {
   }
 
   ProcessResult simulate(std::vector<std::string> extra) const {
-    std::vector<std::string> args = {"simulate", "--robot", "robot/urdf/r.urdf", "--package-path", "pkgs", "--poses", "5",
-                                     "--out", "s.csv"};
+    std::vector<std::string> args = {
+        "simulate", "--robot", "robot/urdf/r.urdf", "--package-path", "pkgs", "--poses", "5", "--out", "s.csv"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_poecal(dir_, args);
   }
@@ -62,7 +62,8 @@ TEST_F(CliUrdfPaths, EscapingMeshesAreRefusedWithAWarning) {
                               "the link is drawn without it";
   for (const std::string& mesh : {std::string("../../outside/s.stl"), path("outside/s.stl").string(),
                                   std::string("escape/s.stl"), "file://" + path("outside/s.stl").string()})
-    EXPECT_THAT(r.err, HasSubstr("poecal: warning: robot/urdf/r.urdf: link 'l1': mesh '" + mesh + "' is refused: " + refused));
+    EXPECT_THAT(r.err,
+                HasSubstr("poecal: warning: robot/urdf/r.urdf: link 'l1': mesh '" + mesh + "' is refused: " + refused));
   EXPECT_THAT(r.err, Not(HasSubstr("package://alpha")));  // inside the package path
 }
 
@@ -86,9 +87,9 @@ TEST_F(CliUrdfPaths, EveryRobotCommandTakesIt) {
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_THAT(r.out, HasSubstr("--allow-any-path")) << command;
   }
-  const ProcessResult p = run_poecal(dir_, {"plan", "--robot", "robot/urdf/r.urdf", "--package-path", "pkgs",
-                                            "--allow-any-path", "--candidates", "40", "--select", "4", "--kind", "point",
-                                            "--out", "plan.csv"});
+  const ProcessResult p =
+      run_poecal(dir_, {"plan", "--robot", "robot/urdf/r.urdf", "--package-path", "pkgs", "--allow-any-path",
+                        "--candidates", "40", "--select", "4", "--kind", "point", "--out", "plan.csv"});
   EXPECT_EQ(p.exit_code, 0) << describe(p);
   EXPECT_THAT(p.err, Not(HasSubstr("warning")));
   const ProcessResult refused = run_poecal(dir_, {"plan", "--robot", "ur5", "--allow-any-path", "--out", "plan.csv"});

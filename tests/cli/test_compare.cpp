@@ -28,8 +28,8 @@ constexpr int kUsage = 2;
 // where the stopping rule falls within that, so does its result (seen: 2e-8).
 constexpr double kSameData = 1e-6;
 
-const std::vector<std::string> kSmallStudy{"compare", "--trials", "3", "--methods", "tim,mim,ml", "--poses", "20",
-                                           "--verification", "8", "--seed", "11"};
+const std::vector<std::string> kSmallStudy{"compare", "--trials",       "3", "--methods", "tim,mim,ml", "--poses",
+                                           "20",      "--verification", "8", "--seed",    "11"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
@@ -127,7 +127,8 @@ TEST_F(Compare, RerunsAndThreadCountsWriteTheSameResults) {
   run_ok(with(kSmallStudy, {"--threads", "2", "--out", "two"}));
   run_ok(with(kSmallStudy, {"--threads", "2", "--out", "three"}));
   // Run times differ from run to run: run_log.json, cost.png and the PDF that shows them.
-  for (const char* f : {"compare.json", "figures/convergence.png", "figures/verification.png", "figures/floor_ratio.png"}) {
+  for (const char* f :
+       {"compare.json", "figures/convergence.png", "figures/verification.png", "figures/floor_ratio.png"}) {
     EXPECT_EQ(read_text(path("one") / f), read_text(path("two") / f)) << f;
     EXPECT_EQ(read_text(path("two") / f), read_text(path("three") / f)) << f;
   }
@@ -168,16 +169,23 @@ TEST_P(CompareBadInput, IsAUsageErrorThatSaysWhy) {
 INSTANTIATE_TEST_SUITE_P(
     Compare, CompareBadInput,
     ::testing::Values(
-        BadInput{"UnknownMethod", {"--methods", "ml,fancy"}, "--methods: unknown method 'fancy'; expected a comma-separated list of tim, mim, ml"},
+        BadInput{"UnknownMethod",
+                 {"--methods", "ml,fancy"},
+                 "--methods: unknown method 'fancy'; expected a comma-separated list of tim, mim, ml"},
         BadInput{"EmptyMethodName", {"--methods", "ml,"}, "unknown method ''"},
-        BadInput{"UnparsableNoise", {"--noise", "gauss:0.5"}, "invalid noise 'gauss:0.5': expected none, uniform:A,B, gauss:SP,SR"},
+        BadInput{"UnparsableNoise",
+                 {"--noise", "gauss:0.5"},
+                 "invalid noise 'gauss:0.5': expected none, uniform:A,B, gauss:SP,SR"},
         BadInput{"NegativeNoise", {"--noise", "uniform:-1,1"}, "invalid noise 'uniform:-1,1'"},
         BadInput{"ZeroTrials", {"--trials", "0"}, "--trials: Value 0 not in range 1 to 100000"},
         BadInput{"TooManyPoses", {"--poses", "100001"}, "--poses: Value 100001 not in range 1 to 100000"},
         BadInput{"NoVerificationPoses", {"--verification", "0"}, "--verification: Value 0 not in range 1 to 100000"},
-        BadInput{"TooFewPoses", {"--poses", "5"}, "--poses: 5 poses of pose data cannot determine the 30 parameters of kr500; expected 6 to 100000"},
+        BadInput{"TooFewPoses",
+                 {"--poses", "5"},
+                 "--poses: 5 poses of pose data cannot determine the 30 parameters of kr500; expected 6 to 100000"},
         BadInput{"TooFewPointPoses", {"--kind", "point", "--poses", "9"}, "expected 10 to 100000"},
-        BadInput{"MethodCannotHandleTheKind", {"--kind", "point", "--methods", "ml,mim"},
+        BadInput{"MethodCannotHandleTheKind",
+                 {"--kind", "point", "--methods", "ml,mim"},
                  "--methods: mim cannot handle point data: mim identifies the orientation parameters from the "
                  "orientation errors first"},
         BadInput{"UnknownKind", {"--kind", "points"}, "--kind: points not in {pose,smr3,point}"}),

@@ -44,8 +44,8 @@ TEST_F(Guards, OverflowingErrorsStopWithExitCodeFour) {
 
 TEST_F(Guards, JointValuesFarOutsideTheLimitsAreWarnedByRow) {
   write_text(path("cal.csv"), with_field(simulated(), 4, 2, "170"));  // q3 of line 4 in degrees
-  const ProcessResult r = run_poecal(
-      dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--no-report", "--no-render", "--out", "out"});
+  const ProcessResult r = run_poecal(dir_, {"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--no-report",
+                                            "--no-render", "--out", "out"});
   EXPECT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(r.err.find("poecal: warning: cal.csv:4: column 'q3': 170 is far outside the limits [-3.141592653589793, "
                        "3.141592653589793] of joint 3 of 'ur5'"),

@@ -39,8 +39,8 @@ class Rerun : public CliFolder, public ::testing::WithParamInterface<RerunCase> 
   /// complete calibrate output in base/.
   void SetUp() override {
     CliFolder::SetUp();
-    run_ok({"simulate", "--robot", "kr500", "--kind", "pose", "--poses", "30", "--noise", "gauss:1e-5,1e-5",
-            "--seed", "5", "--actual-seed", "6", "--out", "cal.csv", "--write-actual", "actual.json"});
+    run_ok({"simulate", "--robot", "kr500", "--kind", "pose", "--poses", "30", "--noise", "gauss:1e-5,1e-5", "--seed",
+            "5", "--actual-seed", "6", "--out", "cal.csv", "--write-actual", "actual.json"});
     run_ok({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--actual", "actual.json", "--out", "base"});
   }
   void run_ok(const std::vector<std::string>& args) const {
@@ -95,7 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
                   {"render", "--robot", "kr500", "--actual", "actual.json", "--calibrated", "base/calibrated.json",
                    "--joints", "0.1,-0.5,0.3,0,0.7,0", "--out", "OUT"},
                   {""}},
-        RerunCase{"report", {"report", "--result", "base/result.json", "--out", "OUT", "--svg"},
+        RerunCase{"report",
+                  {"report", "--result", "base/result.json", "--out", "OUT", "--svg"},
                   {"report.pdf", "figures/convergence.png", "figures/robot_overlay_iso.png"}}),
     [](const ::testing::TestParamInfo<RerunCase>& info) { return info.param.name; });
 
@@ -112,8 +113,8 @@ bool german_locale_installed() {
 // result.json, calibrated.json and printed table.
 TEST_F(CliFolder, GermanLocaleChangesNothing) {
   if (!german_locale_installed()) GTEST_SKIP() << "locale de_DE.UTF-8 is not installed (.ci/setup makes it)";
-  const std::vector<std::string> simulate{"simulate", "--robot", "ur5", "--kind", "pose", "--poses", "25",
-                                          "--noise", "gauss:1e-5,1e-5", "--out", "cal.csv"};
+  const std::vector<std::string> simulate{"simulate", "--robot",         "ur5",   "--kind", "pose", "--poses", "25",
+                                          "--noise",  "gauss:1e-5,1e-5", "--out", "cal.csv"};
   ASSERT_EQ(run_poecal(dir_, simulate, {"LC_ALL=C"}).exit_code, 0);
   const std::string csv = read_text(path("cal.csv"));
   ASSERT_EQ(run_poecal(dir_, simulate, {"LC_ALL=de_DE.UTF-8"}).exit_code, 0);
@@ -121,9 +122,10 @@ TEST_F(CliFolder, GermanLocaleChangesNothing) {
   // Same --out name in two folders, so that the printed text can be compared whole.
   const auto calibrate = [&](const std::string& locale) {
     fs::create_directories(path(locale));
-    const ProcessResult r = run_poecal(
-        path(locale), {"calibrate", "--robot", "ur5", "--calibration", "../cal.csv", "--no-render", "--out", "out"},
-        {"LC_ALL=" + locale, "LANG=" + locale});
+    const ProcessResult r =
+        run_poecal(path(locale),
+                   {"calibrate", "--robot", "ur5", "--calibration", "../cal.csv", "--no-render", "--out", "out"},
+                   {"LC_ALL=" + locale, "LANG=" + locale});
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     return r.out + r.err;
   };

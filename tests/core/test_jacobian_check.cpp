@@ -42,8 +42,8 @@ TEST(JacobianCheck, StepAndToleranceComeFromMachineEpsilon) {
 TEST(JacobianCheck, LinearFunctionIsExactToRounding) {
   Eigen::MatrixXd A(2, 3);
   A << 1, -2, 0.5, 3, 0, -1;
-  const JacobianCheck c = check_jacobian([&A](const Eigen::VectorXd& x) { return Eigen::VectorXd(A * x); },
-                                         Eigen::VectorXd::Ones(3), A);
+  const JacobianCheck c =
+      check_jacobian([&A](const Eigen::VectorXd& x) { return Eigen::VectorXd(A * x); }, Eigen::VectorXd::Ones(3), A);
   EXPECT_LT((c.numeric - A).norm(), 1e-10);
   EXPECT_LT(c.max_absolute_error, 1e-10);
   EXPECT_EQ(c.column_error.size(), 3);
@@ -77,8 +77,8 @@ TEST(JacobianCheck, RelativeErrorIsScaledByLongColumns) {
   A << 1e4, 0, 0, 1;
   Eigen::MatrixXd J = A;
   J(0, 0) += 1e-5;
-  const JacobianCheck c = check_jacobian([&A](const Eigen::VectorXd& x) { return Eigen::VectorXd(A * x); },
-                                         Eigen::VectorXd::Zero(2), J);
+  const JacobianCheck c =
+      check_jacobian([&A](const Eigen::VectorXd& x) { return Eigen::VectorXd(A * x); }, Eigen::VectorXd::Zero(2), J);
   EXPECT_NEAR(c.max_absolute_error, 1e-5, 1e-8);
   EXPECT_NEAR(c.max_relative_error, 1e-9, 1e-11);
   EXPECT_EQ(c.worst_absolute_column, 0);
@@ -102,8 +102,7 @@ TEST(JacobianCheck, LeftAndRightPerturbationDiffer) {
   exp_so3(-x, &Jr);
   const auto f = [&R0](const Eigen::VectorXd& y) { return Mat3(R0 * exp_so3(Vec3(y))); };
   EXPECT_LT(check_rotation_jacobian(f, x, Jr, Perturbation::right).max_absolute_error, kCentralDifferenceTolerance);
-  EXPECT_LT(check_rotation_jacobian(f, x, R0 * Jl, Perturbation::left).max_absolute_error,
-            kCentralDifferenceTolerance);
+  EXPECT_LT(check_rotation_jacobian(f, x, R0 * Jl, Perturbation::left).max_absolute_error, kCentralDifferenceTolerance);
   EXPECT_GT(check_rotation_jacobian(f, x, Jr, Perturbation::left).max_absolute_error, 0.1);
   EXPECT_GT(check_rotation_jacobian(f, x, R0 * Jl, Perturbation::right).max_absolute_error, 0.1);
 }

@@ -122,7 +122,8 @@ TEST(Magnify, SuggestedFactorIsRoundAndMakesTheDeviationVisible) {
   const double k = suggested_magnification(nominal, models, q);
   const double mantissa = k / std::pow(10.0, std::floor(std::log10(k)));
   EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9) << k;
-  const double deviation = (forward_kinematics(magnified_model(nominal, actual, k), q).p - forward_kinematics(nominal, q).p).norm();
+  const double deviation =
+      (forward_kinematics(magnified_model(nominal, actual, k), q).p - forward_kinematics(nominal, q).p).norm();
   EXPECT_GT(deviation, 0.01);  // centimetres on a metre-sized robot
   const std::array<const Model*, 1> same{&nominal};
   EXPECT_EQ(suggested_magnification(nominal, same, q), 1.0);

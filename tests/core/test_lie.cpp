@@ -1,7 +1,7 @@
 // The Lie group property suite: identity, near-identity, random and half-turn
 // inputs; the optional Jacobians of exp and log against the Jacobian checker.
-#include "poecal/core/lie.hpp"
 #include "poecal/core/jacobian_check.hpp"
+#include "poecal/core/lie.hpp"
 
 #include "test_support.hpp"
 
@@ -18,8 +18,13 @@ using test::kEps;
 /// Rotation vectors at the edges the code must get right: zero, tiny (Taylor
 /// branch), around the series thresholds, random, and close to a half turn.
 std::vector<Vec3> rotation_samples() {
-  std::vector<Vec3> v{Vec3::Zero(), Vec3(1e-8, -2e-8, 3e-9), Vec3(4e-4, 5e-4, -6e-4), Vec3(0.3, -0.2, 0.35),
-                      Vec3(0.3, 0.3, 0.3), Vec3(0, 0, M_PI - 1e-6), Vec3(1, 1, 1).normalized() * (M_PI - 1e-4)};
+  std::vector<Vec3> v{Vec3::Zero(),
+                      Vec3(1e-8, -2e-8, 3e-9),
+                      Vec3(4e-4, 5e-4, -6e-4),
+                      Vec3(0.3, -0.2, 0.35),
+                      Vec3(0.3, 0.3, 0.3),
+                      Vec3(0, 0, M_PI - 1e-6),
+                      Vec3(1, 1, 1).normalized() * (M_PI - 1e-4)};
   Random rng(7);
   for (int i = 0; i < 20; ++i) {
     const Vec3 axis = test::random_vec3(rng, 1.0).normalized();

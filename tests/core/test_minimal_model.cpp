@@ -2,9 +2,9 @@
 // identification Jacobian (METHOD.md).
 #include "poecal/core/auxiliary_frames.hpp"
 #include "poecal/core/jacobian_check.hpp"
-#include "poecal/estimate/least_squares.hpp"
-#include "poecal/core/minimal_model.hpp"
 #include "poecal/core/kinematics.hpp"
+#include "poecal/core/minimal_model.hpp"
+#include "poecal/estimate/least_squares.hpp"
 
 #include "test_support.hpp"
 
@@ -39,7 +39,9 @@ TEST(AuxiliaryFrame, ReproducesTwistInEveryCase) {
   expect_frame_reproduces_twist(revolute_joint(Vec3(0, 0, 1), Vec3::Zero(), l));
   expect_frame_reproduces_twist(revolute_joint(Vec3(0, 0, -1), Vec3(0, 0, 0.5), l));
   EXPECT_LT((auxiliary_frame(revolute_joint(Vec3(0, 0, -1), Vec3::Zero(), l)).R -
-             Mat3(Eigen::AngleAxisd(M_PI, Vec3::UnitX()))).norm(), 1e-15);
+             Mat3(Eigen::AngleAxisd(M_PI, Vec3::UnitX())))
+                .norm(),
+            1e-15);
   expect_frame_reproduces_twist(revolute_joint(Vec3(1, 2, 3), Vec3::Zero(), l));
   // Prismatic: along z, along -z, and oblique.
   expect_frame_reproduces_twist(prismatic_joint(Vec3(0, 0, 1), l));

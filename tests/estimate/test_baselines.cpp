@@ -2,12 +2,12 @@
 // differences of their own updates, and noise-free completeness.
 #include "baseline_models.hpp"
 
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
 #include "poecal/core/jacobian_check.hpp"
+#include "poecal/core/kinematics.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include "test_support.hpp"
 
@@ -22,11 +22,11 @@
 namespace poecal {
 namespace {
 
-using ::testing::HasSubstr;
 using test::builtin;
 using test::NoiseFreeCase;
 using test::Scenario;
 using test::simulate;
+using ::testing::HasSubstr;
 
 constexpr double kNoiseFreeError = 1e-9;
 
@@ -89,7 +89,8 @@ std::string jacobian_name(const ::testing::TestParamInfo<JacobianCase>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRobots, BaselineJacobian,
-                         ::testing::Combine(::testing::Values("ur5", "kr500", "scara"), ::testing::ValuesIn(kBaselines)),
+                         ::testing::Combine(::testing::Values("ur5", "kr500", "scara"),
+                                            ::testing::ValuesIn(kBaselines)),
                          jacobian_name);
 
 class BaselineNoiseFree : public ::testing::TestWithParam<NoiseFreeCase> {};

@@ -1,7 +1,7 @@
 // Levenberg-Marquardt damping (METHOD.md, Identification): a step that would
 // raise the cost is damped until it does not, for every method.
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 
@@ -26,8 +26,10 @@ struct FarScenario {
   FarScenario() {
     Random rng(7);
     const Model actual = perturbed_robot(nominal, 77, {0.1, 0.3});
-    calibration = simulate_measurements(actual, random_joints(nominal, 50, rng), MeasurementKind::pose, {}, rng, "cal.csv");
-    verification = simulate_measurements(actual, random_joints(nominal, 20, rng), MeasurementKind::pose, {}, rng, "ver.csv");
+    calibration =
+        simulate_measurements(actual, random_joints(nominal, 50, rng), MeasurementKind::pose, {}, rng, "cal.csv");
+    verification =
+        simulate_measurements(actual, random_joints(nominal, 20, rng), MeasurementKind::pose, {}, rng, "ver.csv");
   }
 };
 
@@ -66,7 +68,9 @@ TEST_P(Damping, RescuesWhatGaussNewtonCannotDo) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, Damping, ::testing::ValuesIn(all_methods()),
-                         [](const ::testing::TestParamInfo<Method>& info) { return std::string(method_name(info.param)); });
+                         [](const ::testing::TestParamInfo<Method>& info) {
+                           return std::string(method_name(info.param));
+                         });
 
 }  // namespace
 }  // namespace poecal

@@ -1,10 +1,10 @@
 // The statistical floor in the result (METHOD.md, The statistical floor),
 // against a Monte Carlo of the same configuration.
 #include "poecal/estimate/calibration.hpp"
-#include "poecal/pipeline/result_record.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
+#include "poecal/pipeline/result_record.hpp"
 
 #include "test_support.hpp"
 
@@ -50,8 +50,8 @@ MonteCarlo monte_carlo(const std::string& robot, MeasurementKind kind, const Noi
 
 TEST(StatisticalFloor, PredictsTheMonteCarloErrorOfPoseData) {
   const MonteCarlo mc = monte_carlo("ur5", MeasurementKind::pose, {NoiseModel::Type::gauss, 2e-4, 2e-3}, 200);
-  std::printf("ur5 pose, 200 draws: verification RMS %.4f mm (floor %.4f), %.4f mrad (floor %.4f)\n",
-              mc.position * 1e3, mc.floor_position * 1e3, mc.orientation * 1e3, mc.floor_orientation * 1e3);
+  std::printf("ur5 pose, 200 draws: verification RMS %.4f mm (floor %.4f), %.4f mrad (floor %.4f)\n", mc.position * 1e3,
+              mc.floor_position * 1e3, mc.orientation * 1e3, mc.floor_orientation * 1e3);
   EXPECT_NEAR(mc.position / mc.floor_position, 1.0, 0.15);
   EXPECT_NEAR(mc.orientation / mc.floor_orientation, 1.0, 0.15);
 }
@@ -82,9 +82,8 @@ TEST(StatisticalFloor, ResultJsonNamesTheConfigurationsAndTheSigmasUsed) {
   const nlohmann::json k = nlohmann::json::parse(pipeline::result_json(without)).at("floor");
   EXPECT_EQ(k.at("configurations"), "calibration");
   EXPECT_EQ(k.at("poses"), s.calibration.size());
-  const StatisticalFloor own = statistical_floor(
-      MinimalModel(nominal), without.identification.eta, s.calibration,
-      {without.identification.sigma_position, 0}, s.calibration.joints);
+  const StatisticalFloor own = statistical_floor(MinimalModel(nominal), without.identification.eta, s.calibration,
+                                                 {without.identification.sigma_position, 0}, s.calibration.joints);
   EXPECT_DOUBLE_EQ(k.at("position_rms_m").get<double>(), own.position_rms);
 }
 

@@ -1,6 +1,6 @@
 // Identification end to end on simulated data (METHOD.md, Identification).
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
@@ -18,11 +18,11 @@
 namespace poecal {
 namespace {
 
-using ::testing::HasSubstr;
 using test::builtin;
 using test::NoiseFreeCase;
 using test::Scenario;
 using test::simulate;
+using ::testing::HasSubstr;
 
 /// Noise-free data must calibrate to this (the bar: 1e-9 m and rad).
 constexpr double kNoiseFreeError = 1e-9;
@@ -74,7 +74,8 @@ TEST(Identification, TooFewPosesIsNotIdentifiable) {
     identify(MinimalModel(nominal), s.calibration, {});
     FAIL() << "expected NotIdentifiableError";
   } catch (const NotIdentifiableError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("cal.csv: 5 poses of pose data give 30 independent equations for 30 parameters; at least 6 poses are needed"));
+    EXPECT_THAT(e.what(), HasSubstr("cal.csv: 5 poses of pose data give 30 independent equations for 30 parameters; at "
+                                    "least 6 poses are needed"));
   }
 }
 
@@ -89,8 +90,10 @@ TEST(Identification, PointOnLastAxisIsSolvedInIdentifiableSubspace) {
   }
   const Model actual = model_from_dh("ur5-actual", table);
   Random rng(9);
-  const MeasurementSet cal = simulate_measurements(actual, random_joints(nominal, 50, rng), MeasurementKind::point, {}, rng, "cal.csv");
-  const MeasurementSet ver = simulate_measurements(actual, random_joints(nominal, 20, rng), MeasurementKind::point, {}, rng, "ver.csv");
+  const MeasurementSet cal =
+      simulate_measurements(actual, random_joints(nominal, 50, rng), MeasurementKind::point, {}, rng, "cal.csv");
+  const MeasurementSet ver =
+      simulate_measurements(actual, random_joints(nominal, 20, rng), MeasurementKind::point, {}, rng, "ver.csv");
   const CalibrationResult r = calibrate(nominal, cal, &ver, {});
   const Identifiability& id = r.identification.identifiability;
   EXPECT_EQ(r.identification.identified.size(), 27u);
@@ -98,7 +101,8 @@ TEST(Identification, PointOnLastAxisIsSolvedInIdentifiableSubspace) {
   ASSERT_EQ(id.unidentifiable.size(), 2u);
   for (const UnidentifiableCombination& u : id.unidentifiable) {
     bool names_joint6 = false;
-    for (const auto& [k, w] : u.terms) names_joint6 |= r.parameter_names[static_cast<std::size_t>(k)].starts_with("joint 6");
+    for (const auto& [k, w] : u.terms)
+      names_joint6 |= r.parameter_names[static_cast<std::size_t>(k)].starts_with("joint 6");
     EXPECT_TRUE(names_joint6);
   }
   EXPECT_LT(r.verification->after_stats.position.max, kNoiseFreeError);
@@ -126,7 +130,8 @@ ProtocolResult run_protocol(const NoiseModel& noise, const NoiseSigma& sigma, in
       const CalibrationResult r = calibrate(nominal, s.calibration, &s.verification, o);
       *out[i++] += std::pow(r.verification->after_stats.position.rms, 2);
       if (method == Method::ml) {
-        const StatisticalFloor f = statistical_floor(model, r.identification.eta, s.calibration, sigma, s.verification.joints);
+        const StatisticalFloor f =
+            statistical_floor(model, r.identification.eta, s.calibration, sigma, s.verification.joints);
         mean.before += std::pow(r.verification->before_stats.position.rms, 2);
         mean.floor += std::pow(f.position_rms, 2);
         mean.ml_orientation += std::pow(r.verification->after_stats.orientation->rms, 2);
@@ -134,14 +139,16 @@ ProtocolResult run_protocol(const NoiseModel& noise, const NoiseSigma& sigma, in
       }
     }
   }
-  for (double* x : {&mean.before, &mean.tim, &mean.mim, &mean.ml, &mean.floor, &mean.ml_orientation, &mean.floor_orientation})
+  for (double* x :
+       {&mean.before, &mean.tim, &mean.mim, &mean.ml, &mean.floor, &mean.ml_orientation, &mean.floor_orientation})
     *x = std::sqrt(*x / seeds);
   return mean;
 }
 
 TEST(CalibrationProtocol, MlReachesFloorAndBeatsMimAndTim) {
   constexpr int kSeeds = 100;
-  const ProtocolResult one = run_protocol({NoiseModel::Type::uniform, 1e-4, 1e-3}, {1e-4 / std::sqrt(3.0), 1e-3 / std::sqrt(3.0)}, kSeeds);
+  const ProtocolResult one =
+      run_protocol({NoiseModel::Type::uniform, 1e-4, 1e-3}, {1e-4 / std::sqrt(3.0), 1e-3 / std::sqrt(3.0)}, kSeeds);
   const ProtocolResult two = run_protocol({NoiseModel::Type::gauss, 5e-4, 5e-3}, {5e-4, 5e-3}, kSeeds);
   for (const auto& [name, p] : {std::pair{"I", one}, std::pair{"II", two}}) {
     RecordProperty(fmt::format("calibration_{}", name),

@@ -1,9 +1,9 @@
 // Compensation: damped least-squares Newton on a calibrated model reaches
 // random reachable targets to 1e-9 m and 1e-9 rad, and names the rest.
-#include "poecal/estimate/inverse_kinematics.hpp"
 #include "poecal/core/jacobian_check.hpp"
-#include "poecal/estimate/simulation.hpp"
 #include "poecal/core/kinematics.hpp"
+#include "poecal/estimate/inverse_kinematics.hpp"
+#include "poecal/estimate/simulation.hpp"
 
 #include "test_support.hpp"
 

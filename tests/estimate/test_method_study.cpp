@@ -3,8 +3,8 @@
 // independent of the thread count, and the summaries' quartiles.
 #include "poecal/estimate/method_study.hpp"
 
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/pipeline/compare_record.hpp"
 #include "poecal/record/compare_json.hpp"
 
@@ -23,8 +23,8 @@ namespace {
 
 std::string study_json(const MethodStudy& study) { return record::to_json(pipeline::compare_record(study)); }
 
-using ::testing::HasSubstr;
 using test::builtin;
+using ::testing::HasSubstr;
 
 constexpr double kNoiseFreeError = 1e-9;
 
@@ -131,8 +131,8 @@ TEST(MethodStudy, EachRunEqualsCalibrateOnTheTrialsData) {
       EXPECT_EQ(run.iterations.size(), r.identification.iterations.size());
       EXPECT_FALSE(run.failure);
       if (run.method != Method::ml) continue;
-      const StatisticalFloor f = statistical_floor(model, r.identification.eta, d.calibration, *study.sigma,
-                                                   d.verification.joints);
+      const StatisticalFloor f =
+          statistical_floor(model, r.identification.eta, d.calibration, *study.sigma, d.verification.joints);
       ASSERT_TRUE(trial.floor);
       EXPECT_EQ(trial.floor->position_rms, f.position_rms);
     }

@@ -18,8 +18,8 @@
 namespace poecal {
 namespace {
 
-using ::testing::HasSubstr;
 using test::builtin;
+using ::testing::HasSubstr;
 
 /// Jacobi SVD of a 2x2 is exact to a few ulps of the largest entry.
 constexpr double kExact = 1e-14;

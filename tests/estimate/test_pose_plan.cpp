@@ -9,8 +9,8 @@
 
 #include <Eigen/SVD>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <tuple>
 

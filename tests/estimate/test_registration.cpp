@@ -3,12 +3,12 @@
 // against central differences of its cost, and the defects.
 #include "poecal/estimate/registration.hpp"
 
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
 #include "poecal/core/jacobian_check.hpp"
+#include "poecal/core/kinematics.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/pipeline/option_values.hpp"
-#include "poecal/core/kinematics.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -18,8 +18,8 @@ namespace poecal {
 using pipeline::parse_noise;
 namespace {
 
-using ::testing::HasSubstr;
 using test::pose_distance;
+using ::testing::HasSubstr;
 
 /// The brief's bar for noise-free recovery.
 constexpr double kRecovery = 1e-9;

@@ -1,18 +1,18 @@
 // Points data (k >= 3 points of one rigid body per pose): the reader, the
 // body's layout, the rigidity residual and bad poses, the ML rows against
 // central differences, and smr3 as the case k = 3.
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
 #include "poecal/core/jacobian_check.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/rigid_body.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/measurement_csv.hpp"
 #include "poecal/pipeline/option_values.hpp"
 
+#include "poecal/pipeline/result_record.hpp"
 #include "residual_rows.hpp"
 #include "test_support.hpp"
-#include "poecal/pipeline/result_record.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -71,7 +71,8 @@ TEST(PointsFile, RoundTripsEveryDigit) {
   const MeasurementSet set = simulate_measurements(robot, random_joints(robot, 7, rng), MeasurementKind::points,
                                                    parse_noise("gauss:1e-4,0"), rng, "body.csv", 6);
   const std::string text = csv(set);
-  EXPECT_THAT(text, StartsWith("q1,q2,q3,q4,q5,q6,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3y,p3z,p4x,p4y,p4z,p5x,p5y,p5z,p6x,p6y,p6z\n"));
+  EXPECT_THAT(
+      text, StartsWith("q1,q2,q3,q4,q5,q6,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3y,p3z,p4x,p4y,p4z,p5x,p5y,p5z,p6x,p6y,p6z\n"));
   const MeasurementSet back = parse(text);
   ASSERT_EQ(back.points_per_pose, 6u);
   EXPECT_EQ(back.points, set.points);
@@ -172,7 +173,7 @@ TEST(RigidBody, CorruptedPoseIsFlaggedWithItsLine) {
   MeasurementSet set = simulate_measurements(actual, random_joints(nominal, 30, rng), MeasurementKind::points,
                                              parse_noise("gauss:1e-4,0"), rng, "body.csv", 4);
   set.points[12 * 4 + 3] += Vec3(0.004, -0.002, 0.003);  // marker 4 of pose 13 moved, as by a swap
-  const MeasurementSet read = parse(csv(set));             // through the file: lines as the user sees them
+  const MeasurementSet read = parse(csv(set));           // through the file: lines as the user sees them
   const SetReport report = evaluate_set(nominal, nominal, read);
   ASSERT_EQ(report.rigidity.size(), 30u);
   ASSERT_EQ(report.bad_poses.size(), 1u);
@@ -190,9 +191,9 @@ TEST(RigidBody, PointsRowsMatchCentralDifferences) {
     const Model nominal = test::builtin(robot);
     const MinimalModel model(nominal);
     Random rng(8);
-    const MeasurementSet data =
-        simulate_measurements(perturbed_robot(nominal, 2), random_joints(nominal, 6, rng), MeasurementKind::points,
-                              parse_noise("gauss:1e-4,0"), rng, "b.csv", 5);
+    const MeasurementSet data = simulate_measurements(perturbed_robot(nominal, 2), random_joints(nominal, 6, rng),
+                                                      MeasurementKind::points, parse_noise("gauss:1e-4,0"), rng,
+                                                      "b.csv", 5);
     Eigen::VectorXd eta(model.parameter_count());
     for (Eigen::Index k = 0; k < eta.size(); ++k) eta[k] = rng.uniform(-1e-2, 1e-2);
     detail::RowPass pass(model, data);

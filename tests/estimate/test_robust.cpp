@@ -1,9 +1,9 @@
 // The robust estimator (METHOD.md, Estimators beyond the paper): Huber IRLS on
 // top of ML, against gross measurement errors.
 #include "poecal/estimate/calibration.hpp"
-#include "poecal/pipeline/result_record.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/pipeline/result_record.hpp"
 
 #include "robust_weights.hpp"
 #include "test_support.hpp"
@@ -158,8 +158,9 @@ TEST_P(GrossErrors, RobustStaysNearCleanMlAndNamesTheCorruptedPoses) {
     }
   }
   clean = std::sqrt(clean), ml = std::sqrt(ml), robust = std::sqrt(robust);
-  std::printf("%s, 5%% gross errors of 5-50 mm: verification position RMS clean ML %.4f mm, ML %.4f mm, robust %.4f mm\n",
-              std::string(kind_name(GetParam())).c_str(), clean * 1e3, ml * 1e3, robust * 1e3);
+  std::printf(
+      "%s, 5%% gross errors of 5-50 mm: verification position RMS clean ML %.4f mm, ML %.4f mm, robust %.4f mm\n",
+      std::string(kind_name(GetParam())).c_str(), clean * 1e3, ml * 1e3, robust * 1e3);
   EXPECT_LT(robust, 1.2 * clean);
   EXPECT_GT(ml, 3 * clean);
 }
@@ -204,7 +205,8 @@ TEST(Robust, ResultJsonListsTheDownweightedPoses) {
   EXPECT_TRUE(corrupted.contains(robust["downweighted"][0].at("pose").get<std::size_t>()));
   // Other methods write no such key.
   options.method = Method::ml;
-  EXPECT_FALSE(nlohmann::json::parse(pipeline::result_json(calibrate(nominal, s.calibration, &s.verification, options))).contains("robust"));
+  EXPECT_FALSE(nlohmann::json::parse(pipeline::result_json(calibrate(nominal, s.calibration, &s.verification, options)))
+                   .contains("robust"));
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // Simulated robots and measurements (the paper's simulation protocol).
 #include "poecal/core/error.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistics.hpp"
 #include "poecal/pipeline/option_values.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include "test_support.hpp"
 
@@ -14,8 +14,8 @@ namespace poecal {
 using pipeline::parse_noise;
 namespace {
 
-using ::testing::HasSubstr;
 using test::builtin;
+using ::testing::HasSubstr;
 
 TEST(Random, SameSeedSameSequenceAndSaneMoments) {
   Random a(5), b(5), c(6);
@@ -130,8 +130,7 @@ TEST(SimulateMeasurements, NoiseFreeDataIsTheActualKinematics) {
     if (kind == MeasurementKind::smr3) {
       ASSERT_EQ(set.smr.size(), 30u);
       const SE3 f = forward_kinematics(actual, q.col(0));
-      for (std::size_t i = 0; i < 3; ++i)
-        EXPECT_LT((set.smr[0][i] - f * simulated_smr_layout()[i]).norm(), 1e-15);
+      for (std::size_t i = 0; i < 3; ++i) EXPECT_LT((set.smr[0][i] - f * simulated_smr_layout()[i]).norm(), 1e-15);
     }
   }
 }
@@ -141,7 +140,8 @@ TEST(SimulateMeasurements, GaussianNoiseHasTheGivenSigmas) {
   Random rng(7);
   const int n = 4000;
   const Eigen::MatrixXd q = random_joints(actual, n, rng);
-  const MeasurementSet set = simulate_measurements(actual, q, MeasurementKind::pose, parse_noise("gauss:5e-4,5e-3"), rng, "g.csv");
+  const MeasurementSet set =
+      simulate_measurements(actual, q, MeasurementKind::pose, parse_noise("gauss:5e-4,5e-3"), rng, "g.csv");
   double sp = 0, sr = 0;
   for (int k = 0; k < n; ++k) {
     const SE3 f = forward_kinematics(actual, q.col(k));
@@ -157,10 +157,12 @@ TEST(SimulateMeasurements, UniformNoiseStaysInItsBox) {
   const Model actual = builtin("ur5");
   Random rng(8);
   const Eigen::MatrixXd q = random_joints(actual, 500, rng);
-  const MeasurementSet set = simulate_measurements(actual, q, MeasurementKind::point, parse_noise("uniform:1e-4,1e-3"), rng, "u.csv");
+  const MeasurementSet set =
+      simulate_measurements(actual, q, MeasurementKind::point, parse_noise("uniform:1e-4,1e-3"), rng, "u.csv");
   double widest = 0;
   for (Eigen::Index k = 0; k < q.cols(); ++k)
-    widest = std::max(widest, (set.poses[static_cast<std::size_t>(k)].p - forward_kinematics(actual, q.col(k)).p).lpNorm<Eigen::Infinity>());
+    widest = std::max(widest, (set.poses[static_cast<std::size_t>(k)].p - forward_kinematics(actual, q.col(k)).p)
+                                  .lpNorm<Eigen::Infinity>());
   EXPECT_LE(widest, 1e-4);
   EXPECT_GT(widest, 0.9e-4);
 }

@@ -1,10 +1,10 @@
 // The real TIAGo with all four markers of its Qualisys body as points data
 // (issue 6), built from the raw files in a temporary folder; skipped without
 // ../shared/data/real.
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/measurement.hpp"
-#include "poecal/io/urdf_model.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/io/measurement_csv.hpp"
+#include "poecal/io/urdf_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -67,7 +67,8 @@ TEST(TiagoPoints, FourMarkersCalibrateBelowFigarohOnEveryHeldOutSession) {
   fs::create_directories(folder);
   const Model nominal =
       load_urdf((tiago_dir() / "urdf/tiago_48_schunk.urdf").string(), {"", "wrist_ft_tool_link", {}}).model;
-  const MeasurementSet training = read_measurements(points_file("qualisys_2021-11-30_static_postures", folder).string());
+  const MeasurementSet training =
+      read_measurements(points_file("qualisys_2021-11-30_static_postures", folder).string());
   ASSERT_EQ(training.points_per_pose, 4u);
   ASSERT_EQ(training.size(), 37u);
   for (const char* session : {"qualisys_2021-11-26_static_postures", "qualisys_2021-11-30-1403_static_postures",

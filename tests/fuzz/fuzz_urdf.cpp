@@ -104,7 +104,8 @@ void check_model(const poecal::UrdfModel& m, const poecal::UrdfOptions& options,
   for (const poecal::Joint& j : model.joints) {
     require(j.twist.allFinite(), "non-finite joint twist");
     const bool prismatic = j.type == poecal::JointType::prismatic;
-    require(std::abs((prismatic ? j.twist.tail<3>() : j.twist.head<3>()).norm() - 1) < kUnit, "joint axis not a unit vector");
+    require(std::abs((prismatic ? j.twist.tail<3>() : j.twist.head<3>()).norm() - 1) < kUnit,
+            "joint axis not a unit vector");
     require(j.limits.lower <= j.limits.upper, "joint limits reversed");
   }
   for (const poecal::LinkVisual& v : model.visuals) {

@@ -64,8 +64,7 @@ void expect_bit_equal(const Eigen::MatrixXd& expected, const Eigen::MatrixXd& ac
   ASSERT_EQ(expected.rows(), actual.rows());
   ASSERT_EQ(expected.cols(), actual.cols());
   for (Eigen::Index j = 0; j < expected.cols(); ++j)
-    for (Eigen::Index i = 0; i < expected.rows(); ++i)
-      expect_bit_equal(expected(i, j), actual(i, j));
+    for (Eigen::Index i = 0; i < expected.rows(); ++i) expect_bit_equal(expected(i, j), actual(i, j));
 }
 
 void expect_orthonormal_right_handed(const Mat3& R) {
@@ -98,18 +97,14 @@ MeasurementSet random_set(MeasurementKind kind, int dof, int m, unsigned seed) {
   set.joints = random_joints(dof, m, rng);
   for (int k = 0; k < m; ++k) {
     switch (kind) {
-      case MeasurementKind::pose:
-        set.poses.push_back({exp_so3(random_point(rng)), random_point(rng)});
-        break;
+      case MeasurementKind::pose: set.poses.push_back({exp_so3(random_point(rng)), random_point(rng)}); break;
       case MeasurementKind::smr3: {
         const Vec3 t1 = random_point(rng), t2 = random_point(rng), t3 = random_point(rng);
         set.smr.push_back({t1, t2, t3});
         set.poses.push_back(smr_frame(set.smr.back(), "memory", 0));
         break;
       }
-      case MeasurementKind::point:
-        set.poses.push_back({Mat3::Identity(), random_point(rng)});
-        break;
+      case MeasurementKind::point: set.poses.push_back({Mat3::Identity(), random_point(rng)}); break;
       case MeasurementKind::points: {
         set.points_per_pose = 4;
         for (int i = 0; i < 4; ++i) set.points.push_back(random_point(rng));
@@ -185,8 +180,7 @@ TEST(SmrFrame, RejectsNearlyCollinearPoints) {
   // T2 is 1e-4 m off the line T1T3 at 1 m: sine 1e-4.
   const SmrPoints t{Vec3(0, 0, 0), Vec3(1, 1e-4, 0), Vec3(2, 0, 0)};
   EXPECT_THAT(input_error_message([&] { smr_frame(t, "cal.csv", 9); }),
-              AllOf(StartsWith("cal.csv:9: "), HasSubstr("nearly collinear"),
-                    HasSubstr("at least 0.001, got 0.0001")));
+              AllOf(StartsWith("cal.csv:9: "), HasSubstr("nearly collinear"), HasSubstr("at least 0.001, got 0.0001")));
 }
 
 TEST(SmrFrame, RejectsNonFinitePoints) {
@@ -275,15 +269,14 @@ TEST(MeasurementRead, ReadsAFileAndKeepsItsNameAsSource) {
 // ---------------------------------------------------------------- header variants
 
 TEST(MeasurementHeader, WhitespaceCrlfBomCommentsAndBlankLines) {
-  const std::string text =
-      "\xEF\xBB\xBF# exported by the tracker\r\n"
-      "\r\n"
-      "  q1 , q2\t,x, y ,z , qw,qx,qy,qz  \r\n"
-      "# first pose after the header\r\n"
-      " 0.25 , -1e-3 ,1,2,3, 1,0,0,0 \r\n"
-      "   \r\n"
-      "\t# an indented comment\r\n"
-      "0.5,0.75,4,5,6,0,1,0,0";  // no line ending at the end
+  const std::string text = "\xEF\xBB\xBF# exported by the tracker\r\n"
+                           "\r\n"
+                           "  q1 , q2\t,x, y ,z , qw,qx,qy,qz  \r\n"
+                           "# first pose after the header\r\n"
+                           " 0.25 , -1e-3 ,1,2,3, 1,0,0,0 \r\n"
+                           "   \r\n"
+                           "\t# an indented comment\r\n"
+                           "0.5,0.75,4,5,6,0,1,0,0";  // no line ending at the end
   const MeasurementSet set = parse(text);
   EXPECT_EQ(set.kind, MeasurementKind::pose);
   ASSERT_EQ(set.size(), 2u);
@@ -310,8 +303,7 @@ TEST(MeasurementHeader, NamesAreCaseInsensitive) {
 TEST(MeasurementHeader, RecognisesEachKind) {
   EXPECT_EQ(parse("q1,x,y,z\n1,2,3,4\n").kind, MeasurementKind::point);
   EXPECT_EQ(parse("q1,x,y,z,qw,qx,qy,qz\n1,2,3,4,1,0,0,0\n").kind, MeasurementKind::pose);
-  EXPECT_EQ(parse(std::string(kSmrHeader2) + "1,2,0,0,0,0,1,0,1,0,0\n").kind,
-            MeasurementKind::smr3);
+  EXPECT_EQ(parse(std::string(kSmrHeader2) + "1,2,0,0,0,0,1,0,1,0,0\n").kind, MeasurementKind::smr3);
 }
 
 TEST(MeasurementRows, LeadingPlusIsAccepted) {
@@ -351,8 +343,7 @@ TEST(MeasurementRows, ALineOfExactlyTheMaximumLengthIsAccepted) {
 TEST(MeasurementErrors, MissingFile) {
   const std::string path = testing::TempDir() + "poecal_no_such_file.csv";
   EXPECT_THAT(input_error_message([&] { read_measurements(path); }),
-              AllOf(HasSubstr("cannot open measurement file '" + path + "'"),
-                    HasSubstr("No such file or directory")));
+              AllOf(HasSubstr("cannot open measurement file '" + path + "'"), HasSubstr("No such file or directory")));
 }
 
 TEST(MeasurementErrors, DirectoryIsNotAMeasurementFile) {
@@ -362,24 +353,21 @@ TEST(MeasurementErrors, DirectoryIsNotAMeasurementFile) {
 }
 
 TEST(MeasurementErrors, EmptyFile) {
-  EXPECT_THAT(parse_error(""), AllOf(StartsWith("cal.csv: empty file: expected a header row"),
-                                     HasSubstr("x,y,z,qw,qx,qy,qz (pose)")));
+  EXPECT_THAT(parse_error(""),
+              AllOf(StartsWith("cal.csv: empty file: expected a header row"), HasSubstr("x,y,z,qw,qx,qy,qz (pose)")));
 }
 
 TEST(MeasurementErrors, OnlyCommentsAndBlankLinesIsEmpty) {
-  EXPECT_THAT(parse_error("\xEF\xBB\xBF# nothing here\r\n\r\n   \n"),
-              StartsWith("cal.csv: empty file"));
+  EXPECT_THAT(parse_error("\xEF\xBB\xBF# nothing here\r\n\r\n   \n"), StartsWith("cal.csv: empty file"));
 }
 
 TEST(MeasurementErrors, HeaderWithoutDataRows) {
-  EXPECT_EQ(parse_error("# comment\nq1,x,y,z\n\n# more comment\n"),
-            "cal.csv: no data rows after the header on line 2");
+  EXPECT_EQ(parse_error("# comment\nq1,x,y,z\n\n# more comment\n"), "cal.csv: no data rows after the header on line 2");
 }
 
 TEST(MeasurementErrors, LineTooLong) {
   const std::string row = "1,2,3," + std::string(kMaxLineLength, '4');
-  EXPECT_THAT(parse_error("q1,x,y,z\n\n" + row + "\n"),
-              StartsWith("cal.csv:3: line longer than 65536 characters"));
+  EXPECT_THAT(parse_error("q1,x,y,z\n\n" + row + "\n"), StartsWith("cal.csv:3: line longer than 65536 characters"));
 }
 
 // ---------------------------------------------------------------- header errors
@@ -404,13 +392,11 @@ TEST(MeasurementErrors, JointColumnsNotConsecutive) {
 }
 
 TEST(MeasurementErrors, JointColumnsNotStartingAtQ1) {
-  EXPECT_EQ(parse_error("q2,q1,x,y,z\n"),
-            "cal.csv:1: header: expected the joint columns q1..qn first, got 'q2'");
+  EXPECT_EQ(parse_error("q2,q1,x,y,z\n"), "cal.csv:1: header: expected the joint columns q1..qn first, got 'q2'");
 }
 
 TEST(MeasurementErrors, NoJointColumns) {
-  EXPECT_EQ(parse_error("x,y,z\n1,2,3\n"),
-            "cal.csv:1: header: expected the joint columns q1..qn first, got 'x'");
+  EXPECT_EQ(parse_error("x,y,z\n1,2,3\n"), "cal.csv:1: header: expected the joint columns q1..qn first, got 'x'");
 }
 
 TEST(MeasurementErrors, SemicolonSeparatedFile) {
@@ -422,8 +408,8 @@ TEST(MeasurementErrors, SemicolonSeparatedFile) {
 // ---------------------------------------------------------------- row errors
 
 TEST(MeasurementErrors, TooFewFields) {
-  const std::string text = std::string(kPoseHeader6) + "# 2\n# 3\n\n# 5\n" +
-                           std::string(kPoseRow6) + "0.1,0.2,0.3,0.4,0.5,0.6,1,2,3,1,0,0\n";
+  const std::string text = std::string(kPoseHeader6) + "# 2\n# 3\n\n# 5\n" + std::string(kPoseRow6) +
+                           "0.1,0.2,0.3,0.4,0.5,0.6,1,2,3,1,0,0\n";
   EXPECT_EQ(parse_error(text), "cal.csv:7: expected 13 fields (q1..q6,x,y,z,qw,qx,qy,qz), got 12");
 }
 
@@ -448,23 +434,19 @@ TEST(MeasurementErrors, NonNumericValue) {
 }
 
 TEST(MeasurementErrors, TrailingGarbage) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n1.5abc,2,3,4\n"),
-            "cal.csv:2: column 'q1': expected a number, got '1.5abc'");
+  EXPECT_EQ(parse_error("q1,x,y,z\n1.5abc,2,3,4\n"), "cal.csv:2: column 'q1': expected a number, got '1.5abc'");
 }
 
 TEST(MeasurementErrors, EmbeddedSpace) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n1,2 5,3,4\n"),
-            "cal.csv:2: column 'x': expected a number, got '2 5'");
+  EXPECT_EQ(parse_error("q1,x,y,z\n1,2 5,3,4\n"), "cal.csv:2: column 'x': expected a number, got '2 5'");
 }
 
 TEST(MeasurementErrors, EmptyField) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n1,2, ,4\n"),
-            "cal.csv:2: column 'y': expected a number, got an empty field");
+  EXPECT_EQ(parse_error("q1,x,y,z\n1,2, ,4\n"), "cal.csv:2: column 'y': expected a number, got an empty field");
 }
 
 TEST(MeasurementErrors, NanAndInfinityAreRejected) {
-  for (const std::string value :
-       {"nan", "NaN", "-nan", "nan(1)", "inf", "-inf", "+inf", "Infinity"}) {
+  for (const std::string value : {"nan", "NaN", "-nan", "nan(1)", "inf", "-inf", "+inf", "Infinity"}) {
     SCOPED_TRACE(value);
     EXPECT_EQ(parse_error("q1,x,y,z\n1,2,3," + value + "\n"),
               "cal.csv:2: column 'z': expected a finite number, got '" + value + "'");
@@ -477,8 +459,7 @@ TEST(MeasurementErrors, OutOfRange) {
 }
 
 TEST(MeasurementErrors, QuotedNumber) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n\"1\",2,3,4\n"),
-            "cal.csv:2: column 'q1': expected a number, got '\"1\"'");
+  EXPECT_EQ(parse_error("q1,x,y,z\n\"1\",2,3,4\n"), "cal.csv:2: column 'q1': expected a number, got '\"1\"'");
 }
 
 TEST(MeasurementErrors, QuaternionFarFromUnitNorm) {
@@ -501,8 +482,7 @@ TEST(MeasurementErrors, SmrPointsCoincident) {
 
 TEST(MeasurementErrors, SmrPointsCollinear) {
   const std::string text = std::string(kSmrHeader2) + "0,0, 0,0,0, 0.5,0,1e-5, 1,0,0\n";
-  EXPECT_THAT(parse_error(text),
-              StartsWith("cal.csv:2: SMR points T1, T2, T3 are nearly collinear"));
+  EXPECT_THAT(parse_error(text), StartsWith("cal.csv:2: SMR points T1, T2, T3 are nearly collinear"));
 }
 
 // ---------------------------------------------------------------- joint count
@@ -546,8 +526,7 @@ TEST(MeasurementLocale, ParsingAndWritingIgnoreAGermanLocale) {
   write_measurements(rewritten, actual);
   EXPECT_EQ(rewritten.str(), expected_rewrite.str());
   // Messages format their numbers with '.' too.
-  EXPECT_THAT(parse_error("q1,x,y,z,qw,qx,qy,qz\n0,0,0,0,1.1,0,0,0\n"),
-              HasSubstr("got norm 1.1 (tolerance 0.001)"));
+  EXPECT_THAT(parse_error("q1,x,y,z,qw,qx,qy,qz\n0,0,0,0,1.1,0,0,0\n"), HasSubstr("got norm 1.1 (tolerance 0.001)"));
 }
 
 }  // namespace

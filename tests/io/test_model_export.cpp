@@ -1,9 +1,9 @@
 // Export: calibrated.json, POE, and the nearest DH / MDH tables load back and
 // reproduce the model's poses; what DH cannot represent is reported.
 #include "poecal/core/minimal_model.hpp"
+#include "poecal/estimate/simulation.hpp"
 #include "poecal/io/model_export.hpp"
 #include "poecal/io/model_file.hpp"
-#include "poecal/estimate/simulation.hpp"
 
 #include "test_support.hpp"
 

@@ -3,9 +3,9 @@
 #include "poecal/io/model_file.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "poecal/core/lie.hpp"
 #include "poecal/core/model.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -54,9 +54,7 @@ std::vector<JointType> joint_types(const DhTable& table) {
   return types;
 }
 
-double pose_difference(const SE3& a, const SE3& b) {
-  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
-}
+double pose_difference(const SE3& a, const SE3& b) { return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff(); }
 
 SE3 pose(const Vec3& rotation_vector, const Vec3& position) { return {exp_so3(rotation_vector), position}; }
 
@@ -94,9 +92,7 @@ std::string parse_error_of(const std::string& text) {
 }
 
 /// A standard-DH file with the given joints (a JSON array body).
-std::string dh_file(const std::string& joints) {
-  return R"({"convention": "dh", "joints": [)" + joints + "]}";
-}
+std::string dh_file(const std::string& joints) { return R"({"convention": "dh", "joints": [)" + joints + "]}"; }
 
 /// A POE file with the given joints and an identity home pose.
 std::string poe_file(const std::string& joints) {
@@ -297,8 +293,8 @@ TEST(ModelFile, HandWrittenMdhFileMatchesTheDhChain) {
 }
 
 TEST(ModelFile, OptionalFieldsTakeTheirDefaults) {
-  const Model m = parse_model_json(dh_file(R"({"type": "prismatic", "a": 0, "alpha": 0, "d": 0.1})"),
-                                   "some/dir/gantry.json");
+  const Model m =
+      parse_model_json(dh_file(R"({"type": "prismatic", "a": 0, "alpha": 0, "d": 0.1})"), "some/dir/gantry.json");
   EXPECT_EQ(m.name, "gantry");
   ASSERT_TRUE(m.dh.has_value());
   const DhJoint& j = m.dh->joints[0];
@@ -311,10 +307,9 @@ TEST(ModelFile, OptionalFieldsTakeTheirDefaults) {
 }
 
 TEST(ModelFile, PoeAxisIsNormalisedAndPointSetsTheMoment) {
-  const Model m = parse_model_json(
-      poe_file(R"({"type": "revolute", "axis": [0, 0, 2], "point": [1, 0, 0]},
+  const Model m = parse_model_json(poe_file(R"({"type": "revolute", "axis": [0, 0, 2], "point": [1, 0, 0]},
                   {"type": "prismatic", "axis": [3, 0, 0]})"),
-      "robot.json");
+                                   "robot.json");
   Vec6 revolute, prismatic;
   revolute << 0, 0, 1, 0, -1, 0;  // -w x p
   prismatic << 0, 0, 0, 1, 0, 0;
@@ -384,8 +379,7 @@ TEST(ModelFile, LoadRobotRejectsAnUnknownName) {
     load_robot("ur10");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(),
-                HasSubstr("unknown robot 'ur10': not a built-in robot (ur5, kr500, scara) and no such file"));
+    EXPECT_THAT(e.what(), HasSubstr("unknown robot 'ur10': not a built-in robot (ur5, kr500, scara) and no such file"));
   }
 }
 
@@ -413,9 +407,7 @@ TEST(ModelFileErrors, SyntaxErrorColumnCountsCharactersNotBytes) {
   EXPECT_THAT(parse_error_of("{\"name\": \"Gr\xC3\xBC\xC3\x9F\" x}"), HasSubstr("robot.json:1: column 17:"));
 }
 
-TEST(ModelFileErrors, EmptyFile) {
-  EXPECT_THAT(parse_error_of(""), HasSubstr("robot.json:1: column 1: invalid JSON"));
-}
+TEST(ModelFileErrors, EmptyFile) { EXPECT_THAT(parse_error_of(""), HasSubstr("robot.json:1: column 1: invalid JSON")); }
 
 TEST(ModelFileErrors, NonFiniteNumber) {
   EXPECT_THAT(parse_error_of("{\"convention\": \"dh\",\n \"joints\": [{\"a\": -1e400}]}"),
@@ -464,8 +456,9 @@ TEST(ModelFileErrors, UnknownConvention) {
 }
 
 TEST(ModelFileErrors, UnknownJointType) {
-  EXPECT_THAT(parse_error_of(dh_file(R"({"type": "rotary", "a": 0, "alpha": 0, "d": 0})")),
-              HasSubstr(R"(robot.json: joints[0].type: expected "revolute" or "prismatic", found the string "rotary")"));
+  EXPECT_THAT(
+      parse_error_of(dh_file(R"({"type": "rotary", "a": 0, "alpha": 0, "d": 0})")),
+      HasSubstr(R"(robot.json: joints[0].type: expected "revolute" or "prismatic", found the string "rotary")"));
 }
 
 TEST(ModelFileErrors, UnsupportedSchema) {
@@ -542,8 +535,9 @@ TEST(ModelFileErrors, LimitsReversed) {
 }
 
 TEST(ModelFileErrors, MisspelledKey) {
-  EXPECT_THAT(parse_error_of(dh_file(R"({"type": "revolute", "a": 0, "alpha": 0, "d": 0, "ofset": 0.1})")),
-              HasSubstr("robot.json: joints[0]: unknown key 'ofset' (expected type, a, alpha, d, offset, sign, limits)"));
+  EXPECT_THAT(
+      parse_error_of(dh_file(R"({"type": "revolute", "a": 0, "alpha": 0, "d": 0, "ofset": 0.1})")),
+      HasSubstr("robot.json: joints[0]: unknown key 'ofset' (expected type, a, alpha, d, offset, sign, limits)"));
 }
 
 TEST(ModelFileErrors, KeyOfAnotherConvention) {
@@ -617,21 +611,23 @@ TEST_F(ModelFileOnDisk, RelativeMeshPathsAreResolvedAgainstTheModelFilesFolder) 
 }
 
 TEST(ModelFileVisuals, PoeModelsTakeVisualsToo) {
-  const Model m = parse_model_json(
-      poe_file(R"({"type": "revolute", "axis": [0, 0, 1], "point": [0, 0, 0]})").insert(1, R"("visuals": [{"link": 0, "mesh": "/b.obj"}], )"),
-      "robot.json");
+  const Model m = parse_model_json(poe_file(R"({"type": "revolute", "axis": [0, 0, 1], "point": [0, 0, 0]})")
+                                       .insert(1, R"("visuals": [{"link": 0, "mesh": "/b.obj"}], )"),
+                                   "robot.json");
   ASSERT_EQ(m.visuals.size(), 1u);
   EXPECT_EQ(m.visuals[0].mesh, "/b.obj");
 }
 
 TEST(ModelFileVisuals, LinkBeyondTheLastJoint) {
-  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 2, "mesh": "a.stl"}])")),
-              HasSubstr("robot.json: visuals[0].link: expected a link index from 0 (the base) to 1 (the last joint), found 2"));
+  EXPECT_THAT(
+      parse_error_of(file_with_visuals(R"([{"link": 2, "mesh": "a.stl"}])")),
+      HasSubstr("robot.json: visuals[0].link: expected a link index from 0 (the base) to 1 (the last joint), found 2"));
 }
 
 TEST(ModelFileVisuals, MisspelledKey) {
-  EXPECT_THAT(parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "colour": [1, 0, 0, 1]}])")),
-              HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, origin, scale, color, uri)"));
+  EXPECT_THAT(
+      parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "colour": [1, 0, 0, 1]}])")),
+      HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, origin, scale, color, uri)"));
 }
 
 TEST(ModelFileVisuals, EmptyMeshPath) {

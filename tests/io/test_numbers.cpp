@@ -4,8 +4,8 @@
 
 #include "poecal/core/error.hpp"
 #include "poecal/core/model.hpp"
-#include "poecal/io/model_file.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/pipeline/option_values.hpp"
 
 #include "locale_guard.hpp"
@@ -115,7 +115,8 @@ TEST(NumbersLocale, ModelFilesIgnoreAGermanLocale) {
 
 TEST(ModelFileLimits, HugeFileIsRefusedBeforeReading) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / fmt::format("poecal-huge-model-{}.json", ::testing::UnitTest::GetInstance()->random_seed());
+      std::filesystem::temp_directory_path() /
+      fmt::format("poecal-huge-model-{}.json", ::testing::UnitTest::GetInstance()->random_seed());
   {
     std::ofstream out(path, std::ios::binary);
     out << "{";

@@ -2,12 +2,12 @@
 // limits and visuals.
 #include "poecal/io/urdf_export.hpp"
 
+#include "poecal/core/kinematics.hpp"
 #include "poecal/core/minimal_model.hpp"
-#include "poecal/io/model_file.hpp"
 #include "poecal/estimate/registration.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/io/urdf_model.hpp"
-#include "poecal/core/kinematics.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -88,7 +88,8 @@ TEST(UrdfExport, VisualsStayOnTheirLinks) {
 }
 
 TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
-  const std::filesystem::path urdf = std::filesystem::path(POECAL_SHARED_DIR) / "data/real/tiago/urdf/tiago_48_schunk.urdf";
+  const std::filesystem::path urdf = std::filesystem::path(POECAL_SHARED_DIR) /
+                                     "data/real/tiago/urdf/tiago_48_schunk.urdf";
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
   const Model tiago = load_urdf(urdf.string(), {"", "wrist_ft_tool_link", {}}).model;
   // The export names the meshes as the URDF did: package://tiago_description/...
@@ -125,7 +126,8 @@ constexpr std::string_view kNamedArm = R"(<?xml version="1.0"?>
 std::string named_arm_package() {
   const std::filesystem::path root = std::filesystem::temp_directory_path() / "poecal_named_arm";
   std::filesystem::create_directories(root / "named_pkg/meshes");
-  for (const char* mesh : {"plate.stl", "arm.stl"}) std::ofstream(root / "named_pkg/meshes" / mesh) << "solid x\nendsolid x\n";
+  for (const char* mesh : {"plate.stl", "arm.stl"})
+    std::ofstream(root / "named_pkg/meshes" / mesh) << "solid x\nendsolid x\n";
   return root.string();
 }
 
@@ -143,9 +145,9 @@ TEST(UrdfExport, CalibratedModelKeepsTheUrdfsNamesFramesAndMeshes) {
   // Through calibrated.json, as `poecal export --model calibrated.json` reads it.
   const Model from_file = parse_model_json(model_to_json(calibrated), "calibrated.json");
   const std::string text = model_to_urdf(from_file);
-  for (const char* name : {"\"world\"", "\"shoulder\"", "\"elbow\"", "\"flange\"", "\"tcp\"", "\"shoulder_pan\"",
-                           "\"elbow_lift\"", "\"wrist_roll\"", "package://named_pkg/meshes/plate.stl",
-                           "package://named_pkg/meshes/arm.stl"})
+  for (const char* name :
+       {"\"world\"", "\"shoulder\"", "\"elbow\"", "\"flange\"", "\"tcp\"", "\"shoulder_pan\"", "\"elbow_lift\"",
+        "\"wrist_roll\"", "package://named_pkg/meshes/plate.stl", "package://named_pkg/meshes/arm.stl"})
     EXPECT_THAT(text, ::testing::HasSubstr(name));
   EXPECT_THAT(text, ::testing::Not(::testing::HasSubstr("link_0")));
   const Model back = parse_urdf(text, "exported.urdf", {"world", "tcp", {named_arm_package()}}).model;
@@ -153,7 +155,8 @@ TEST(UrdfExport, CalibratedModelKeepsTheUrdfsNamesFramesAndMeshes) {
   ASSERT_EQ(back.visuals.size(), 2u);
   for (const LinkVisual& v : calibrated.visuals) {
     // urdfdom lists links by name, so the visuals come back in another order
-    const auto b = std::find_if(back.visuals.begin(), back.visuals.end(), [&](const LinkVisual& x) { return x.uri == v.uri; });
+    const auto b =
+        std::find_if(back.visuals.begin(), back.visuals.end(), [&](const LinkVisual& x) { return x.uri == v.uri; });
     ASSERT_NE(b, back.visuals.end()) << v.uri;
     EXPECT_EQ(b->link, v.link);
     EXPECT_EQ(b->scale, v.scale);

@@ -4,8 +4,8 @@
 #include "poecal/io/urdf_model.hpp"
 
 #include "poecal/core/error.hpp"
-#include "poecal/io/model_file.hpp"
 #include "poecal/core/kinematics.hpp"
+#include "poecal/io/model_file.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -22,8 +22,8 @@ namespace poecal {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using test::pose_distance;
+using ::testing::HasSubstr;
 
 /// Products of a dozen exact transforms: a few ulps per factor.
 constexpr double kChainTolerance = 1e-12;
@@ -83,7 +83,9 @@ SE3 arm_by_hand(const Eigen::Vector3d& q) {
          rpy_pose(0, 0, 0.25, -0.4, 0.5, 0.6) * rot(Vec3(0, 0, -1), q[2]) * rpy_pose(0.01, 0.02, 0.1, 0, 0, 3.14159);
 }
 
-UrdfModel parse(const std::string& xml, const UrdfOptions& options = {}) { return parse_urdf(xml, "arm.urdf", options); }
+UrdfModel parse(const std::string& xml, const UrdfOptions& options = {}) {
+  return parse_urdf(xml, "arm.urdf", options);
+}
 
 std::string input_error(const std::function<void()>& f) { return test::input_error_message(f); }
 
@@ -136,23 +138,33 @@ TEST(UrdfModel, DefaultTipIsTheEndOfTheLongestChain) {
 }
 
 TEST(UrdfModel, Defects) {
-  EXPECT_THAT(input_error([] { parse("<robot name='x'><link name='a'/>"); }), HasSubstr("arm.urdf: cannot read the URDF"));
+  EXPECT_THAT(input_error([] { parse("<robot name='x'><link name='a'/>"); }),
+              HasSubstr("arm.urdf: cannot read the URDF"));
   EXPECT_THAT(input_error([] { parse(replaced(kArm, "<parent link=\"l1\"/>", "<parent link=\"nowhere\"/>")); }),
               HasSubstr("arm.urdf: cannot read the URDF"));
-  EXPECT_THAT(input_error([] { parse(kArm, {"", "nolink", {}}); }),
+  EXPECT_THAT(input_error([] {
+                parse(kArm, {"", "nolink", {}});
+              }),
               HasSubstr("arm.urdf: --tip-link 'nolink': no such link; the links are base, head, head_tip, l1"));
   EXPECT_THAT(input_error([] { parse(kArm, {"bad", "tool", {}}); }), HasSubstr("--base-link 'bad': no such link"));
-  EXPECT_THAT(input_error([] { parse(kArm, {"head", "tool", {}}); }),
+  EXPECT_THAT(input_error([] {
+                parse(kArm, {"head", "tool", {}});
+              }),
               HasSubstr("arm.urdf: links 'head' and 'tool' are on different branches: the way between them goes up "
                         "through the revolute joint 'neck'"));
-  EXPECT_THAT(input_error([] { parse(kArm, {"l3", "tool", {}}); }),
+  EXPECT_THAT(input_error([] {
+                parse(kArm, {"l3", "tool", {}});
+              }),
               HasSubstr("no revolute, continuous or prismatic joint between links 'l3' and 'tool'"));
-  EXPECT_THAT(input_error([] { parse(replaced(kArm, "type=\"prismatic\"", "type=\"floating\"")); }),
-              HasSubstr("arm.urdf: joint 'j2' is floating: the chain may hold revolute, continuous, prismatic and fixed "
-                        "joints only"));
+  EXPECT_THAT(
+      input_error([] { parse(replaced(kArm, "type=\"prismatic\"", "type=\"floating\"")); }),
+      HasSubstr("arm.urdf: joint 'j2' is floating: the chain may hold revolute, continuous, prismatic and fixed "
+                "joints only"));
   EXPECT_THAT(input_error([] { parse(replaced(kArm, "type=\"prismatic\"", "type=\"planar\"")); }),
               HasSubstr("joint 'j2' is planar"));
-  EXPECT_THAT(input_error([] { parse(replaced(kArm, "<axis xyz=\"0 0 -1\"/>", "<axis xyz=\"0 0 -1\"/><mimic joint=\"j1\"/>")); }),
+  EXPECT_THAT(input_error([] {
+                parse(replaced(kArm, "<axis xyz=\"0 0 -1\"/>", "<axis xyz=\"0 0 -1\"/><mimic joint=\"j1\"/>"));
+              }),
               HasSubstr("arm.urdf: joint 'j3' mimics joint 'j1': mimic joints in the chain are not supported"));
   EXPECT_THAT(input_error([] { load_urdf("/nonexistent/robot.urdf", {}); }),
               HasSubstr("/nonexistent/robot.urdf: cannot open the URDF file"));
@@ -239,8 +251,9 @@ TEST_F(UrdfMeshes, MissingMeshesAreWarningsAndTheLinkIsDrawnWithout) {
                                visual("rel/c.obj") + visual("http://example.com/m.stl"),
                            {(dir_ / "pkgs").string()});
   ASSERT_EQ(m.warnings.size(), 3u);
-  EXPECT_THAT(m.warnings[0], HasSubstr("arm.urdf: link 'l2': mesh 'package://nopkg/x.stl' not found: no package 'nopkg' "
-                                       "in the package path (--package-path) or above the URDF; the link is drawn without it"));
+  EXPECT_THAT(m.warnings[0],
+              HasSubstr("arm.urdf: link 'l2': mesh 'package://nopkg/x.stl' not found: no package 'nopkg' "
+                        "in the package path (--package-path) or above the URDF; the link is drawn without it"));
   EXPECT_THAT(m.warnings[1], HasSubstr("mesh 'package://alpha/meshes/none.stl' not found: no file " +
                                        (dir_ / "pkgs/alpha/meshes/none.stl").string()));
   EXPECT_THAT(m.warnings[2], HasSubstr("mesh 'http://example.com/m.stl' has an unsupported scheme"));

@@ -26,7 +26,8 @@ std::string urdf_with_meshes(const std::vector<std::string>& meshes) {
   for (const std::string& m : meshes) visuals += "<visual><geometry><mesh filename=\"" + m + "\"/></geometry></visual>";
   return "<robot name=\"r\"><link name=\"base\">" + visuals +
          "</link><link name=\"l1\"/><joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child "
-         "link=\"l1\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+         "link=\"l1\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+         "velocity=\"1\"/></joint></robot>";
 }
 
 /// root/pkgs/alpha (the package path), root/ws/desc (a ROS package holding
@@ -60,7 +61,7 @@ class UrdfPaths : public ::testing::Test {
   }
 
   std::vector<std::string> escapes() const {
-    return {"../../../outside/secret.stl",              // "../"
+    return {"../../../outside/secret.stl",               // "../"
             secret(),                                    // absolute
             "escape/secret.stl",                         // a symbolic link in the URDF's folder
             "file://" + secret(),                        // file://

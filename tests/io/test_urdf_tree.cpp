@@ -59,10 +59,9 @@ UrdfModel parse(const std::string& xml, const std::string& base = "", const std:
 
 TEST(UrdfTree, LoopApartFromTheRootIsAnError) {
   // urdfdom finds one root (r) and keeps b <-> c, whose parents are each other
-  const std::string xml = robot(links({"r", "a", "b", "c", "d"}), joint("ja", "revolute", "r", "a") +
-                                                                       joint("jb", "revolute", "c", "b") +
-                                                                       joint("jc", "revolute", "b", "c") +
-                                                                       joint("jd", "revolute", "c", "d"));
+  const std::string xml = robot(links({"r", "a", "b", "c", "d"}),
+                                joint("ja", "revolute", "r", "a") + joint("jb", "revolute", "c", "b") +
+                                    joint("jc", "revolute", "b", "c") + joint("jd", "revolute", "c", "d"));
   const std::string expected = "t.urdf: the joints form a loop through link 'c'";
   EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr(expected));
   EXPECT_THAT(input_error([&] { parse(xml, "", "c"); }), HasSubstr(expected));  // was an endless walk up from c
@@ -77,9 +76,9 @@ TEST(UrdfTree, LoopWithoutARootIsAnError) {
 
 TEST(UrdfTree, LinkUnderTwoJointsIsAnError) {
   // no loop: r -> a, r -> b -> a; urdfdom keeps one of a's parents
-  const std::string xml = robot(links({"r", "a", "b"}), joint("ja", "revolute", "r", "a") +
-                                                             joint("jb", "revolute", "r", "b") +
-                                                             joint("jc", "revolute", "b", "a"));
+  const std::string xml =
+      robot(links({"r", "a", "b"}),
+            joint("ja", "revolute", "r", "a") + joint("jb", "revolute", "r", "b") + joint("jc", "revolute", "b", "a"));
   EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: link 'a' is the child of more than one joint"));
 }
 
@@ -103,8 +102,9 @@ TEST(UrdfTree, LongFixedChainsAreReadWhole) {
 }
 
 TEST(UrdfTree, NonFiniteChainsAreErrors) {
-  const std::string big_origin = robot(links({"a", "b", "c"}), joint("j1", "revolute", "a", "b", R"(<origin xyz="1e308 0 0"/>)") +
-                                                                    joint("j2", "fixed", "b", "c", R"(<origin xyz="1e308 0 0"/>)"));
+  const std::string big_origin =
+      robot(links({"a", "b", "c"}), joint("j1", "revolute", "a", "b", R"(<origin xyz="1e308 0 0"/>)") +
+                                        joint("j2", "fixed", "b", "c", R"(<origin xyz="1e308 0 0"/>)"));
   EXPECT_THAT(input_error([&] { parse(big_origin); }),
               HasSubstr("t.urdf: joint 'j2': origin too large: the chain's frame is not finite"));
   // an axis (1, -1, 0) / sqrt(2) through a point 1.5e308 (1, 1, 1) away: -w x p overflows
@@ -112,7 +112,8 @@ TEST(UrdfTree, NonFiniteChainsAreErrors) {
       robot(links({"a", "b", "c"}), joint("j0", "fixed", "a", "b", R"(<origin xyz="1.5e308 1.5e308 1.5e308"/>)") +
                                         R"(<joint name="j1" type="continuous"><parent link="b"/><child link="c"/>)"
                                         R"(<axis xyz="1 -1 0"/></joint>)");
-  EXPECT_THAT(input_error([&] { parse(far_axis); }), HasSubstr("joint 'j1': origin too large: its screw axis is not finite"));
+  EXPECT_THAT(input_error([&] { parse(far_axis); }),
+              HasSubstr("joint 'j1': origin too large: its screw axis is not finite"));
 }
 
 TEST(UrdfTree, HugeAxesAreNormalizedWithoutOverflow) {
@@ -140,9 +141,10 @@ TEST(UrdfTree, NonFiniteVisualIsAWarning) {
 }
 
 TEST(UrdfTree, NoSuchLinkListsTwentyNames) {
-  EXPECT_THAT(input_error([] { parse(chain(30, "revolute"), "", "hand"); }),
-              HasSubstr("--tip-link 'hand': no such link; the links are base, l1, l10, l11, l12, l13, l14, l15, l16, l17, "
-                        "l18, l19, l2, l20, l21, l22, l23, l24, l25, l26, ... (31 links)"));
+  EXPECT_THAT(
+      input_error([] { parse(chain(30, "revolute"), "", "hand"); }),
+      HasSubstr("--tip-link 'hand': no such link; the links are base, l1, l10, l11, l12, l13, l14, l15, l16, l17, "
+                "l18, l19, l2, l20, l21, l22, l23, l24, l25, l26, ... (31 links)"));
 }
 
 }  // namespace

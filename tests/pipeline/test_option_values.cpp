@@ -1,6 +1,6 @@
 // --reference LABEL=RMS_MM and result.json's "references".
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
+#include "poecal/estimate/calibration.hpp"
 #include "poecal/pipeline/option_values.hpp"
 #include "poecal/pipeline/result_record.hpp"
 #include "poecal/record/result_json.hpp"
@@ -40,7 +40,8 @@ TEST(Reference, StoredInResultJsonAndReplacedInPlace) {
   const CalibrationResult base = test::calibrate_noise_free({"ur5", MeasurementKind::pose, Method::ml});
   const std::vector<Reference> references{{"FIGAROH", 4.23e-3}, {"other", 2.6e-3}};
   const std::string with = result_json(base, {}, references);
-  EXPECT_THAT(with, HasSubstr("\"references\": [\n    {\n      \"label\": \"FIGAROH\",\n      \"position_rms_m\": 0.00423"));
+  EXPECT_THAT(with,
+              HasSubstr("\"references\": [\n    {\n      \"label\": \"FIGAROH\",\n      \"position_rms_m\": 0.00423"));
   // Replacing them in the text gives the file calibrate would have written.
   EXPECT_EQ(with_references(result_json(base), references), with);
   EXPECT_EQ(with_references(with, {}), result_json(base));

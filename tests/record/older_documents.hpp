@@ -46,8 +46,9 @@ inline nlohmann::json older_result() {
   j["stop_reason"] = "step below tolerance";
   j["iterations"] = nlohmann::json::array();
   for (int k = 0; k < 4; ++k)
-    j["iterations"].push_back(
-        {{"index", k}, {"position_rms_m", 4e-3 * std::pow(0.05, k)}, {"orientation_rms_rad", 5e-3 * std::pow(0.1, k)}});
+    j["iterations"].push_back({{"index", k},
+                               {"position_rms_m", 4e-3 * std::pow(0.05, k)},
+                               {"orientation_rms_rad", 5e-3 * std::pow(0.1, k)}});
   j["calibration"] = older_set("cal.csv", 12, 4.0e-3, 4.0e-5);
   j["verification"] = older_set("ver.csv", 6, 3.0e-3, 5.0e-5);
   nlohmann::json sv = nlohmann::json::array();

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   const Model nominal = *builtin_robot("ur5");
   const MinimalModel minimal(nominal);
   const Model actual = minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 1e-3), "actual");
-  const Model calibrated = minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 8e-4), "calibrated");
+  const Model calibrated =
+      minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 8e-4), "calibrated");
   pipeline::Comparison c;
   c.actual = &actual;
   c.calibrated = &calibrated;

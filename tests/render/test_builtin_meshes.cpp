@@ -31,7 +31,8 @@ TEST(Assets, EnvironmentVariableOverridesTheFolder) {
   const char* before = std::getenv("POECAL_ASSETS_DIR");
   const std::string saved = before ? before : "";
   ::setenv("POECAL_ASSETS_DIR", "/somewhere/else", 1);
-  EXPECT_EQ(resolve_asset_path("assets://meshes/ur5/link1.obj"), std::filesystem::path("/somewhere/else/meshes/ur5/link1.obj"));
+  EXPECT_EQ(resolve_asset_path("assets://meshes/ur5/link1.obj"),
+            std::filesystem::path("/somewhere/else/meshes/ur5/link1.obj"));
   EXPECT_EQ(resolve_asset_path("my/own.stl"), std::filesystem::path("my/own.stl"));
   if (before) ::setenv("POECAL_ASSETS_DIR", saved.c_str(), 1);
   else ::unsetenv("POECAL_ASSETS_DIR");

@@ -41,7 +41,7 @@ void put(LayerPixels& l, int x, int y, std::array<std::uint8_t, 4> rgba, float d
 TEST(TileMask, RectanglesCoverTheMarkedTilesClippedToTheFrame) {
   TileMask m;
   m.reset(kWidth, kHeight);
-  m.mark({33, 5, 40, 6});   // tile (1, 0)
+  m.mark({33, 5, 40, 6});    // tile (1, 0)
   m.mark({65, 35, 90, 50});  // tile (2, 1), partly outside
   m.mark({40, 33, 41, 34});  // tile (1, 1)
   const std::vector<Rect> r = m.rectangles();

@@ -2,12 +2,12 @@
 // three-robot overlay; and properties that need no baseline.
 #include "poecal/core/error.hpp"
 #include "poecal/core/minimal_model.hpp"
-#include "poecal/io/model_file.hpp"
-#include "poecal/render/camera.hpp"
-#include "poecal/render/colors.hpp"
 #include "poecal/image/image_compare.hpp"
 #include "poecal/image/png.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/pipeline/comparison.hpp"
+#include "poecal/render/camera.hpp"
+#include "poecal/render/colors.hpp"
 #include "render_test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -20,10 +20,9 @@
 namespace poecal::render {
 namespace {
 
-using ::testing::HasSubstr;
 using image::encode_png;
-using image::Rgba8;
 using image::image_difference;
+using image::Rgba8;
 using pipeline::Comparison;
 using pipeline::comparison_scene;
 using test::kDataDir;
@@ -31,6 +30,7 @@ using test::matches_baseline;
 using test::mesh_instance;
 using test::shared_renderer;
 using test::test_options;
+using ::testing::HasSubstr;
 
 const std::string kDemoActual = std::string(POECAL_SOURCE_DIR) + "/assets/demo/ur5_actual.json";
 
@@ -46,7 +46,8 @@ Scene three_robot_scene() {
   const Model nominal = *builtin_robot("ur5");
   const Model actual = load_model_file(kDemoActual);
   const MinimalModel minimal(nominal);
-  const Model calibrated = minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 5e-4), "calibrated");
+  const Model calibrated =
+      minimal.actual_model(Eigen::VectorXd::Constant(minimal.parameter_count(), 5e-4), "calibrated");
   Comparison c;
   c.actual = &actual;
   c.calibrated = &calibrated;
@@ -65,8 +66,7 @@ TEST_P(CubeImage, MatchesBaseline) {
                                test::mesh_test_name(GetParam())));
 }
 
-INSTANTIATE_TEST_SUITE_P(Images, CubeImage,
-                         ::testing::ValuesIn(test::kCubeMeshes),
+INSTANTIATE_TEST_SUITE_P(Images, CubeImage, ::testing::ValuesIn(test::kCubeMeshes),
                          [](const auto& info) { return test::mesh_test_name(info.param); });
 
 TEST(Images, Ur5AtZeroMatchesBaseline) {
@@ -97,7 +97,8 @@ Eigen::Vector2d project(const Camera& c, const Vec3& p, int width, int height) {
 
 /// Area of the convex hull of points in the plane (gift wrapping; few points).
 double hull_area(std::vector<Eigen::Vector2d> pts) {
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(pts.begin(), pts.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
   };
@@ -147,7 +148,9 @@ double hue(const Rgba8& c) {
   const double r = c.r / 255.0, g = c.g / 255.0, b = c.b / 255.0;
   const double hi = std::max({r, g, b}), lo = std::min({r, g, b});
   if (hi - lo < 0.15 || c.a < 128) return -1;
-  double h = hi == r ? std::fmod((g - b) / (hi - lo), 6.0) : hi == g ? (b - r) / (hi - lo) + 2 : (r - g) / (hi - lo) + 4;
+  double h = hi == r   ? std::fmod((g - b) / (hi - lo), 6.0)
+             : hi == g ? (b - r) / (hi - lo) + 2
+                       : (r - g) / (hi - lo) + 4;
   h *= 60;
   return h < 0 ? h + 360 : h;
 }
@@ -222,7 +225,7 @@ TEST(Images, SizeAndBackgroundAreAsAsked) {
   const Image image = shared_renderer().render(cube_scene("cube.obj"), o);
   EXPECT_EQ(image.width, 123);
   EXPECT_EQ(image.height, 77);
-  EXPECT_EQ(image.at(0, 0), 0u);  // a transparent corner
+  EXPECT_EQ(image.at(0, 0), 0u);          // a transparent corner
   EXPECT_EQ(image.color(61, 38).a, 255);  // the cube's middle
   o.background = Background::white;
   EXPECT_EQ(shared_renderer().render(cube_scene("cube.obj"), o).at(0, 0), 0xffffffffu);

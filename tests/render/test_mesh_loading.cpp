@@ -13,8 +13,8 @@
 namespace poecal::render {
 namespace {
 
-using ::testing::HasSubstr;
 using test::kDataDir;
+using ::testing::HasSubstr;
 
 // Positions are written with %g and read as float.
 constexpr float kPositionTolerance = 1e-5f;
@@ -58,8 +58,7 @@ TEST_P(EveryFormat, UnitCubeHasTwelveTrianglesUnitNormalsAndItsExtent) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(MeshLoading, EveryFormat,
-                         ::testing::ValuesIn(test::kCubeMeshes),
+INSTANTIATE_TEST_SUITE_P(MeshLoading, EveryFormat, ::testing::ValuesIn(test::kCubeMeshes),
                          [](const auto& info) { return test::mesh_test_name(info.param); });
 
 class ColoredFormat : public ::testing::TestWithParam<std::string> {};

@@ -6,8 +6,8 @@
 #include "surfaces.hpp"
 #include "theme.hpp"
 
-#include "poecal/reports/report.hpp"
 #include "poecal/image/png.hpp"
+#include "poecal/reports/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -116,7 +116,10 @@ TEST(Plots, PngSizeFollowsTheResolution) {
 }
 
 TEST(Plots, ADrawingErrorBecomesAnException) {
-  EXPECT_THROW(render_png({72, 36}, 72, [](Canvas& canvas) { canvas.line({0, 0}, {1, 1}, {{}, 1, {-1.0}}); }),
+  EXPECT_THROW(render_png({72, 36}, 72,
+                          [](Canvas& canvas) {
+                            canvas.line({0, 0}, {1, 1}, {{}, 1, {-1.0}});
+                          }),
                std::runtime_error);  // a negative dash puts cairo in an error state
 }
 
@@ -129,8 +132,8 @@ TEST(Plots, APictureFromOpaquePixelsDrawsAsFromItsPng) {
   image.height = kH;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x)
-      image.argb.push_back(0xff000000u | static_cast<std::uint32_t>(6 * x) << 16 | static_cast<std::uint32_t>(8 * y) << 8 |
-                           0x40u);
+      image.argb.push_back(0xff000000u | static_cast<std::uint32_t>(6 * x) << 16 |
+                           static_cast<std::uint32_t>(8 * y) << 8 | 0x40u);
   image::Image pixels(kW, kH);
   pixels.pixels = image.argb;
   const std::string png = image::encode_png(pixels);
@@ -150,7 +153,10 @@ TEST(Plots, APictureOfBytesThatAreNotAPngIsAnError) {
   ReportImage bytes;
   bytes.png = {1, 2, 3};
   const Picture picture(bytes);
-  EXPECT_THROW(render_png({72, 36}, 72, [&](Canvas& canvas) { canvas.image({0, 0, 10, 10}, picture); }),
+  EXPECT_THROW(render_png({72, 36}, 72,
+                          [&](Canvas& canvas) {
+                            canvas.image({0, 0, 10, 10}, picture);
+                          }),
                std::runtime_error);
 }
 

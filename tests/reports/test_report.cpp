@@ -31,8 +31,7 @@ constexpr ReportOptions kPdfOnly{.dpi = 150, .png = false, .svg = false};
 
 std::map<std::string, std::string> report_of(const FixtureOptions& o, const ReportOptions& options = {}) {
   std::map<std::string, std::string> files;
-  for (ReportFile& f : make_report(test::fixture(o), {}, options))
-    files[f.name] = std::move(f.content);
+  for (ReportFile& f : make_report(test::fixture(o), {}, options)) files[f.name] = std::move(f.content);
   return files;
 }
 

@@ -1,12 +1,12 @@
 // Shared helpers of the calib tests: seeded random inputs and named tolerances.
 #pragma once
 
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/lie.hpp"
 #include "poecal/core/model.hpp"
 #include "poecal/core/random.hpp"
+#include "poecal/estimate/calibration.hpp"
+#include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -74,8 +74,10 @@ inline Scenario simulate(const Model& nominal, MeasurementKind kind, const Noise
                          int calibration_poses = 50, int verification_poses = 20) {
   Random rng(seed);
   Scenario s{perturbed_robot(nominal, seed + 1000), {}, {}};
-  s.calibration = simulate_measurements(s.actual, random_joints(nominal, calibration_poses, rng), kind, noise, rng, "cal.csv");
-  s.verification = simulate_measurements(s.actual, random_joints(nominal, verification_poses, rng), kind, {}, rng, "ver.csv");
+  s.calibration =
+      simulate_measurements(s.actual, random_joints(nominal, calibration_poses, rng), kind, noise, rng, "cal.csv");
+  s.verification =
+      simulate_measurements(s.actual, random_joints(nominal, verification_poses, rng), kind, {}, rng, "ver.csv");
   return s;
 }
 

@@ -17,9 +17,9 @@ namespace {
 void check_poses(const StudySettings& s, const Model& nominal) {
   const int fewest = minimum_calibration_poses(nominal, s.kind);
   if (s.calibration_poses < fewest)
-    throw UsageError(fmt::format("--poses: {} poses of {} data cannot determine the {} parameters of {}; expected {} to {}",
-                                 s.calibration_poses, kind_name(s.kind), MinimalModel(nominal).parameter_count(),
-                                 nominal.name, fewest, StudySettings::kMaxPoses));
+    throw UsageError(fmt::format(
+        "--poses: {} poses of {} data cannot determine the {} parameters of {}; expected {} to {}", s.calibration_poses,
+        kind_name(s.kind), MinimalModel(nominal).parameter_count(), nominal.name, fewest, StudySettings::kMaxPoses));
 }
 
 }  // namespace

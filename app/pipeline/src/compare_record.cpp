@@ -80,7 +80,8 @@ record::MethodRun run_record(const MethodRun& r) {
   if (r.failure) return run;
   run.converged = r.converged;
   run.stop_reason = std::string(stop_reason_name(r.stop_reason));
-  for (const IterationRecord& it : r.iterations) run.iterations.push_back({it.index, it.position_rms, it.orientation_rms});
+  for (const IterationRecord& it : r.iterations)
+    run.iterations.push_back({it.index, it.position_rms, it.orientation_rms});
   run.verification = statistics_record(r.verification);
   return run;
 }

@@ -69,7 +69,7 @@ void check_compatible(const Model& nominal, const Model* other, std::string_view
 }  // namespace
 
 render::Scene comparison_scene(const Model& nominal, const Comparison& c, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       double k) {
+                               double k) {
   if (q.size() != nominal.dof())
     throw InputError(fmt::format("robot '{}' has {} joints, but {} joint values were given", nominal.name,
                                  nominal.dof(), q.size()));
@@ -84,7 +84,8 @@ render::Scene comparison_scene(const Model& nominal, const Comparison& c, const 
   if (alone) base.color.reset();  // the meshes' own colours
   scene.robots.push_back(std::move(base));
   if (c.actual)
-    scene.robots.push_back(instance(magnified_model(nominal, *c.actual, k), nominal, q, Role::actual, kComparedOpacity));
+    scene.robots.push_back(instance(magnified_model(nominal, *c.actual, k), nominal, q, Role::actual,
+                                    kComparedOpacity));
   if (c.calibrated) {
     Model m = c.calibrated_eta ? magnified_minimal_model(nominal, *c.calibrated_eta, k)
                                : magnified_model(nominal, *c.calibrated, k);

@@ -24,8 +24,8 @@ Eigen::MatrixXd seeds(const CompensateOptions& o, const Model& nominal, const Me
   if (!o.seed_joints.empty()) {
     Eigen::MatrixXd q = read_joints(o.seed_joints);
     if (q.rows() != dof || q.cols() != targets.joints.cols())
-      throw_input_error(o.seed_joints, 1, "", "expected {} joint columns and {} rows (one per target), got {} and {}", dof,
-                        targets.joints.cols(), q.rows(), q.cols());
+      throw_input_error(o.seed_joints, 1, "", "expected {} joint columns and {} rows (one per target), got {} and {}",
+                        dof, targets.joints.cols(), q.rows(), q.cols());
     return q;
   }
   if (targets.dof() > 0) {
@@ -72,8 +72,8 @@ CompensationRun run_compensation(const CompensateOptions& o, const Log& log) {
   const Model nominal = load_robot(o.robot, log);
   const Model calibrated = load_model_file(o.model);
   if (calibrated.dof() != nominal.dof())
-    throw_input_error(o.model, 0, "", "the calibrated model has {} joints, robot '{}' {}", calibrated.dof(), nominal.name,
-                      nominal.dof());
+    throw_input_error(o.model, 0, "", "the calibrated model has {} joints, robot '{}' {}", calibrated.dof(),
+                      nominal.name, nominal.dof());
   const MeasurementSet targets = read_targets(o.targets);
   const auto start = std::chrono::steady_clock::now();
   const Eigen::MatrixXd seed = seeds(o, nominal, targets);

@@ -25,14 +25,16 @@ DemoRun run_simulated_demo(const RobotSource& robot, const DemoOptions& o, const
   const Model actual = perturbed_robot(nominal, 7);
   const NoiseModel noise{NoiseModel::Type::smr, 2.5e-5, 0};
   Random calibration_rng(1), verification_rng(2);
-  const MeasurementSet calibration = simulate_measurements(
-      actual, random_joints(nominal, 30, calibration_rng), MeasurementKind::smr3, noise, calibration_rng, "calibration");
-  const MeasurementSet verification = simulate_measurements(
-      actual, random_joints(nominal, 20, verification_rng), MeasurementKind::smr3, noise, verification_rng, "verification");
+  const MeasurementSet calibration = simulate_measurements(actual, random_joints(nominal, 30, calibration_rng),
+                                                           MeasurementKind::smr3, noise, calibration_rng,
+                                                           "calibration");
+  const MeasurementSet verification = simulate_measurements(actual, random_joints(nominal, 20, verification_rng),
+                                                            MeasurementKind::smr3, noise, verification_rng,
+                                                            "verification");
   DemoRun demo;
-  demo.description =
-      fmt::format("poecal demo: {} ({} joints), 30 calibration and 20 verification poses simulated (smr3, noise smr:2.5e-5)",
-                  nominal.name, nominal.dof());
+  demo.description = fmt::format(
+      "poecal demo: {} ({} joints), 30 calibration and 20 verification poses simulated (smr3, noise smr:2.5e-5)",
+      nominal.name, nominal.dof());
   demo.run = calibrate_and_write({nominal, calibration, &verification, &actual}, IdentificationOptions{},
                                  RegistrationMode::automatic, o.output, o.out, log);
   return demo;

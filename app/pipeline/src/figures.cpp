@@ -45,9 +45,10 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
     render::View view;
     render::Layout layout;
   };
-  const std::array<Spec, 3> specs{{{"robot_overlay_iso", "Nominal, actual and calibrated robot", render::View::iso, render::Layout::overlay},
-                                   {"robot_overlay_tool", "Tool close-up", render::View::tool, render::Layout::overlay},
-                                   {"robot_side_by_side", "Side by side", render::View::iso, render::Layout::side_by_side}}};
+  const std::array<Spec, 3> specs{
+      {{"robot_overlay_iso", "Nominal, actual and calibrated robot", render::View::iso, render::Layout::overlay},
+       {"robot_overlay_tool", "Tool close-up", render::View::tool, render::Layout::overlay},
+       {"robot_side_by_side", "Side by side", render::View::iso, render::Layout::side_by_side}}};
   std::optional<render::Renderer> own;
   render::Renderer& renderer = options.renderer ? *options.renderer : own.emplace();
   std::vector<RenderedFigure> figures;
@@ -64,9 +65,9 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
     ro.background = options.background;
     RenderedFigure f;
     f.name = s.name;
-    f.title = actual ? s.title : std::string(s.title) == "Nominal, actual and calibrated robot"
-                                     ? "Nominal and calibrated robot"
-                                     : s.title;
+    f.title = actual                                                           ? s.title
+              : std::string(s.title) == "Nominal, actual and calibrated robot" ? "Nominal and calibrated robot"
+                                                                               : s.title;
     f.caption = caption;
     f.magnification = k;
     f.legend = comparison_roles(c);
@@ -80,7 +81,6 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
   return figures;
 }
 
-
 std::size_t representative_pose(const SetReport& set) {
   std::vector<std::size_t> order(set.before.position.size());
   std::iota(order.begin(), order.end(), 0);
@@ -91,8 +91,8 @@ std::size_t representative_pose(const SetReport& set) {
 }
 
 std::vector<RenderedFigure> render_result_figures(const CalibrationResult& result, const MeasurementSet& shown,
-                                                          const SetReport& shown_errors, const Model* actual,
-                                                          render::Renderer* renderer) {
+                                                  const SetReport& shown_errors, const Model* actual,
+                                                  render::Renderer* renderer) {
   const std::size_t k = representative_pose(shown_errors);
   const Eigen::VectorXd q = shown.joints.col(static_cast<Eigen::Index>(k));
   FigureOptions options;

@@ -1,11 +1,11 @@
 #include "poecal/pipeline/plan.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/io/input_guard.hpp"
 #include "poecal/io/measurement_csv.hpp"
 #include "poecal/io/output_folder.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include <fmt/format.h>
 
@@ -25,12 +25,13 @@ constexpr int kDrawsPerPose = 100;
 void apply_limits(Model& model, const std::string& path) {
   const Eigen::MatrixXd l = read_joints(path);
   if (l.rows() != model.dof() || l.cols() != 2)
-    throw_input_error(path, 0, "", "expected {} joint columns q1..q{} and two rows (lower, upper limits), got {} and {}",
+    throw_input_error(path, 0, "",
+                      "expected {} joint columns q1..q{} and two rows (lower, upper limits), got {} and {}",
                       model.dof(), model.dof(), l.rows(), l.cols());
   for (int i = 0; i < model.dof(); ++i) {
     if (!(l(i, 0) < l(i, 1)))
-      throw_input_error(path, 0, fmt::format("q{}", i + 1), "the lower limit {} must be below the upper limit {}", l(i, 0),
-                        l(i, 1));
+      throw_input_error(path, 0, fmt::format("q{}", i + 1), "the lower limit {} must be below the upper limit {}",
+                        l(i, 0), l(i, 1));
     model.joints[static_cast<std::size_t>(i)].limits = {l(i, 0), l(i, 1)};
   }
 }
@@ -55,11 +56,11 @@ Eigen::MatrixXd columns(const Eigen::MatrixXd& q, const std::vector<int>& which)
 }
 
 Eigen::MatrixXd read_candidates(const PlanCommandOptions& o, const Model& model, Random& rng) {
-  const Eigen::MatrixXd candidates =
-      o.candidates_file.empty() ? draw_configurations(model, o.candidates, o.z_min, rng) : read_joints(o.candidates_file);
+  const Eigen::MatrixXd candidates = o.candidates_file.empty() ? draw_configurations(model, o.candidates, o.z_min, rng)
+                                                               : read_joints(o.candidates_file);
   if (candidates.rows() != model.dof())
-    throw_input_error(o.candidates_file, 1, "", "expected {} joint columns for robot '{}', got {}", model.dof(), model.name,
-                      candidates.rows());
+    throw_input_error(o.candidates_file, 1, "", "expected {} joint columns for robot '{}', got {}", model.dof(),
+                      model.name, candidates.rows());
   if (o.select > candidates.cols())
     throw InputError(fmt::format("--select {}: only {} candidates", o.select, candidates.cols()));
   return candidates;
@@ -68,8 +69,9 @@ Eigen::MatrixXd read_candidates(const PlanCommandOptions& o, const Model& model,
 }  // namespace
 
 PlanRun run_plan(const PlanCommandOptions& o, const Log& log) {
-  refuse_overwriting_inputs({"--out", o.out},
-                            {{"--robot", o.robot.robot}, {"--candidates-file", o.candidates_file}, {"--limits", o.limits}});
+  refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.robot.robot},
+                                               {"--candidates-file", o.candidates_file},
+                                               {"--limits", o.limits}});
   Model model = load_robot(o.robot, log);
   if (!o.limits.empty()) apply_limits(model, o.limits);
   Random rng(o.seed);
@@ -90,7 +92,8 @@ PlanRun run_plan(const PlanCommandOptions& o, const Log& log) {
   const Eigen::VectorXd eta = Eigen::VectorXd::Zero(minimal.parameter_count());
   const auto floor_of = [&](const std::vector<int>& which) {
     Random none(0);
-    const MeasurementSet set_of = simulate_measurements(model, columns(candidates, which), o.plan.kind, {}, none, "plan");
+    const MeasurementSet set_of =
+        simulate_measurements(model, columns(candidates, which), o.plan.kind, {}, none, "plan");
     return statistical_floor(minimal, eta, set_of, o.plan.sigma, verification);
   };
   run.selected_floor = floor_of(run.selected.selected);

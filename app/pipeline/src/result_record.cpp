@@ -21,7 +21,9 @@ record::PoseErrors pose_errors_record(const PoseErrors& e) { return {e.position,
 
 /// The per-pose rigidity residuals and the bad poses of rigid_body.hpp's rule.
 record::Rigidity rigidity_record(const SetReport& r) {
-  record::Rigidity g{r.rigidity, {kBadPoseMedianFactor, kBadPoseSigmas, kBadPoseFloor, bad_pose_threshold(r.rigidity)}, {}};
+  record::Rigidity g{r.rigidity,
+                     {kBadPoseMedianFactor, kBadPoseSigmas, kBadPoseFloor, bad_pose_threshold(r.rigidity)},
+                     {}};
   for (const BadPose& b : r.bad_poses)
     g.bad_poses.push_back({static_cast<int>(b.index), static_cast<int>(b.line), b.rigidity});
   return g;
@@ -50,7 +52,8 @@ record::ColumnScaled column_scaled_record(const Observability& o) {
   return {values(o.singular_values), o.rank, finite(o.condition_number), o.o1, o.o5, finite(o.log_det)};
 }
 
-record::Identifiability identifiability_record(const IdentificationResult& result, const std::vector<std::string>& names) {
+record::Identifiability identifiability_record(const IdentificationResult& result,
+                                               const std::vector<std::string>& names) {
   const Identifiability& id = result.identifiability;
   const auto name = [&names](int k) { return names[static_cast<std::size_t>(k)]; };
   record::Identifiability r;

@@ -11,9 +11,9 @@ namespace poecal::pipeline {
 Model load_robot(const RobotSource& source, const Log& log) {
   if (!is_urdf_path(source.robot)) {
     if (!source.urdf.empty())
-      throw InputError(fmt::format(
-          "--base-link, --tip-link, --package-path and --allow-any-path apply to URDF robots, not to '{}'",
-          source.robot));
+      throw InputError(
+          fmt::format("--base-link, --tip-link, --package-path and --allow-any-path apply to URDF robots, not to '{}'",
+                      source.robot));
     return poecal::load_robot(source.robot);
   }
   const UrdfChain& c = source.urdf;

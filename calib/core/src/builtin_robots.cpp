@@ -66,10 +66,9 @@ Model kr500() {
 }
 
 Model scara() {
-  Model m = make_dh_robot("scara", {{R, 0.325, 0, 0.4, 0, 1},
-                                    {R, 0.275, kPi, 0, 0, 1},
-                                    {P, 0, 0, 0, 0, 1},
-                                    {R, 0, 0, 0.1, 0, 1}});
+  Model m =
+      make_dh_robot("scara",
+                    {{R, 0.325, 0, 0.4, 0, 1}, {R, 0.275, kPi, 0, 0, 1}, {P, 0, 0, 0, 0, 1}, {R, 0, 0, 0.1, 0, 1}});
   // The quill travels 0.3 m; the DH table and the POE joints keep the same limits.
   m.dh->joints[2].limits = {0.0, 0.3};
   m.joints[2].limits = {0.0, 0.3};

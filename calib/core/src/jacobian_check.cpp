@@ -50,8 +50,8 @@ std::string JacobianCheck::summary() const {
   const Eigen::Index k = worst_absolute_column;
   return fmt::format("largest error {:.3g} in column {} (relative {:.3g} in column {}); column {}: analytic [{}], "
                      "numeric [{}]",
-                     max_absolute_error, k, max_relative_error, worst_relative_column, k,
-                     row(analytic.col(k)), row(numeric.col(k)));
+                     max_absolute_error, k, max_relative_error, worst_relative_column, k, row(analytic.col(k)),
+                     row(numeric.col(k)));
 }
 
 }  // namespace poecal

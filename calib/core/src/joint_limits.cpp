@@ -15,8 +15,7 @@ std::vector<JointLimitViolation> joint_limit_violations(const MeasurementSet& se
       if (!(limits.upper > limits.lower)) continue;
       const double margin = kJointLimitMargin * (limits.upper - limits.lower);
       const double q = set.joints(j, static_cast<Eigen::Index>(k));
-      if (q < limits.lower - margin || q > limits.upper + margin)
-        found.push_back({set.lines[k], j, q, limits});
+      if (q < limits.lower - margin || q > limits.upper + margin) found.push_back({set.lines[k], j, q, limits});
     }
   }
   return found;
@@ -28,11 +27,12 @@ std::vector<std::string> joint_limit_warnings(const MeasurementSet& set, const M
   for (std::size_t i = 0; i < std::min(found.size(), shown); ++i) {
     const JointLimitViolation& v = found[i];
     warnings.push_back(fmt::format("{}:{}: column 'q{}': {} is far outside the limits [{}, {}] of joint {} of '{}'",
-                                   set.source, v.line, v.joint + 1, v.value, v.limits.lower, v.limits.upper, v.joint + 1,
-                                   model.name));
+                                   set.source, v.line, v.joint + 1, v.value, v.limits.lower, v.limits.upper,
+                                   v.joint + 1, model.name));
   }
   if (found.size() > shown)
-    warnings.push_back(fmt::format("{}: {} more joint values far outside the limits", set.source, found.size() - shown));
+    warnings.push_back(fmt::format("{}: {} more joint values far outside the limits", set.source,
+                                   found.size() - shown));
   return warnings;
 }
 

@@ -1,7 +1,7 @@
 #include "poecal/core/magnify.hpp"
 
-#include "poecal/core/minimal_model.hpp"
 #include "poecal/core/kinematics.hpp"
+#include "poecal/core/minimal_model.hpp"
 
 #include <algorithm>
 #include <cmath>

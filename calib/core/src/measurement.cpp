@@ -20,16 +20,13 @@ constexpr double kSmrMinSine = 1e-3;
 
 void check_smr_points_apart(const SmrPoints& t, std::string_view source, std::size_t line) {
   for (std::size_t i = 0; i < 3; ++i)
-    if (!t[i].allFinite())
-      throw_input_error(source, line, "", "SMR point T{} is not finite", i + 1);
+    if (!t[i].allFinite()) throw_input_error(source, line, "", "SMR point T{} is not finite", i + 1);
   constexpr std::array<std::array<std::size_t, 2>, 3> kPairs{{{0, 1}, {0, 2}, {1, 2}}};
   for (const auto& [i, j] : kPairs) {
     const double distance = (t[j] - t[i]).norm();
     if (distance < kSmrMinDistance)
-      throw_input_error(
-          source, line, "",
-          "SMR points T{} and T{} coincide: expected at least {} m apart, got {:.3g} m", i + 1,
-          j + 1, kSmrMinDistance, distance);
+      throw_input_error(source, line, "", "SMR points T{} and T{} coincide: expected at least {} m apart, got {:.3g} m",
+                        i + 1, j + 1, kSmrMinDistance, distance);
   }
 }
 
@@ -47,7 +44,8 @@ std::string_view kind_name(MeasurementKind kind) {
 
 std::span<const Vec3> MeasurementSet::body_points(std::size_t k) const {
   if (kind == MeasurementKind::smr3) return smr[k];
-  if (kind == MeasurementKind::points) return std::span<const Vec3>(points).subspan(k * points_per_pose, points_per_pose);
+  if (kind == MeasurementKind::points)
+    return std::span<const Vec3>(points).subspan(k * points_per_pose, points_per_pose);
   return {};
 }
 std::size_t MeasurementSet::body_point_count() const {
@@ -78,8 +76,9 @@ SE3 smr_frame(const SmrPoints& t, std::string_view source, std::size_t line) {
 
 void check_joint_count(const MeasurementSet& set, const Model& model) {
   if (set.dof() == model.dof()) return;
-  throw_input_error(set.source, set.header_line, "", "header: expected {} joint columns q1..q{} for robot '{}', found {}",
-                    model.dof(), model.dof(), model.name, set.dof());
+  throw_input_error(set.source, set.header_line, "",
+                    "header: expected {} joint columns q1..q{} for robot '{}', found {}", model.dof(), model.dof(),
+                    model.name, set.dof());
 }
 
 }  // namespace poecal

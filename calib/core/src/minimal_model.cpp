@@ -78,8 +78,7 @@ bool MinimalModel::valid(const Eigen::Ref<const Eigen::VectorXd>& eta) const {
 }
 
 template <bool WithJacobian>
-SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q,
-                           const Eigen::Ref<const Eigen::VectorXd>& eta,
+SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& eta,
                            Eigen::Ref<PoseJacobian>* J) const {
   SE3 T;  // P_i g_i, then P_{i+1} f(0)
   for (int i = 0; i < dof(); ++i) {
@@ -147,8 +146,7 @@ Model MinimalModel::actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, s
     Joint joint{types_[ui], Vec6::Zero(), nominal_.joints[ui].limits};
     if (types_[ui] == JointType::revolute)
       joint.twist = Ad_apply(g_[ui], twist(w, Vec3(eta[o + 2], eta[o + 3], 0).cross(w)));
-    else
-      joint.twist = Ad_apply(g_[ui], twist(Vec3::Zero(), w));
+    else joint.twist = Ad_apply(g_[ui], twist(Vec3::Zero(), w));
     m.joints.push_back(joint);
   }
   const int o = offset_[static_cast<std::size_t>(dof())];

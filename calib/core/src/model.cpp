@@ -30,7 +30,7 @@ Vec3 joint_axis_point(const Joint& joint) {
 
 int Model::revolute_count() const {
   return static_cast<int>(std::count_if(joints.begin(), joints.end(),
-                                         [](const Joint& j) { return j.type == JointType::revolute; }));
+                                        [](const Joint& j) { return j.type == JointType::revolute; }));
 }
 
 int Model::prismatic_count() const { return dof() - revolute_count(); }
@@ -60,13 +60,9 @@ SE3 dh_joint_part(const DhJoint& j, double q) {
   return rot_z(theta) * translation(d * Vec3::UnitZ());
 }
 
-SE3 dh_link_part(const DhJoint& j) {
-  return translation(j.a * Vec3::UnitX()) * rot_x(j.alpha);
-}
+SE3 dh_link_part(const DhJoint& j) { return translation(j.a * Vec3::UnitX()) * rot_x(j.alpha); }
 
-SE3 mdh_link_part(const DhJoint& j) {
-  return rot_x(j.alpha) * translation(j.a * Vec3::UnitX());
-}
+SE3 mdh_link_part(const DhJoint& j) { return rot_x(j.alpha) * translation(j.a * Vec3::UnitX()); }
 
 }  // namespace
 
@@ -75,10 +71,8 @@ SE3 dh_forward_kinematics(const DhTable& table, const Eigen::Ref<const Eigen::Ve
   for (std::size_t i = 0; i < table.joints.size(); ++i) {
     const DhJoint& j = table.joints[i];
     const double qi = q[static_cast<Eigen::Index>(i)];
-    if (table.convention == DhConvention::standard)
-      g = g * dh_joint_part(j, qi) * dh_link_part(j);
-    else
-      g = g * mdh_link_part(j) * dh_joint_part(j, qi);
+    if (table.convention == DhConvention::standard) g = g * dh_joint_part(j, qi) * dh_link_part(j);
+    else g = g * mdh_link_part(j) * dh_joint_part(j, qi);
   }
   return g * table.tool;
 }

@@ -35,7 +35,8 @@ std::vector<Vec3> body_layout(const MeasurementSet& data) {
   std::vector<Vec3> layout{Vec3::Zero(), Vec3(x, std::sqrt(std::max(0.0, d12 * d12 - x * x)), 0), Vec3(d13, 0, 0)};
   for (std::size_t j = 3; j < k; ++j) {
     Vec3 sum = Vec3::Zero();
-    for (std::size_t pose = 0; pose < data.size(); ++pose) sum += data.poses[pose].inverse() * data.body_points(pose)[j];
+    for (std::size_t pose = 0; pose < data.size(); ++pose)
+      sum += data.poses[pose].inverse() * data.body_points(pose)[j];
     layout.push_back(sum / n);
   }
   return layout;

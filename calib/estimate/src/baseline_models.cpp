@@ -134,8 +134,9 @@ class LocalPoeModel final : public BaselineModel {
       C_.push_back(previous.inverse() * g[ui]);
       previous = g[ui];
       s_.push_back(unit_twist(revolute ? 2 : 5));
-      components_.push_back(redundant ? std::vector<int>{0, 1, 2, 3, 4, 5}
-                                      : revolute ? std::vector<int>{0, 1, 3, 4} : std::vector<int>{0, 1});
+      components_.push_back(redundant  ? std::vector<int>{0, 1, 2, 3, 4, 5}
+                            : revolute ? std::vector<int>{0, 1, 3, 4}
+                                       : std::vector<int>{0, 1});
     }
     C_.push_back(previous.inverse() * nominal_.home);
     components_.push_back({0, 1, 2, 3, 4, 5});

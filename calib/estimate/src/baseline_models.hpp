@@ -3,9 +3,9 @@
 // linearised about its current geometry.
 #pragma once
 
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/minimal_model.hpp"
 #include "poecal/core/model.hpp"
+#include "poecal/estimate/identification.hpp"
 
 #include <Eigen/Core>
 

@@ -45,8 +45,8 @@ SetReport evaluate_set(const Model& nominal, const Model& calibrated, const Meas
   return r;
 }
 
-CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration,
-                            const MeasurementSet* verification, const IdentificationOptions& options) {
+CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
+                            const IdentificationOptions& options) {
   check_joint_count(calibration, nominal);
   if (verification) check_joint_count(*verification, nominal);
   const MinimalModel model(nominal);

@@ -28,9 +28,9 @@ void add_registration(Text& out, const RegistrationReport& g, MeasurementKind ki
   if (kind == MeasurementKind::point)
     fmt::format_to(to, "  measured point in {{T}}: ({:.6f}, {:.6f}, {:.6f}) m\n", g.transforms.tool.p.x(),
                    g.transforms.tool.p.y(), g.transforms.tool.p.z());
-  else
-    fmt::format_to(to, "  measured frame in {{T}}: {}\n", pose_text(g.transforms.tool));
-  fmt::format_to(to, "  position RMS without registration: calibration {:.3f} mm", 1e3 * g.calibration_unregistered.position.rms);
+  else fmt::format_to(to, "  measured frame in {{T}}: {}\n", pose_text(g.transforms.tool));
+  fmt::format_to(to, "  position RMS without registration: calibration {:.3f} mm",
+                 1e3 * g.calibration_unregistered.position.rms);
   if (g.verification_unregistered)
     fmt::format_to(to, ", verification {:.3f} mm", 1e3 * g.verification_unregistered->position.rms);
   fmt::format_to(to, "; 'before' below is with registration only\n");
@@ -89,7 +89,8 @@ std::vector<std::string> CalibrationResult::warnings() const {
   for (const UnidentifiableCombination& u : identification.identifiability.unidentifiable) {
     std::string terms;
     for (const auto& [k, weight] : u.terms)
-      terms += fmt::format("{}{:.3f} {}", terms.empty() ? "" : " ", weight, parameter_names[static_cast<std::size_t>(k)]);
+      terms +=
+          fmt::format("{}{:.3f} {}", terms.empty() ? "" : " ", weight, parameter_names[static_cast<std::size_t>(k)]);
     w.push_back(fmt::format("the data does not determine the combination [{}]; it stays nominal{}", terms,
                             u.hint.empty() ? "" : fmt::format(" ({})", u.hint)));
   }

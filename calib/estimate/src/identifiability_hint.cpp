@@ -20,8 +20,9 @@ std::string unidentifiable_hint(const MinimalModel& model, const UnidentifiableC
     hint = fmt::format("move joint{} {} over a wider range, independently of the others", joints.size() > 1 ? "s" : "",
                        fmt::join(joints, ", "));
   if (tool)
-    hint += fmt::format("{}vary the tool orientation more (the wrist joints), or measure a tool point off the last axis",
-                        hint.empty() ? "" : "; ");
+    hint +=
+        fmt::format("{}vary the tool orientation more (the wrist joints), or measure a tool point off the last axis",
+                    hint.empty() ? "" : "; ");
   return hint;
 }
 

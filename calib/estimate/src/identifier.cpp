@@ -84,7 +84,6 @@ void Identifier::check_finite(const IterationRecord& r) const {
       data_.source, r.index, r.position_rms));
 }
 
-
 /// Moves eta along the step `gn` solved from `groups` of the current pass, damped
 /// while it would raise those groups' cost; on return the current pass is at the
 /// new eta. False when no step lowers the cost.
@@ -143,7 +142,8 @@ bool Identifier::step(Method method) {
   if (rows == Rows::split) {
     std::vector<double> sigma = sigma_;
     const std::vector<const StackedQr*> qr{&current_.acc[0].qr(), &current_.acc[1].qr()};
-    const GroupSolve s = options_.sigma ? solve_groups(qr, sigma, tol, false) : solve_variance_components(qr, sigma, tol);
+    const GroupSolve s = options_.sigma ? solve_groups(qr, sigma, tol, false)
+                                        : solve_variance_components(qr, sigma, tol);
     sigma_ = sigma;
     return descend_in({0, 1}, sigma, s);
   }

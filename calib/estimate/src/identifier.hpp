@@ -74,10 +74,10 @@ class Identifier {
   const std::vector<int>& active_;
   std::vector<double> sigma_{1.0, 1.0};  // position, rotation: an unweighted first pass
   Pass current_, trial_;
-  double last_step_ = 0;  // |delta eta|_inf of the last accepted update
+  double last_step_ = 0;                  // |delta eta|_inf of the last accepted update
   std::array<double, 3> last_damping_{};  // of groups {0}, {1} and {0, 1}
-  detail::PerBlock weights_;     // robust: Huber's weight of each block; empty: all 1
-  std::vector<double> scratch_;  // robust: for the medians
+  detail::PerBlock weights_;              // robust: Huber's weight of each block; empty: all 1
+  std::vector<double> scratch_;           // robust: for the medians
   int robust_steps_ = 0;
 };
 

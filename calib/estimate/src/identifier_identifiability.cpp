@@ -12,7 +12,8 @@
 namespace poecal::detail {
 
 /// The column-scaled indices and the covariance of the weighted factor R.
-void Identifier::add_observability(Identifiability& id, const Eigen::MatrixXd& R, const std::vector<int>& columns) const {
+void Identifier::add_observability(Identifiability& id, const Eigen::MatrixXd& R,
+                                   const std::vector<int>& columns) const {
   id.scaled = observability(R, static_cast<int>(data_.size()), options_.rank_tolerance);
   const ParameterCovariance covariance = parameter_covariance(R, options_.rank_tolerance);
   id.standard_deviations = covariance.standard_deviations;
@@ -45,7 +46,8 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
 
   const int n = groups.front()->cols();
   Eigen::MatrixXd A(static_cast<Eigen::Index>(groups.size()) * n, n);
-  for (std::size_t g = 0; g < groups.size(); ++g) A.middleRows(static_cast<Eigen::Index>(g) * n, n) = groups[g]->R() / sigma[g];
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    A.middleRows(static_cast<Eigen::Index>(g) * n, n) = groups[g]->R() / sigma[g];
   // The same singular values and right vectors as A's, from its n x n factor.
   const Eigen::HouseholderQR<Eigen::MatrixXd> reduced(A);
   const Eigen::MatrixXd R = reduced.matrixQR().topRows(n).triangularView<Eigen::Upper>();

@@ -17,10 +17,10 @@ void Identifier::reweight(bool rescale) {
   std::array<double, 2> scale{sigma_[0], sigma_[1]};
   for (int g = 0; g < 2 && rescale; ++g) {
     if (d[static_cast<std::size_t>(g)] == 0) continue;
-    scale[static_cast<std::size_t>(g)] =
-        options_.sigma ? (g == 0 ? options_.sigma->position : options_.sigma->orientation)
-                       : detail::robust_scale(current_.squares, g, d[static_cast<std::size_t>(g)], redundancy,
-                                              kSigmaFloor, scratch_);
+    scale[static_cast<std::size_t>(g)] = options_.sigma
+                                             ? (g == 0 ? options_.sigma->position : options_.sigma->orientation)
+                                             : detail::robust_scale(current_.squares, g, d[static_cast<std::size_t>(g)],
+                                                                    redundancy, kSigmaFloor, scratch_);
   }
   detail::huber_weights(current_.squares, d, scale, weights_);
   sigma_ = {scale[0], scale[1]};

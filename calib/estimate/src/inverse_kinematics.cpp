@@ -1,7 +1,7 @@
 #include "poecal/estimate/inverse_kinematics.hpp"
 
-#include "poecal/core/random.hpp"
 #include "poecal/core/kinematics.hpp"
+#include "poecal/core/random.hpp"
 
 #include <Eigen/SVD>
 

@@ -17,7 +17,7 @@ std::string_view method_name(Method method) {
 }
 
 const std::vector<Method>& all_methods() {
-  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml, Method::robust,
+  static const std::vector<Method> methods{Method::tim, Method::mim, Method::ml,  Method::robust,
                                            Method::cm2, Method::cm3, Method::cm4, Method::dh};
   return methods;
 }

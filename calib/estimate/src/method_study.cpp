@@ -1,8 +1,8 @@
 #include "poecal/estimate/method_study.hpp"
 
-#include "poecal/estimate/calibration.hpp"
 #include "poecal/core/error.hpp"
 #include "poecal/core/minimal_model.hpp"
+#include "poecal/estimate/calibration.hpp"
 
 #include <fmt/format.h>
 
@@ -39,7 +39,8 @@ MethodSelection select_methods(const std::vector<Method>& requested, const Model
   for (Method m : requested.empty() ? all_methods() : requested) {
     const std::optional<std::string> reason = unsupported_reason(m, nominal, kind);
     if (reason && !requested.empty())
-      throw UsageError(fmt::format("--methods: {} cannot handle {} data: {}", method_name(m), kind_name(kind), *reason));
+      throw UsageError(fmt::format("--methods: {} cannot handle {} data: {}", method_name(m), kind_name(kind),
+                                   *reason));
     if (reason) s.skipped.push_back({m, *reason});
     else if (std::find(s.methods.begin(), s.methods.end(), m) == s.methods.end()) s.methods.push_back(m);
   }
@@ -88,7 +89,8 @@ TrialData simulate_trial(const Model& nominal, const StudySettings& settings, co
   d.calibration = simulate_measurements(d.actual, cal_joints, settings.kind, settings.noise, cal_rng, "calibration");
   Random ver_rng(seeds.verification);
   const Eigen::MatrixXd ver_joints = random_joints(nominal, settings.verification_poses, ver_rng);
-  const MeasurementKind ver_kind = settings.kind == MeasurementKind::point ? MeasurementKind::point : MeasurementKind::pose;
+  const MeasurementKind ver_kind = settings.kind == MeasurementKind::point ? MeasurementKind::point
+                                                                           : MeasurementKind::pose;
   d.verification = simulate_measurements(d.actual, ver_joints, ver_kind, {}, ver_rng, "verification");
   return d;
 }

@@ -11,8 +11,9 @@ std::string MethodStudy::full_report() const {
   fmt::memory_buffer out;
   const auto to = std::back_inserter(out);
   const StudySettings& s = settings;
-  fmt::format_to(to, "{}: {} trials, {} data, {} calibration + {} verification poses; verification errors, median "
-                     "[quartiles] over the trials\n",
+  fmt::format_to(to,
+                 "{}: {} trials, {} data, {} calibration + {} verification poses; verification errors, median "
+                 "[quartiles] over the trials\n",
                  robot, s.trials, kind_name(s.kind), s.calibration_poses, s.verification_poses);
   fmt::format_to(to, "{:<8} {:>28} {:>28} {:>8} {:>6} {:>7}\n", "method", "position RMS (mm)", "orientation RMS (mrad)",
                  "/floor", "iter", "failed");

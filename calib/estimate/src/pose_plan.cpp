@@ -110,7 +110,8 @@ std::pair<int, double> best_candidate(Information& info, const Eigen::VectorXd& 
     const int best = *std::min_element(order.begin(), order.end(), by_gain);
     return {best, gains[best]};
   }
-  const auto shortlist = std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(options.o5_shortlist, 1)));
+  const auto shortlist =
+      std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(options.o5_shortlist, 1)));
   std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(shortlist), order.end(), by_gain);
   std::pair<int, double> best{order[0], -std::numeric_limits<double>::infinity()};
   for (std::size_t i = 0; i < shortlist; ++i) {
@@ -205,7 +206,8 @@ Observability CandidateSet::observability(const std::vector<int>& selection) con
   const int r = rows_per_pose_;
   Eigen::MatrixXd A(static_cast<Eigen::Index>(selection.size()) * r, rows_.rows());
   for (std::size_t i = 0; i < selection.size(); ++i)
-    A.middleRows(static_cast<Eigen::Index>(i) * r, r) = rows_.middleCols(static_cast<Eigen::Index>(selection[i]) * r, r).transpose();
+    A.middleRows(static_cast<Eigen::Index>(i) * r, r) =
+        rows_.middleCols(static_cast<Eigen::Index>(selection[i]) * r, r).transpose();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
   return observability_from_singular_values(svd.singularValues(), static_cast<int>(selection.size()), kRankTolerance);
 }

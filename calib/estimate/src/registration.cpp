@@ -229,8 +229,8 @@ Registration register_frames(const Model& nominal, const MeasurementSet& data) {
       return reg;
     }
   }
-  throw NotIdentifiableError(fmt::format("{}: registration did not converge in {} Gauss-Newton iterations",
-                                         data.source, kMaxIterations));
+  throw NotIdentifiableError(fmt::format("{}: registration did not converge in {} Gauss-Newton iterations", data.source,
+                                         kMaxIterations));
 }
 
 Model registered_model(const Model& nominal, const Registration& r) {

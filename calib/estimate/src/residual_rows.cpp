@@ -1,7 +1,7 @@
 #include "residual_rows.hpp"
 
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/rigid_body.hpp"
+#include "poecal/estimate/identification.hpp"
 
 #include <cmath>
 
@@ -76,9 +76,7 @@ ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first
         y2[0] = y.squaredNorm();
         break;
       }
-      case Rows::split:
-        y2[0] = add_point_rows(*first, f.p, meas.p, sp);
-        [[fallthrough]];
+      case Rows::split: y2[0] = add_point_rows(*first, f.p, meas.p, sp); [[fallthrough]];
       case Rows::rotation: {
         Accumulator& rot = rows == Rows::split ? *second : *first;
         const Vec3 y = log_so3(meas.R * f.R.transpose());
@@ -87,10 +85,10 @@ ErrorSums RowPass::run(const Eigen::VectorXd& eta, Rows rows, Accumulator* first
         break;
       }
       case Rows::position: y2[0] = add_point_rows(*first, f.p, meas.p, sp); break;
-      case Rows::smr_points:
-      {
+      case Rows::smr_points: {
         const auto measured = data_.body_points(k);
-        for (std::size_t i = 0; i < layout_.size(); ++i) y2[0] += add_point_rows(*first, f * layout_[i], measured[i], sp);
+        for (std::size_t i = 0; i < layout_.size(); ++i)
+          y2[0] += add_point_rows(*first, f * layout_[i], measured[i], sp);
         break;
       }
     }

@@ -2,9 +2,9 @@
 // the residual forms of METHOD.md, folded into StackedQr accumulators.
 #pragma once
 
-#include "poecal/estimate/least_squares.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/minimal_model.hpp"
+#include "poecal/estimate/least_squares.hpp"
 
 #include <array>
 #include <cstddef>

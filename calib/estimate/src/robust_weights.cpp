@@ -7,7 +7,7 @@
 namespace poecal::detail {
 
 double chi_square_median(int d) {
-  switch (d) {  // from the closed-form CDF of odd d (tests/calib/test_robust.cpp checks them)
+  switch (d) {  // from the closed-form CDF of odd d (tests/estimate/test_robust.cpp checks them)
     case 1: return 0.4549364231195728;
     case 3: return 2.365973884375338;
     case 9: return 8.342832692252953;
@@ -16,7 +16,7 @@ double chi_square_median(int d) {
 }
 
 double huber_threshold(int d) {
-  switch (d) {  // 95% efficiency of the radial Huber estimate (tests/calib/test_robust.cpp integrates it)
+  switch (d) {  // 95% efficiency of the radial Huber estimate (tests/estimate/test_robust.cpp integrates it)
     case 1: return 1.345;
     case 3: return 1.628;
     case 9: return 1.759;

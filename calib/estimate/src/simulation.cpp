@@ -121,13 +121,15 @@ MeasurementSet simulate_measurements(const Model& actual, const Eigen::MatrixXd&
   set.kind = kind;
   set.joints = joints;
   const auto& layout = simulated_smr_layout();
-  const std::vector<Vec3> body = kind == MeasurementKind::points ? simulated_body_layout(points_per_pose) : std::vector<Vec3>{};
+  const std::vector<Vec3> body = kind == MeasurementKind::points ? simulated_body_layout(points_per_pose)
+                                                                 : std::vector<Vec3>{};
   if (kind == MeasurementKind::points) set.points_per_pose = points_per_pose;
   for (Eigen::Index k = 0; k < joints.cols(); ++k) {
     const SE3 f = forward_kinematics(actual, joints.col(k));
     const std::size_t line = static_cast<std::size_t>(k) + 2;  // as written below a header row
     SmrPoints smr;
-    const bool from_smr = kind == MeasurementKind::smr3 || (kind == MeasurementKind::pose && noise.type == NoiseModel::Type::smr);
+    const bool from_smr = kind == MeasurementKind::smr3 ||
+                          (kind == MeasurementKind::pose && noise.type == NoiseModel::Type::smr);
     if (from_smr)
       for (std::size_t i = 0; i < 3; ++i) smr[i] = f * layout[i] + position_noise(noise, rng);
     switch (kind) {
@@ -143,9 +145,7 @@ MeasurementSet simulate_measurements(const Model& actual, const Eigen::MatrixXd&
         set.smr.push_back(smr);
         set.poses.push_back(smr_frame(smr, set.source, line));
         break;
-      case MeasurementKind::point:
-        set.poses.push_back({Mat3::Identity(), f.p + position_noise(noise, rng)});
-        break;
+      case MeasurementKind::point: set.poses.push_back({Mat3::Identity(), f.p + position_noise(noise, rng)}); break;
       case MeasurementKind::points: {
         const std::size_t first = set.points.size();
         for (const Vec3& c : body) set.points.push_back(f * c + position_noise(noise, rng));

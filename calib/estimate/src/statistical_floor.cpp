@@ -65,7 +65,8 @@ double frame_rotation_gain(const SmrPoints& t, std::string_view source, std::siz
       plus[i][c] += h;
       minus[i][c] -= h;
       const Vec3 d = (log_so3(R0.transpose() * smr_frame(plus, source, line).R) -
-                      log_so3(R0.transpose() * smr_frame(minus, source, line).R)) / (2 * h);
+                      log_so3(R0.transpose() * smr_frame(minus, source, line).R)) /
+                     (2 * h);
       gain += d.squaredNorm();
     }
   return gain;

@@ -38,8 +38,7 @@ bool iequals(std::string_view a, std::string_view b);
 /// buffer stops at kMaxLineLength instead of growing a string without bound.
 class LineReader {
  public:
-  LineReader(std::istream& in, std::string_view source)
-      : in_(in), source_(source), buffer_(kMaxLineLength + 1) {}
+  LineReader(std::istream& in, std::string_view source) : in_(in), source_(source), buffer_(kMaxLineLength + 1) {}
 
   /// The next line that is neither blank nor a '#' comment, trimmed, without the
   /// BOM and the line ending; false at the end of the input. The view is valid
@@ -62,8 +61,7 @@ class LineReader {
     if (in_.fail()) {
       if (extracted == 0) return false;  // end of input
       throw_input_error(source_, line_number_ + 1, "",
-                        "line longer than {} characters; a measurement row is much shorter",
-                        kMaxLineLength);
+                        "line longer than {} characters; a measurement row is much shorter", kMaxLineLength);
     }
     ++line_number_;
     // Without eof the '\n' was extracted too, but not stored.

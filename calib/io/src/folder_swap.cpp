@@ -111,8 +111,8 @@ void carry_over_other_files(const fs::path& target, const fs::path& staging, con
     }
     if (written_names.contains(name) || poecal_files.contains(name)) continue;
     if (fs::exists(fs::symlink_status(to)))
-      throw InputError(fmt::format("--out '{}': cannot keep '{}': poecal writes a folder of that name",
-                                   target.string(), name));
+      throw InputError(fmt::format("--out '{}': cannot keep '{}': poecal writes a folder of that name", target.string(),
+                                   name));
     fs::create_directories(to.parent_path());
     std::error_code ec;
     if (it->is_symlink()) fs::copy_symlink(it->path(), to);

@@ -55,8 +55,7 @@ class ErrorLocator : public nlohmann::json_sax<json> {
   bool end_object() override { return true; }
   bool start_array(std::size_t) override { return true; }
   bool end_array() override { return true; }
-  bool parse_error(std::size_t position, const std::string& last_token,
-                   const json::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string& last_token, const json::exception& ex) override {
     overflow_ = ex.id == 406;
     // An overflowing number is reported after it was read; point at its start.
     position_ = overflow_ && last_token.size() <= position ? position - last_token.size() + 1 : position;
@@ -107,13 +106,11 @@ std::string describe(const json& v) {
     case json::value_t::number_unsigned: return fmt::format("the number {}", v.dump());
     case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
     case json::value_t::null: return "null";
-    case json::value_t::array:
-      return v.empty() ? "an empty array" : fmt::format("an array of {} elements", v.size());
+    case json::value_t::array: return v.empty() ? "an empty array" : fmt::format("an array of {} elements", v.size());
     case json::value_t::object: return "an object";
     default: return "a binary value";
   }
 }
-
 
 double read_number(const Node& node) {
   if (!node.value().is_number()) node.fail_expected("a number");

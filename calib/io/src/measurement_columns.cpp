@@ -14,8 +14,7 @@ namespace poecal::detail {
 namespace {
 
 constexpr std::array<std::string_view, 7> kPoseColumns{"x", "y", "z", "qw", "qx", "qy", "qz"};
-constexpr std::array<std::string_view, 9> kSmr3Columns{"t1x", "t1y", "t1z", "t2x", "t2y",
-                                                       "t2z", "t3x", "t3y", "t3z"};
+constexpr std::array<std::string_view, 9> kSmr3Columns{"t1x", "t1y", "t1z", "t2x", "t2y", "t2z", "t3x", "t3y", "t3z"};
 constexpr std::array<std::string_view, 3> kPointColumns{"x", "y", "z"};
 
 struct KindColumns {
@@ -61,9 +60,7 @@ std::string join(std::span<const std::string_view> names) {
   return out;
 }
 
-std::string joint_columns_text(std::size_t dof) {
-  return dof == 1 ? "q1" : fmt::format("q1..q{}", dof);
-}
+std::string joint_columns_text(std::size_t dof) { return dof == 1 ? "q1" : fmt::format("q1..q{}", dof); }
 
 std::string accepted_column_groups() {
   return fmt::format("{} (pose), {} (smr3), {} (point) or p1x,p1y,p1z,...,pkx,pky,pkz (points, k >= {})",
@@ -85,8 +82,8 @@ bool looks_like_joint_column(std::string_view name) {
 
 }  // namespace
 
-std::size_t leading_joint_columns(std::span<const std::string_view> names, std::string_view source,
-                                  std::size_t line, bool joints_optional) {
+std::size_t leading_joint_columns(std::span<const std::string_view> names, std::string_view source, std::size_t line,
+                                  bool joints_optional) {
   std::size_t dof = 0;
   while (dof < names.size() && looks_like_joint_column(names[dof])) {
     const std::string expected = fmt::format("q{}", dof + 1);
@@ -100,8 +97,7 @@ std::size_t leading_joint_columns(std::span<const std::string_view> names, std::
     ++dof;
   }
   if (dof == 0 && !joints_optional)
-    throw_input_error(source, line, "", "header: expected the joint columns q1..qn first, got '{}'",
-                      names.front());
+    throw_input_error(source, line, "", "header: expected the joint columns q1..qn first, got '{}'", names.front());
   return dof;
 }
 
@@ -131,15 +127,15 @@ std::span<const std::string_view> points_header(std::span<const std::string_view
   for (std::size_t i = 0; i < rest.size(); ++i)
     if (!iequals(rest[i], expected[i]))
       throw_input_error(source, line, std::string(rest[i]),
-                        "header: points columns must be p1x,p1y,p1z,...,p{}z in order: expected '{}' as column {}",
-                        k, expected[i], dof + i + 1);
+                        "header: points columns must be p1x,p1y,p1z,...,p{}z in order: expected '{}' as column {}", k,
+                        expected[i], dof + i + 1);
   return expected;
 }
 
 }  // namespace
 
-Layout parse_header(std::span<const std::string_view> names, std::string_view source,
-                    std::size_t line, bool joints_optional) {
+Layout parse_header(std::span<const std::string_view> names, std::string_view source, std::size_t line,
+                    bool joints_optional) {
   for (std::string_view n : names)
     if (n.find(';') != std::string_view::npos)
       throw_input_error(source, line, "",
@@ -152,8 +148,7 @@ Layout parse_header(std::span<const std::string_view> names, std::string_view so
     if (names_match(rest, k.columns)) return {k.kind, dof, k.columns};
   if (!rest.empty() && iequals(rest.front(), "p1x"))
     return {MeasurementKind::points, dof, points_header(rest, source, line, dof)};
-  throw_input_error(source, line, "",
-                    "header: after the joint columns {} expected one of {}; got '{}'",
+  throw_input_error(source, line, "", "header: after the joint columns {} expected one of {}; got '{}'",
                     joint_columns_text(dof), accepted_column_groups(), join(rest));
 }
 

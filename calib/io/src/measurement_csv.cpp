@@ -27,10 +27,10 @@
 namespace poecal {
 namespace {
 
-using detail::Layout;
-using detail::LineReader;
 using detail::accepted_column_groups;
 using detail::join;
+using detail::Layout;
+using detail::LineReader;
 using detail::split_fields;
 
 /// A quaternion further than this from unit norm is a data error (wrong column,
@@ -45,18 +45,15 @@ struct Row {
   std::size_t line;
 
   template <typename... Args>
-  [[noreturn]] void fail(std::size_t column, fmt::format_string<Args...> format,
-                         Args&&... args) const {
-    throw_input_error(source, line, layout.column_name(column), format,
-                      std::forward<Args>(args)...);
+  [[noreturn]] void fail(std::size_t column, fmt::format_string<Args...> format, Args&&... args) const {
+    throw_input_error(source, line, layout.column_name(column), format, std::forward<Args>(args)...);
   }
 
   void check_field_count() const {
     const std::size_t expected = layout.field_count();
     if (fields.size() == expected) return;
     if (fields.size() > expected) check_no_decimal_comma(expected);
-    throw_input_error(source, line, "", "expected {} fields ({}), got {}", expected, layout.describe(),
-                      fields.size());
+    throw_input_error(source, line, "", "expected {} fields ({}), got {}", expected, layout.describe(), fields.size());
   }
 
   /// A row split into too many fields by decimal commas ("0,25" for 0.25) is
@@ -102,9 +99,7 @@ void append_row(const Row& row, MeasurementSet& set, std::vector<double>& joints
   const std::size_t dof = row.layout.dof;
   for (std::size_t j = 0; j < dof; ++j) joints.push_back(row.number(j));
   switch (row.layout.kind) {
-    case MeasurementKind::pose:
-      set.poses.push_back(row.pose(dof));
-      break;
+    case MeasurementKind::pose: set.poses.push_back(row.pose(dof)); break;
     case MeasurementKind::smr3: {
       const Vec3 t1 = row.point(dof), t2 = row.point(dof + 3), t3 = row.point(dof + 6);
       const SmrPoints t{t1, t2, t3};
@@ -112,9 +107,7 @@ void append_row(const Row& row, MeasurementSet& set, std::vector<double>& joints
       set.smr.push_back(t);
       break;
     }
-    case MeasurementKind::point:
-      set.poses.push_back({Mat3::Identity(), row.point(dof)});
-      break;
+    case MeasurementKind::point: set.poses.push_back({Mat3::Identity(), row.point(dof)}); break;
     case MeasurementKind::points: {
       const std::size_t first = set.points.size();
       for (std::size_t i = 0; i < set.points_per_pose; ++i) set.points.push_back(row.point(dof + 3 * i));
@@ -147,22 +140,14 @@ void append_measurement(fmt::memory_buffer& row, const MeasurementSet& set, std:
     case MeasurementKind::smr3:
       for (const Vec3& t : set.smr[k]) append_point(row, t);
       break;
-    case MeasurementKind::point:
-      append_point(row, set.poses[k].p);
-      break;
+    case MeasurementKind::point: append_point(row, set.poses[k].p); break;
     case MeasurementKind::points:
       for (const Vec3& p : set.body_points(k)) append_point(row, p);
       break;
   }
 }
 
-
 }  // namespace
-
-
-
-
-
 
 namespace {
 
@@ -205,23 +190,21 @@ MeasurementSet parse_rows(std::istream& in, const std::string& source, bool join
     row.check_field_count();
     append_row(row, set, joints);
   }
-  if (set.size() == 0)
-    throw_input_error(source, 0, "", "no data rows after the header on line {}", header_line);
-  set.joints = Eigen::Map<const Eigen::MatrixXd>(
-      joints.data(), static_cast<Eigen::Index>(layout.dof), static_cast<Eigen::Index>(set.size()));
+  if (set.size() == 0) throw_input_error(source, 0, "", "no data rows after the header on line {}", header_line);
+  set.joints = Eigen::Map<const Eigen::MatrixXd>(joints.data(), static_cast<Eigen::Index>(layout.dof),
+                                                 static_cast<Eigen::Index>(set.size()));
   return set;
 }
 
 }  // namespace
 
-MeasurementSet parse_measurements(std::istream& in, const std::string& source) {
-  return parse_rows(in, source, false);
-}
+MeasurementSet parse_measurements(std::istream& in, const std::string& source) { return parse_rows(in, source, false); }
 
 MeasurementSet parse_targets(std::istream& in, const std::string& source) {
   MeasurementSet set = parse_rows(in, source, true);
   if (set.kind != MeasurementKind::pose)
-    throw_input_error(source, set.header_line, "", "header: targets are tool poses: expected the columns {}, got {} data",
+    throw_input_error(source, set.header_line, "",
+                      "header: targets are tool poses: expected the columns {}, got {} data",
                       join(detail::data_columns(MeasurementKind::pose)), kind_name(set.kind));
   return set;
 }
@@ -257,7 +240,8 @@ Eigen::MatrixXd read_joints(const std::string& path) {
 
 void write_joints(std::ostream& out, const Eigen::MatrixXd& joints) {
   fmt::memory_buffer row;
-  for (Eigen::Index j = 0; j < joints.rows(); ++j) fmt::format_to(std::back_inserter(row), "{}q{}", j ? "," : "", j + 1);
+  for (Eigen::Index j = 0; j < joints.rows(); ++j)
+    fmt::format_to(std::back_inserter(row), "{}q{}", j ? "," : "", j + 1);
   row.push_back('\n');
   out.write(row.data(), static_cast<std::streamsize>(row.size()));
   for (Eigen::Index k = 0; k < joints.cols(); ++k) {
@@ -301,6 +285,5 @@ void write_measurements(std::ostream& out, const MeasurementSet& set) {
     out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
 }
-
 
 }  // namespace poecal

@@ -1,10 +1,10 @@
 #include "poecal/io/model_export.hpp"
 
-#include "poecal/io/model_file.hpp"
+#include "poecal/core/kinematics.hpp"
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/simulation.hpp"
+#include "poecal/io/model_file.hpp"
 #include "poecal/io/urdf_export.hpp"
-#include "poecal/core/kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +58,8 @@ Normal common_normal(const Line& a, const Vec3& entry, Line b, const Vec3& previ
   Vec3 foot_b = b.point + (n.foot_first - b.point).dot(b.z) * b.z;
   Vec3 x = foot_b - n.foot_first;
   x -= x.dot(a.z) * a.z;  // exactly perpendicular to a (exact already unless parallel)
-  n.x = x.norm() > kDegenerate ? Vec3(x.normalized()) : (c.norm() > kDegenerate ? Vec3(c.normalized()) : perpendicular(a.z, previous_x));
+  n.x = x.norm() > kDegenerate ? Vec3(x.normalized())
+                               : (c.norm() > kDegenerate ? Vec3(c.normalized()) : perpendicular(a.z, previous_x));
   if (parallel) {
     // DH turns b only about x: its part along x cannot be expressed.
     const Vec3 tilted = (b.z - b.z.dot(n.x) * n.x).normalized();
@@ -116,7 +117,8 @@ DhFit nearest_dh(const Model& model, DhConvention convention) {
   const double max_offset = kParallelOffsetRatio * robot_size(model);
   // Sweep the chain: entry[i] is where the previous normal meets axis i, exit[i]
   // where the next one leaves it, x[i] the next normal's direction.
-  std::vector<Vec3> entry(static_cast<std::size_t>(n)), exit(static_cast<std::size_t>(n)), x(static_cast<std::size_t>(n));
+  std::vector<Vec3> entry(static_cast<std::size_t>(n)), exit(static_cast<std::size_t>(n)),
+      x(static_cast<std::size_t>(n));
   DhFit fit;
   entry[0] = lines[0].point;
   Vec3 previous_x = perpendicular(lines[0].z, Vec3::UnitX());

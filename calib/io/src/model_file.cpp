@@ -42,8 +42,7 @@ constexpr double kQuaternionNormTolerance = 1e-3;
 Vec3 read_axis(const Node& node) {
   const Vec3 axis = read_vec3(node);
   if (axis.norm() < kMinAxisNorm)
-    node.fail("the axis [{}, {}, {}] has zero length; expected a direction", axis.x(), axis.y(),
-              axis.z());
+    node.fail("the axis [{}, {}, {}] has zero length; expected a direction", axis.x(), axis.y(), axis.z());
   return axis.normalized();
 }
 
@@ -127,8 +126,7 @@ LinkVisual read_visual(const Node& node, int dof, const std::string& source) {
   if (const auto scale = node.find("scale")) {
     v.scale = read_vec3(*scale);
     if ((v.scale.array() <= 0).any())
-      scale->fail("expected three positive scale factors, found [{}, {}, {}]", v.scale.x(), v.scale.y(),
-                  v.scale.z());
+      scale->fail("expected three positive scale factors, found [{}, {}, {}]", v.scale.x(), v.scale.y(), v.scale.z());
   }
   if (const auto color = node.find("color")) {
     const auto c = read_numbers<4>(*color);
@@ -208,8 +206,7 @@ Joint read_poe_joint(const Node& node) {
     return prismatic_joint(read_axis(node.at("axis")), read_limits(node, type));
   }
   node.expect_only_keys({"type", "axis", "point", "limits"});
-  return revolute_joint(read_axis(node.at("axis")), read_vec3(node.at("point")),
-                        read_limits(node, type));
+  return revolute_joint(read_axis(node.at("axis")), read_vec3(node.at("point")), read_limits(node, type));
 }
 
 Model read_dh_model(const Node& root, DhConvention convention, std::string name) {
@@ -257,7 +254,6 @@ Model read_model(const Node& root, const std::string& source) {
   return model;
 }
 
-
 /// A model file of a few dozen joints with meshes listed is a few kilobytes;
 /// this bounds the memory a wrong or hostile file can take.
 constexpr std::uintmax_t kMaxModelFileBytes = 16 * 1024 * 1024;
@@ -284,8 +280,7 @@ std::string read_text_file(const std::string& path) {
 Model parse_model_json(std::string_view text, const std::string& source) {
   const json document = detail::parse_json(text, source);
   const Node root(document, "", source);
-  if (!root.value().is_object())
-    root.fail("expected a JSON object at the top level, found {}", describe(root.value()));
+  if (!root.value().is_object()) root.fail("expected a JSON object at the top level, found {}", describe(root.value()));
   return read_model(root, source);
 }
 
@@ -296,8 +291,8 @@ Model load_robot(const std::string& name_or_path) {
   if (is_urdf_path(name_or_path)) return load_urdf(name_or_path, {}).model;
   std::error_code ec;
   if (!std::filesystem::exists(name_or_path, ec))
-    throw InputError(fmt::format("unknown robot '{}': not a built-in robot ({}) and no such file",
-                                 name_or_path, fmt::join(builtin_robot_names(), ", ")));
+    throw InputError(fmt::format("unknown robot '{}': not a built-in robot ({}) and no such file", name_or_path,
+                                 fmt::join(builtin_robot_names(), ", ")));
   return load_model_file(name_or_path);
 }
 

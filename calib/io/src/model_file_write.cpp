@@ -30,13 +30,16 @@ ordered_json pose_json(const SE3& g) {
 
 ordered_json limits_json(const JointLimits& limits) { return {limits.lower, limits.upper}; }
 
-std::string_view joint_type_name(JointType type) {
-  return type == JointType::revolute ? "revolute" : "prismatic";
-}
+std::string_view joint_type_name(JointType type) { return type == JointType::revolute ? "revolute" : "prismatic"; }
 
 ordered_json dh_joint_json(const DhJoint& j) {
-  return {{"type", joint_type_name(j.type)}, {"a", j.a}, {"alpha", j.alpha}, {"d", j.d},
-          {"offset", j.offset}, {"sign", j.sign}, {"limits", limits_json(j.limits)}};
+  return {{"type", joint_type_name(j.type)},
+          {"a", j.a},
+          {"alpha", j.alpha},
+          {"d", j.d},
+          {"offset", j.offset},
+          {"sign", j.sign},
+          {"limits", limits_json(j.limits)}};
 }
 
 ordered_json poe_joint_json(const Joint& j) {
@@ -56,8 +59,7 @@ ordered_json model_header_json(const Model& model, std::string_view convention) 
 }
 
 ordered_json dh_model_json(const Model& model, const DhTable& table) {
-  ordered_json out =
-      model_header_json(model, table.convention == DhConvention::standard ? "dh" : "mdh");
+  ordered_json out = model_header_json(model, table.convention == DhConvention::standard ? "dh" : "mdh");
   out["joints"] = ordered_json::array();
   for (const DhJoint& j : table.joints) out["joints"].push_back(dh_joint_json(j));
   out["base"] = pose_json(table.base);
@@ -76,8 +78,8 @@ ordered_json poe_model_json(const Model& model) {
 ordered_json visuals_json(const std::vector<LinkVisual>& visuals) {
   ordered_json out = ordered_json::array();
   for (const LinkVisual& v : visuals) {
-    ordered_json item = {{"link", v.link}, {"mesh", v.mesh}, {"origin", pose_json(v.origin)},
-                         {"scale", vec_json(v.scale)}};
+    ordered_json item = {
+        {"link", v.link}, {"mesh", v.mesh}, {"origin", pose_json(v.origin)}, {"scale", vec_json(v.scale)}};
     if (v.color) item["color"] = vec_json(*v.color);
     if (!v.uri.empty()) item["uri"] = v.uri;
     out.push_back(std::move(item));
@@ -118,8 +120,8 @@ bool is_finite(const Model& model) {
 
 std::string model_to_json(const Model& model) {
   if (!is_finite(model))
-    throw std::invalid_argument(
-        fmt::format("model_to_json: model '{}' has a non-finite twist, home pose or limit", model.name));
+    throw std::invalid_argument(fmt::format("model_to_json: model '{}' has a non-finite twist, home pose or limit",
+                                            model.name));
   const bool write_dh = model.dh && dh_table_describes(model, *model.dh);
   ordered_json out = write_dh ? dh_model_json(model, *model.dh) : poe_model_json(model);
   if (!model.visuals.empty()) out["visuals"] = visuals_json(model.visuals);

@@ -40,7 +40,8 @@ std::string number_error_text(NumberError error, std::string_view text) {
     case NumberError::none: break;
     case NumberError::empty: return "expected a number, got an empty field";
     case NumberError::not_a_number: return fmt::format("expected a number, got '{}'", text);
-    case NumberError::out_of_range: return fmt::format("expected a number within the range of a double, got '{}'", text);
+    case NumberError::out_of_range:
+      return fmt::format("expected a number within the range of a double, got '{}'", text);
     case NumberError::not_finite: return fmt::format("expected a finite number, got '{}'", text);
   }
   return "";

@@ -39,7 +39,8 @@ OutputDir::OutputDir(fs::path target, bool force) : target_(std::move(target)) {
     fs::remove_all(staging_);
     fs::create_directory(staging_);
   } catch (const fs::filesystem_error& e) {
-    throw InputError(fmt::format("--out '{}': cannot create the output folder: {}", target_.string(), e.code().message()));
+    throw InputError(fmt::format("--out '{}': cannot create the output folder: {}", target_.string(),
+                                 e.code().message()));
   }
 }
 

@@ -72,12 +72,12 @@ std::string joint_name(const Model& model, int joint) {
 }
 
 std::string visual_xml(const LinkVisual& v, const SE3& link_frame, std::size_t index) {
-  std::string s = fmt::format("    <visual>\n      {}\n      <geometry><mesh filename=\"{}\" scale=\"{:.17g} {:.17g} {:.17g}\"/></geometry>\n",
-                              origin(link_frame.inverse() * v.origin), mesh_uri(v), v.scale.x(), v.scale.y(),
-                              v.scale.z());
+  std::string s = fmt::format(
+      "    <visual>\n      {}\n      <geometry><mesh filename=\"{}\" scale=\"{:.17g} {:.17g} {:.17g}\"/></geometry>\n",
+      origin(link_frame.inverse() * v.origin), mesh_uri(v), v.scale.x(), v.scale.y(), v.scale.z());
   if (v.color)
-    s += fmt::format("      <material name=\"poecal_visual_{}\"><color rgba=\"{} {} {} {}\"/></material>\n", index, (*v.color)[0],
-                     (*v.color)[1], (*v.color)[2], (*v.color)[3]);
+    s += fmt::format("      <material name=\"poecal_visual_{}\"><color rgba=\"{} {} {} {}\"/></material>\n", index,
+                     (*v.color)[0], (*v.color)[1], (*v.color)[2], (*v.color)[3]);
   return s + "    </visual>\n";
 }
 
@@ -102,7 +102,8 @@ UrdfOptions exported_urdf_chain(const Model& model) {
 
 std::string model_to_urdf(const Model& model) {
   const UrdfOptions chain = exported_urdf_chain(model);
-  std::string out = fmt::format("<?xml version=\"1.0\"?>\n<!-- written by poecal: POE model as a URDF; {} is {{S}}, {} is {{T}} -->\n<robot name=\"{}\">\n",
+  std::string out = fmt::format("<?xml version=\"1.0\"?>\n<!-- written by poecal: POE model as a URDF; {} is {{S}}, {} "
+                                "is {{T}} -->\n<robot name=\"{}\">\n",
                                 chain.base_link, chain.tip_link, model.name);
   SE3 previous;  // g_{i-1}; {S} for the first joint
   out += link_xml(model, 0, previous);
@@ -111,12 +112,13 @@ std::string model_to_urdf(const Model& model) {
     const JointFrame g = joint_frame(model, static_cast<std::size_t>(i));
     const bool revolute = j.type == JointType::revolute;
     out += link_xml(model, i + 1, g.frame);
-    out += fmt::format(
-        "  <joint name=\"{0}\" type=\"{1}\">\n    <parent link=\"{2}\"/>\n    <child link=\"{3}\"/>\n"
-        "    {4}\n    <axis xyz=\"{5:.17g} {6:.17g} {7:.17g}\"/>\n    <limit lower=\"{8:.17g}\" upper=\"{9:.17g}\" effort=\"0\" velocity=\"0\"/>\n"
-        "  </joint>\n",
-        joint_name(model, i + 1), revolute ? "revolute" : "prismatic", link_name(model, i), link_name(model, i + 1),
-        origin(previous.inverse() * g.frame), g.axis.x(), g.axis.y(), g.axis.z(), j.limits.lower, j.limits.upper);
+    out += fmt::format("  <joint name=\"{0}\" type=\"{1}\">\n    <parent link=\"{2}\"/>\n    <child link=\"{3}\"/>\n"
+                       "    {4}\n    <axis xyz=\"{5:.17g} {6:.17g} {7:.17g}\"/>\n    <limit lower=\"{8:.17g}\" "
+                       "upper=\"{9:.17g}\" effort=\"0\" velocity=\"0\"/>\n"
+                       "  </joint>\n",
+                       joint_name(model, i + 1), revolute ? "revolute" : "prismatic", link_name(model, i),
+                       link_name(model, i + 1), origin(previous.inverse() * g.frame), g.axis.x(), g.axis.y(),
+                       g.axis.z(), j.limits.lower, j.limits.upper);
     previous = g.frame;
   }
   out += fmt::format("  <link name=\"{0}\"/>\n  <joint name=\"{0}_joint\" type=\"fixed\">\n    <parent link=\"{1}\"/>\n"

@@ -57,9 +57,7 @@ bool is_within(const fs::path& file, const fs::path& dir) {
 }  // namespace
 
 MeshSearch::MeshSearch(std::string source, const std::vector<std::string>& package_path, bool allow_any_path)
-    : source_(std::move(source)),
-      urdf_dir_(fs::path(source_).parent_path()),
-      allow_any_path_(allow_any_path) {
+    : source_(std::move(source)), urdf_dir_(fs::path(source_).parent_path()), allow_any_path_(allow_any_path) {
   for (const std::string& dir : package_path) {
     roots_.emplace_back(dir);
     allowed_.push_back(real_path(dir));

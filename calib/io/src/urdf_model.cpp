@@ -35,7 +35,9 @@ class CapturedLog : public console_bridge::OutputHandler {
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) messages_.push_back(text);
   }
-  std::string text() const { return messages_.empty() ? "not a valid URDF" : fmt::format("{}", fmt::join(messages_, "; ")); }
+  std::string text() const {
+    return messages_.empty() ? "not a valid URDF" : fmt::format("{}", fmt::join(messages_, "; "));
+  }
 
  private:
   console_bridge::OutputHandler* previous_;
@@ -147,15 +149,16 @@ LinkPtr default_tip(const urdf::ModelInterface& urdf, const LinkPtr& base) {
 }
 
 struct Chain {
-  LinkPtr base, tip, top;          // top: the lowest common ancestor
-  std::vector<JointPtr> up;        // base -> top, all fixed
-  std::vector<JointPtr> down;      // top -> tip
+  LinkPtr base, tip, top;      // top: the lowest common ancestor
+  std::vector<JointPtr> up;    // base -> top, all fixed
+  std::vector<JointPtr> down;  // top -> tip
 };
 
 Chain find_chain(const urdf::ModelInterface& urdf, const UrdfOptions& options, const std::string& source) {
   Chain c;
   c.base = options.base_link.empty() ? urdf.getRoot() : find_link(urdf, options.base_link, "--base-link", source);
-  c.tip = options.tip_link.empty() ? default_tip(urdf, c.base) : find_link(urdf, options.tip_link, "--tip-link", source);
+  c.tip = options.tip_link.empty() ? default_tip(urdf, c.base)
+                                   : find_link(urdf, options.tip_link, "--tip-link", source);
   const std::vector<LinkPtr> base_up = ancestors(c.base), tip_up = ancestors(c.tip);
   const std::set<LinkPtr> base_set(base_up.begin(), base_up.end());
   c.top = *std::find_if(tip_up.begin(), tip_up.end(), [&](const LinkPtr& l) { return base_set.count(l) > 0; });
@@ -180,8 +183,8 @@ void check_chain_joint(const urdf::Joint& j, const std::string& source) {
     return;
   }
   throw_input_error(source, 0, "",
-                    "joint '{}' is {}: the chain may hold revolute, continuous, prismatic and fixed joints only", j.name,
-                    joint_type_name(j));
+                    "joint '{}' is {}: the chain may hold revolute, continuous, prismatic and fixed joints only",
+                    j.name, joint_type_name(j));
 }
 
 Joint poe_joint(const urdf::Joint& j, const SE3& frame, const std::string& source) {
@@ -203,7 +206,7 @@ Joint poe_joint(const urdf::Joint& j, const SE3& frame, const std::string& sourc
 }
 
 struct LinkPlacement {
-  SE3 pose;            // in the root frame with every joint at zero
+  SE3 pose;             // in the root frame with every joint at zero
   int moving_with = 0;  // 1 + the last chain joint above the link (0: the base)
 };
 
@@ -258,7 +261,8 @@ void add_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const Mes
       }
       if (!is_finite(v.origin) || !v.scale.allFinite() || (v.color && !v.color->allFinite())) {
         out.warnings.push_back(fmt::format("{}: link '{}': mesh '{}' has a non-finite pose, scale or colour; the link "
-                                           "is drawn without it", search.source(), name, mesh.filename));
+                                           "is drawn without it",
+                                           search.source(), name, mesh.filename));
         continue;
       }
       out.model.visuals.push_back(std::move(v));

@@ -41,28 +41,22 @@ class JsonReader {
   /// Absent <-> nullopt.
   template <class T>
   void optional(std::string_view key, std::optional<T>& value) const {
-    if (const Json* j = find(key))
-      read_present(*j, key, value);
-    else
-      value.reset();
+    if (const Json* j = find(key)) read_present(*j, key, value);
+    else value.reset();
   }
 
   /// Null or absent -> nullopt.
   template <class T>
   void nullable(std::string_view key, std::optional<T>& value) const {
-    if (const Json* j = find(key); j != nullptr && !j->is_null())
-      read_present(*j, key, value);
-    else
-      value.reset();
+    if (const Json* j = find(key); j != nullptr && !j->is_null()) read_present(*j, key, value);
+    else value.reset();
   }
 
   /// Written always, but older files may lack it: then `fallback`.
   template <class T>
   void defaulted(std::string_view key, T& value, const std::type_identity_t<T>& fallback = {}) const {
-    if (const Json* j = find(key))
-      read_value(*j, value, where_.key(key));
-    else
-      value = fallback;
+    if (const Json* j = find(key)) read_value(*j, value, where_.key(key));
+    else value = fallback;
   }
 
   /// A list written only when not empty: absent reads as empty.

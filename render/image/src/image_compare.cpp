@@ -12,7 +12,8 @@ double image_difference(const Image& a, const Image& b) {
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
     int largest = 0;
     for (int shift = 0; shift < 32; shift += 8) {
-      const int ca = static_cast<int>((a.pixels[i] >> shift) & 0xff), cb = static_cast<int>((b.pixels[i] >> shift) & 0xff);
+      const int ca = static_cast<int>((a.pixels[i] >> shift) & 0xff),
+                cb = static_cast<int>((b.pixels[i] >> shift) & 0xff);
       largest = std::max(largest, std::abs(ca - cb));
     }
     sum += largest / 255.0;

@@ -17,10 +17,10 @@ struct Rgb {
 /// simulated true) robot, the identified model, and the tracker's readings.
 enum class Role { nominal, actual, calibrated, measured };
 
-inline constexpr Rgb kNominalColor{0.60, 0.60, 0.60};     // grey
-inline constexpr Rgb kActualColor{0.835, 0.369, 0.0};     // vermilion #D55E00
-inline constexpr Rgb kCalibratedColor{0.0, 0.447, 0.698}; // blue #0072B2
-inline constexpr Rgb kMeasuredColor{0.902, 0.624, 0.0};   // orange #E69F00
+inline constexpr Rgb kNominalColor{0.60, 0.60, 0.60};      // grey
+inline constexpr Rgb kActualColor{0.835, 0.369, 0.0};      // vermilion #D55E00
+inline constexpr Rgb kCalibratedColor{0.0, 0.447, 0.698};  // blue #0072B2
+inline constexpr Rgb kMeasuredColor{0.902, 0.624, 0.0};    // orange #E69F00
 
 /// Tool-frame triads: x red, y green, z blue, as every robotics viewer draws them.
 inline constexpr Rgb kAxisXColor{0.85, 0.12, 0.10};

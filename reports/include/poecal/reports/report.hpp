@@ -25,7 +25,7 @@ struct ReportImage {
 };
 
 struct ReportOptions {
-  int dpi = 150;       // PNG resolution: 150, or 300 for print
+  int dpi = 150;  // PNG resolution: 150, or 300 for print
   bool png = true;
   bool svg = false;
 };

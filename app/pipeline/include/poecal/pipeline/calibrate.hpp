@@ -16,9 +16,9 @@ namespace poecal::pipeline {
 
 /// What a calibration run writes beside result.json and calibrated.json.
 struct OutputOptions {
-  bool report = true;  // report.pdf and figures/*.png
-  bool render = true;  // figures/robot_*.png, also shown in the report
-  bool force = false;  // write into a folder poecal did not write
+  bool report = true;                           // report.pdf and figures/*.png
+  bool render = true;                           // figures/robot_*.png, also shown in the report
+  bool force = false;                           // write into a folder poecal did not write
   std::vector<record::Reference> references{};  // into result.json and the summary
 };
 

@@ -20,7 +20,7 @@
 namespace poecal::pipeline {
 
 struct RenderedFigure {
-  std::string name;     // file stem, e.g. "robot_overlay_iso"
+  std::string name;  // file stem, e.g. "robot_overlay_iso"
   std::string title;
   std::string caption;  // names the colours and the magnification
   double magnification = 1;

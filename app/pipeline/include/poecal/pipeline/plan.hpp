@@ -18,11 +18,11 @@ struct PlanCommandOptions {
   int candidates = 5000;
   std::string candidates_file;  // joints CSV instead of random candidates
   int select = 50;
-  PlanOptions plan;             // kind, criterion, sigma, exchange passes
-  std::string limits;           // joints CSV: row 1 lower, row 2 upper limits; empty: the model's
-  double z_min = -1e300;        // workspace filter: tool origin above this plane
+  PlanOptions plan;       // kind, criterion, sigma, exchange passes
+  std::string limits;     // joints CSV: row 1 lower, row 2 upper limits; empty: the model's
+  double z_min = -1e300;  // workspace filter: tool origin above this plane
   std::uint64_t seed = 1;
-  std::string out;              // CSV q1..qn of the selection
+  std::string out;  // CSV q1..qn of the selection
 };
 
 struct PlanRun {
@@ -31,7 +31,7 @@ struct PlanRun {
   PoseSelection selected;
   Observability random;  // of as many random candidates
   StatisticalFloor selected_floor, random_floor;
-  double seconds = 0;    // of the selection
+  double seconds = 0;  // of the selection
 };
 
 PlanRun run_plan(const PlanCommandOptions& options, const Log& log = {});

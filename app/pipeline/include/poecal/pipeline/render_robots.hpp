@@ -14,8 +14,8 @@ namespace poecal::pipeline {
 
 struct RenderCommandOptions {
   RobotSource robot;
-  std::string actual;      // model file; empty: none
-  std::string calibrated;  // model file; empty: none
+  std::string actual;                         // model file; empty: none
+  std::string calibrated;                     // model file; empty: none
   std::optional<std::vector<double>> joints;  // one per joint; none: all zero
   double magnify = 0;                         // > 0: the factor; 0: suggested_magnification
   render::RenderOptions render;

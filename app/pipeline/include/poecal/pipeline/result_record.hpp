@@ -11,7 +11,8 @@
 
 namespace poecal::pipeline {
 
-record::ResultRecord result_record(const CalibrationResult& result, const std::vector<record::RenderRecord>& renders = {},
+record::ResultRecord result_record(const CalibrationResult& result,
+                                   const std::vector<record::RenderRecord>& renders = {},
                                    const std::vector<record::Reference>& references = {});
 
 /// result.json's text of result_record(result, renders, references).

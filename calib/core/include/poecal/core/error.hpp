@@ -45,8 +45,7 @@ inline std::string input_location(std::string_view file, std::size_t line, std::
 template <typename... Args>
 [[noreturn]] void throw_input_error(std::string_view file, std::size_t line, std::string_view field,
                                     fmt::format_string<Args...> format, Args&&... args) {
-  throw InputError(input_location(file, line, field) + ": " +
-                   fmt::format(format, std::forward<Args>(args)...));
+  throw InputError(input_location(file, line, field) + ": " + fmt::format(format, std::forward<Args>(args)...));
 }
 
 }  // namespace poecal

@@ -24,8 +24,7 @@ inline const double kCentralDifferenceStep = std::cbrt(std::numeric_limits<doubl
 
 /// The error allowed per unit of scale at that step: 1e3 eps^(2/3) = 3.7e-8,
 /// room for the constants of the truncation and rounding terms.
-inline const double kCentralDifferenceTolerance =
-    1e3 * std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0);
+inline const double kCentralDifferenceTolerance = 1e3 * std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0);
 
 /// How the values of a Lie-group-valued f are differenced. left: the Jacobian J
 /// with f(x + d) = exp(hat(J d)) f(x), the numeric column vee(log(f(x + h e_k)
@@ -90,8 +89,9 @@ Eigen::MatrixXd central_differences(const F& f, const Eigen::VectorXd& x, const 
 
 /// The general form: f's values differenced by `minus`, as in central_differences.
 template <typename F, typename Minus>
-JacobianCheck check_jacobian_with(const F& f, const Eigen::VectorXd& x, const Eigen::Ref<const Eigen::MatrixXd>& analytic,
-                                  const Minus& minus, double h = kCentralDifferenceStep) {
+JacobianCheck check_jacobian_with(const F& f, const Eigen::VectorXd& x,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& analytic, const Minus& minus,
+                                  double h = kCentralDifferenceStep) {
   return compare_jacobians(analytic, central_differences(f, x, minus, analytic.rows(), h));
 }
 
@@ -117,7 +117,8 @@ JacobianCheck check_rotation_jacobian(const F& f, const Eigen::VectorXd& x,
 /// f: R^n -> SE(3), 6 x n in twist coordinates [w; v]: N e_k = log(f(x + h e_k)
 /// f(x - h e_k)^-1) / 2h (left) or log(f(x - h e_k)^-1 f(x + h e_k)) / 2h (right).
 template <typename F>
-JacobianCheck check_pose_jacobian(const F& f, const Eigen::VectorXd& x, const Eigen::Ref<const Eigen::MatrixXd>& analytic,
+JacobianCheck check_pose_jacobian(const F& f, const Eigen::VectorXd& x,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& analytic,
                                   Perturbation side = Perturbation::left, double h = kCentralDifferenceStep) {
   const auto minus = [side](const SE3& a, const SE3& b) {
     return side == Perturbation::left ? log_se3(a * b.inverse()) : log_se3(b.inverse() * a);

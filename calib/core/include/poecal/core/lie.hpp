@@ -49,9 +49,7 @@ inline Mat3 hat(const Vec3& w) {
 }
 
 /// vee of the skew part: vee(hat(w)) = w; for a general matrix, vee((M - M^T)/2).
-inline Vec3 vee(const Mat3& m) {
-  return 0.5 * Vec3(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1));
-}
+inline Vec3 vee(const Mat3& m) { return 0.5 * Vec3(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)); }
 
 /// hat(xi) = [[hat(w), v], [0, 0]].
 inline Mat4 hat(const Vec6& xi) {
@@ -91,8 +89,7 @@ struct RotationCoefficients {
       B = 2 * h * h / t2;  // 1 - cos t = 2 sin^2(t/2), without cancellation
     }
     if (t < kSeriesAngle) {
-      constexpr double c[] = {1.0 / 6, -1.0 / 120, 1.0 / 5040, -1.0 / 362880, 1.0 / 39916800,
-                              -1.0 / 6227020800};
+      constexpr double c[] = {1.0 / 6, -1.0 / 120, 1.0 / 5040, -1.0 / 362880, 1.0 / 39916800, -1.0 / 6227020800};
       C = detail::horner(c, t2);
     } else {
       C = (t - std::sin(t)) / (t2 * t);
@@ -123,8 +120,7 @@ inline Mat3 exp_so3(const Vec3& phi, Mat3* J_left = nullptr) {
 inline Mat3 left_jacobian_so3_inverse(const Vec3& phi) {
   const double t = phi.norm();
   const double t2 = t * t;
-  const double D = t < kSmallAngle ? (1 + t2 / 60 * (1 + t2 / 42)) / 12
-                                   : (1 - 0.5 * t / std::tan(0.5 * t)) / t2;
+  const double D = t < kSmallAngle ? (1 + t2 / 60 * (1 + t2 / 42)) / 12 : (1 - 0.5 * t / std::tan(0.5 * t)) / t2;
   const Mat3 W = hat(phi);
   return Mat3::Identity() - 0.5 * W + D * W * W;
 }
@@ -170,10 +166,9 @@ inline Mat6 se3_left_jacobian(const RotationCoefficients& rc, const Mat3& W, con
   const double c1 = rc.C;
   double c2, c3;
   if (t < kSeriesAngle) {
-    constexpr double s2[] = {1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
-                             -1.0 / 87178291200};
-    constexpr double s3[] = {1.0 / 120, -2.0 / 5040, 3.0 / 362880, -4.0 / 39916800,
-                             5.0 / 6227020800, -6.0 / 1307674368000};
+    constexpr double s2[] = {1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200};
+    constexpr double s3[] = {1.0 / 120,       -2.0 / 5040,      3.0 / 362880,
+                             -4.0 / 39916800, 5.0 / 6227020800, -6.0 / 1307674368000};
     c2 = horner(s2, t2);
     c3 = horner(s3, t2);
   } else {
@@ -182,8 +177,7 @@ inline Mat6 se3_left_jacobian(const RotationCoefficients& rc, const Mat3& W, con
     c3 = (2 * t - 3 * s + t * c) / (2 * t2 * t2 * t);
   }
   const Mat3 WV = W * V, VW = V * W, WVW = WV * W, WW = W * W;
-  const Mat3 Q = 0.5 * V + c1 * (WV + VW + WVW) + c2 * (WW * V + VW * W - 3 * WVW) +
-                 c3 * (WVW * W + W * WVW);
+  const Mat3 Q = 0.5 * V + c1 * (WV + VW + WVW) + c2 * (WW * V + VW * W - 3 * WVW) + c3 * (WVW * W + W * WVW);
   Mat6 J;
   const Mat3 Jr = so3_left_jacobian(rc, W);
   J.topLeftCorner<3, 3>() = Jr;
@@ -209,8 +203,7 @@ inline SE3 exp_se3(const Vec6& xi, Mat6* J_left = nullptr) {
   const Mat3 W = hat(w);
   const Mat3 W2 = W * W;
   if (J_left) *J_left = detail::se3_left_jacobian(c, W, hat(Vec3(xi.tail<3>())), w.norm());
-  return {Mat3::Identity() + c.A * W + c.B * W2,
-          (Mat3::Identity() + c.B * W + c.C * W2) * xi.tail<3>()};
+  return {Mat3::Identity() + c.A * W + c.B * W2, (Mat3::Identity() + c.B * W + c.C * W2) * xi.tail<3>()};
 }
 
 /// log of a rigid transform: w = log_so3(R), v = Jl_SO3(w)^-1 p.

@@ -32,12 +32,12 @@ using SmrPoints = std::array<Vec3, 3>;
 struct MeasurementSet {
   std::string source;  // file name, for messages
   MeasurementKind kind = MeasurementKind::pose;
-  Eigen::MatrixXd joints;        // dof x m
-  std::vector<SE3> poses;        // m
-  std::vector<SmrPoints> smr;    // m for smr3 data, empty otherwise
-  std::vector<Vec3> points;      // m * points_per_pose for points data, pose-major
+  Eigen::MatrixXd joints;           // dof x m
+  std::vector<SE3> poses;           // m
+  std::vector<SmrPoints> smr;       // m for smr3 data, empty otherwise
+  std::vector<Vec3> points;         // m * points_per_pose for points data, pose-major
   std::size_t points_per_pose = 0;  // k of points data
-  std::vector<std::size_t> lines;  // source line of each pose
+  std::vector<std::size_t> lines;   // source line of each pose
   std::size_t header_line = 1;
 
   std::size_t size() const { return poses.size(); }

@@ -46,8 +46,7 @@ class MinimalModel {
   /// with respect to d (METHOD.md, Error model): column block of joint i is
   /// Ad(P_i g_i) q_i Jl(zeta_i^a q_i) d(zeta_i^a)/d(eta_i), of the tool
   /// Ad(P_{n+1} f(0)) [[Jl_SO3(phi), 0], [hat(t) Jl_SO3(phi), I]].
-  SE3 identification_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const Eigen::Ref<const Eigen::VectorXd>& eta,
+  SE3 identification_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& eta,
                               Eigen::Ref<PoseJacobian> J) const;
 
   /// The actual robot as a POE model: xi_i^a = Ad(g_i) zeta_i^a, home f(0) E.

@@ -20,10 +20,10 @@ inline constexpr std::string_view kAssetsScheme = "assets://";
 struct LinkVisual {
   int link = 0;  // 0: the base; i: moves with joint i
   std::string mesh;
-  SE3 origin;    // pose of the mesh in {S} at q = 0
+  SE3 origin;  // pose of the mesh in {S} at q = 0
   Vec3 scale = Vec3::Ones();
   std::optional<Vec4> color;  // RGBA in [0, 1], instead of the mesh's own colours
-  std::string uri{};  // the mesh as a URDF named it ("package://..."), kept by URDF export; else empty
+  std::string uri{};          // the mesh as a URDF named it ("package://..."), kept by URDF export; else empty
 };
 
 }  // namespace poecal

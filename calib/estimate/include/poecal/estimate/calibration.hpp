@@ -2,10 +2,10 @@
 // before and after on the calibration and verification sets.
 #pragma once
 
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/minimal_model.hpp"
 #include "poecal/core/model.hpp"
+#include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/registration.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
 #include "poecal/estimate/statistics.hpp"
@@ -84,8 +84,8 @@ struct CalibrationResult {
 
 /// Identifies eta from `calibration` and evaluates both sets. The verification
 /// set may be of any kind.
-CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration,
-                            const MeasurementSet* verification, const IdentificationOptions& options);
+CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibration, const MeasurementSet* verification,
+                            const IdentificationOptions& options);
 
 /// `calibrate` from the nominal model registered to the calibration set
 /// (register_frames) when `mode` asks for it or, automatically, when the

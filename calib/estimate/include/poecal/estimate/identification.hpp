@@ -5,8 +5,8 @@
 #pragma once
 
 #include "poecal/core/measurement.hpp"
-#include "poecal/estimate/method.hpp"
 #include "poecal/core/minimal_model.hpp"
+#include "poecal/estimate/method.hpp"
 #include "poecal/estimate/observability.hpp"
 
 #include <Eigen/Core>
@@ -56,7 +56,6 @@ struct IterationRecord {
   /// the sum of its two halves'.
   double cost = 0;
 };
-
 
 /// A direction in parameter space that the data does not determine: the
 /// parameters (indices into eta) with their weights in the unit null vector.

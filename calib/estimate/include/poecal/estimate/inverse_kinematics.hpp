@@ -52,7 +52,8 @@ class InverseKinematics {
 
   /// Rows [dw; dp] of the tool at q: the space Jacobian with its translation
   /// rows moved from the origin of {S} to the tool point, J_v - hat(p) J_w.
-  SE3 tool_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const;
+  SE3 tool_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
+                    Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const;
 
  private:
   /// Levenberg-Marquardt from q_; returns the iterations taken.

@@ -46,7 +46,7 @@ class StackedQr {
   int filled_ = 0;
   std::size_t rows_ = 0;
   double rss_ = 0;
-  Eigen::MatrixXd work_;  // rows 0..cols-1: [R z]; then up to block_ pending rows
+  Eigen::MatrixXd work_;                      // rows 0..cols-1: [R z]; then up to block_ pending rows
   Eigen::HouseholderQR<Eigen::MatrixXd> qr_;  // sized once: folding does not allocate
 };
 

@@ -5,9 +5,9 @@
 // actual robot, beside the trial's statistical floor.
 #pragma once
 
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/model.hpp"
+#include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/simulation.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
 #include "poecal/estimate/statistics.hpp"
@@ -93,8 +93,8 @@ struct MethodRun {
   std::vector<IterationRecord> iterations;  // on the calibration set, index 0 = nominal
   bool converged = false;
   StopReason stop_reason = StopReason::max_iterations;
-  SetStatistics verification;  // after calibration, against the noise-free actual poses
-  double seconds = 0;          // wall time of the calibration (not reproducible)
+  SetStatistics verification;          // after calibration, against the noise-free actual poses
+  double seconds = 0;                  // wall time of the calibration (not reproducible)
   std::optional<std::string> failure;  // NotIdentifiableError (diverged): no result
 };
 
@@ -141,9 +141,9 @@ Spread spread(std::vector<double> values);
 struct MethodSummary {
   Method method = Method::ml;
   int failed = 0, converged = 0;
-  Spread position_rms, position_mean, position_max;  // verification, m
+  Spread position_rms, position_mean, position_max;                          // verification, m
   std::optional<Spread> orientation_rms, orientation_mean, orientation_max;  // rad
-  std::optional<Spread> floor_ratio;  // verification position RMS / floor
+  std::optional<Spread> floor_ratio;                                         // verification position RMS / floor
   std::optional<Spread> orientation_floor_ratio;
   Spread iterations;  // updates of the parameters
   /// Calibration-set RMS after each iteration over the trials (a trial that

@@ -15,10 +15,10 @@ namespace poecal {
 struct Observability {
   Eigen::VectorXd singular_values;  // descending
   int rank = 0;
-  double condition_number = 0;      // sigma_max / sigma_min; inf if singular
-  double o1 = 0;                    // (sigma_1 ... sigma_n)^(1/n) / sqrt(m)
-  double o5 = 0;                    // sigma_min^2 / sigma_max
-  double log_det = 0;               // log det(D^-1 A^T A D^-1) = 2 sum log sigma_i; -inf if singular
+  double condition_number = 0;  // sigma_max / sigma_min; inf if singular
+  double o1 = 0;                // (sigma_1 ... sigma_n)^(1/n) / sqrt(m)
+  double o5 = 0;                // sigma_min^2 / sigma_max
+  double log_det = 0;           // log det(D^-1 A^T A D^-1) = 2 sum log sigma_i; -inf if singular
 };
 
 /// `A`: any matrix with the Jacobian's A^T A (its triangular factor R will

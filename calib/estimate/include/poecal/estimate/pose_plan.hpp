@@ -3,11 +3,11 @@
 // identification Jacobian at the nominal model, refined by exchanges.
 #pragma once
 
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/minimal_model.hpp"
-#include "poecal/estimate/observability.hpp"
 #include "poecal/core/random.hpp"
+#include "poecal/estimate/identification.hpp"
+#include "poecal/estimate/observability.hpp"
 
 #include <Eigen/Core>
 
@@ -62,7 +62,7 @@ class CandidateSet {
 struct PoseSelection {
   std::vector<int> selected;  // candidates, in the order chosen
   Observability observability;
-  int exchanges = 0;          // swaps the refinement made
+  int exchanges = 0;  // swaps the refinement made
 };
 
 /// Greedy selection of `count` candidates, then exchange passes: each selected

@@ -2,9 +2,9 @@
 // carried to the verification configurations.
 #pragma once
 
-#include "poecal/estimate/identification.hpp"
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/minimal_model.hpp"
+#include "poecal/estimate/identification.hpp"
 
 #include <Eigen/Core>
 
