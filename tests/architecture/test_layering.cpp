@@ -90,7 +90,7 @@ TEST_F(Layering, TheScanSeesTheTree) {
   EXPECT_GT(includes, 1000u);
   EXPECT_GT(functions, 500u);
   for (const std::string name :
-       {"core", "estimate", "io", "record", "render", "reports", "pipeline", "cli"})  // today's
+       {"core", "estimate", "io", "record", "render", "reports", "pipeline", "cli"})  // the libraries of every checkout
     EXPECT_TRUE(tree().has_files_under(library_named(kPoecal, name)->folder)) << name;
 }
 

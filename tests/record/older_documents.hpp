@@ -1,5 +1,5 @@
-// Hand-made documents that today's readers accept though today's writers
-// would write more: the report tests' result.json fixture (before
+// Hand-made documents that the readers accept though the writers would
+// write more: the report tests' result.json fixture (before
 // column_scaled, floor and the rest) and their compare.json and run log
 // (without floor_sigma, max_iterations, the mean and max spreads, totals).
 // Copied from poecal's tests/reports so that the record reads what they read.

@@ -67,7 +67,7 @@ TEST(GoldenFiles, RunLogReadAndWrittenKeepsItsBytes) {
                     [](const std::string& text, const std::string& f) { return to_json(parse_run_log(text, f)); });
 }
 
-/// A singular Jacobian: today's writer puts null for its infinite condition
+/// A singular Jacobian: the writer puts null for its infinite condition
 /// number and log det (no run here gave one; the text is made as it dumps).
 TEST(GoldenFiles, NullConditionNumberAndLogDetKeepTheirBytes) {
   Json j = Json::parse(test::data_file("scara_unidentifiable/result.json"));

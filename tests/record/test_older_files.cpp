@@ -1,7 +1,7 @@
-// Older files, and files from other tools, lack keys that today's readers
-// treat as optional or defaulted (their .value() and contains()) or do not
-// read: each such key removed from a full document still reads, with the
-// value today's reader gives (or, for keys it does not read, the default).
+// Older files, and files from other tools, lack keys that the readers
+// have treated as optional or defaulted, or did not read: each such key
+// removed from a full document still reads, with the value the report has
+// always read for it (or, for keys it did not read, the default).
 #include "older_documents.hpp"
 #include "sample_records.hpp"
 
@@ -163,7 +163,7 @@ TEST(OlderFiles, RunLogWithoutEachDefaultedKey) {
   expect_defaults(kRunLogKeys, test::full_run_log(), [](const std::string& t) { return parse_run_log(t); });
 }
 
-TEST(OlderFiles, ShortParameterListsArePaddedAsTodaysReaderDoes) {
+TEST(OlderFiles, ShortParameterListsArePaddedAsTheReportReadThem) {
   Json j = Json::parse(to_json(test::full_result()));
   j["parameters"]["names"] = {"joint 1 a"};
   j["parameters"]["identified"] = {false, true, true, false, false};

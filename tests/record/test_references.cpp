@@ -37,7 +37,7 @@ TEST(WithReferences, RemovingGivesTheFileCalibrateWritesWithout) {
 }
 
 /// Where a result has renders, the references stay before them, where
-/// calibrate writes them (today's with_references appended them after).
+/// calibrate writes them (an earlier with_references appended them after).
 TEST(WithReferences, KeepsTheSchemasKeyOrderWithRenders) {
   const std::string text = test::data_file("golden/demo/result.json");
   const std::string with = with_references(text, kTwo);

@@ -5,7 +5,7 @@
 namespace poecal::record::detail {
 
 void JsonReader::schema(std::string_view expected) const {
-  // What today's readers print: "" for a document that is no object or has no schema.
+  // What the readers have always printed: "" for a document that is no object or has no schema.
   std::string found;
   if (const Json* j = object_.is_object() ? find("schema") : nullptr)
     found = j->is_string() ? j->get<std::string>() : j->dump();

@@ -9,7 +9,7 @@ namespace poecal::record {
 
 void derive_missing_parameters(Parameters& p) {
   for (std::size_t k = p.names.size(); k < p.eta.size(); ++k) p.names.push_back(fmt::format("eta {}", k + 1));
-  // Also cuts a longer list, as today's reader does: one flag per entry of eta.
+  // Also cuts a longer list, as the report has always read it: one flag per entry of eta.
   p.identified.resize(p.eta.size(), true);
 }
 

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Remakes the test data: measurement CSVs simulated by poecal and the
-# result.json / compare.json / run_log.json that today's poecal writes from
+# result.json / compare.json / run_log.json that poecal writes from
 # them. Usage: make_data.sh POECAL_BINARY. Writes beside this script; golden/
 # is not made here: it holds result.json of `poecal demo` and compare.json and
 # run_log.json of `poecal compare --trials 10`.

@@ -1,6 +1,6 @@
 // compare.json's and run_log.json's text from their records and back, with
 // the bytes `poecal compare` has always written; the readers accept files
-// without the keys today's report does not need, and name the key's path
+// without the keys the report does not need, and name the key's path
 // when a document is not one they can use.
 #pragma once
 

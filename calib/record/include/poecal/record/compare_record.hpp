@@ -38,7 +38,7 @@ struct MethodData {
   std::string name;  // "method"
   int failed = 0, converged = 0;
   /// "verification": position_mean and position_max are SpreadData{} when
-  /// absent (today's readers do not read them).
+  /// absent (older readers did not read them).
   SpreadData position_rms, position_mean, position_max;
   std::optional<SpreadData> orientation_rms, orientation_mean, orientation_max;
   std::optional<SpreadData> floor_ratio, orientation_floor_ratio;  // "floor_ratio": position, orientation

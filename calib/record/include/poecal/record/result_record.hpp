@@ -30,7 +30,7 @@ struct BadPose {
 
 /// The bad-pose rule: r > median_factor * median, r > median + sigmas * 1.4826 MAD
 /// and r > floor_m; threshold_m is the largest bound. The first three are 0
-/// when absent (today's readers do not read them).
+/// when absent (older readers did not read them).
 struct BadPoseRule {
   double median_factor = 0, sigmas = 0, floor_m = 0, threshold_m = 0;
   friend bool operator==(const BadPoseRule&, const BadPoseRule&) = default;
