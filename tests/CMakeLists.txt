@@ -5,8 +5,10 @@ include(GoogleTest)
 function(poecal_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main poecal_warnings)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock Eigen3::Eigen fmt::fmt poecal_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  # GoogleTest and Eigen are most of what a test file parses: once per suite.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <fmt/format.h>)
   target_compile_definitions(${name} PRIVATE
     POECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

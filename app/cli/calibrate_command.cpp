@@ -1,6 +1,8 @@
 // `poecal calibrate` and what `calibrate` and `demo` print after a run.
 #include "commands.hpp"
 
+#include "poecal/pipeline/calibrate.hpp"
+
 #include "poecal/pipeline/option_values.hpp"
 
 #include <fmt/format.h>
@@ -9,10 +11,29 @@ namespace poecal::cli {
 
 namespace {
 
+struct CalibrateArgs {
+  RobotArgs robot;
+  pipeline::CalibrateOptions options;
+  bool no_report = false, no_render = false;
+  bool register_frames = false, no_register = false;
+};
+
 std::vector<std::pair<std::string, Method>> method_values() {
   std::vector<std::pair<std::string, Method>> values;
   for (Method m : all_methods()) values.emplace_back(std::string(method_name(m)), m);
   return values;
+}
+
+int run(CalibrateArgs& a) {
+  pipeline::CalibrateOptions& o = a.options;
+  o.robot = robot_source(a.robot);
+  o.output.report = !a.no_report;
+  o.output.render = !a.no_render;
+  o.registration = a.register_frames ? RegistrationMode::always
+                   : a.no_register   ? RegistrationMode::never
+                                     : RegistrationMode::automatic;
+  print_calibration_run(pipeline::run_calibration(o, console_log()));
+  return 0;
 }
 
 }  // namespace
@@ -36,7 +57,9 @@ CLI::Option* add_reference_option(CLI::App& command, std::vector<record::Referen
       ->type_name("LABEL=RMS_MM");
 }
 
-void add_calibrate_command(CLI::App& app, CalibrateArgs& a) {
+Command add_calibrate_command(CLI::App& app) {
+  auto args = std::make_shared<CalibrateArgs>();
+  CalibrateArgs& a = *args;
   pipeline::CalibrateOptions& o = a.options;
   CLI::App* c = app.add_subcommand("calibrate", "Identify the robot's minimal parameters from measurements; "
                                                 "write result.json and calibrated.json");
@@ -66,6 +89,7 @@ void add_calibrate_command(CLI::App& app, CalibrateArgs& a) {
               "model is more than 10 mm or 10 mrad RMS from the data)");
   c->add_flag("--no-register", a.no_register, "Never register the measurement and tool frames")->excludes("--register");
   add_reference_option(*c, o.output.references);
+  return {c, [args] { return run(*args); }};
 }
 
 void print_calibration_run(const pipeline::CalibrationRun& run) {
@@ -74,18 +98,6 @@ void print_calibration_run(const pipeline::CalibrationRun& run) {
   fmt::print("wrote {}/result.json and {}/calibrated.json\n", d, d);
   if (!run.record.renders.empty()) fmt::print("wrote {} renders into {}/figures/\n", run.record.renders.size(), d);
   if (run.report) fmt::print("wrote {}/report.pdf and {}/figures/\n", d, d);
-}
-
-int run_calibrate(CalibrateArgs& a) {
-  pipeline::CalibrateOptions& o = a.options;
-  o.robot = robot_source(a.robot);
-  o.output.report = !a.no_report;
-  o.output.render = !a.no_render;
-  o.registration = a.register_frames ? RegistrationMode::always
-                   : a.no_register   ? RegistrationMode::never
-                                     : RegistrationMode::automatic;
-  print_calibration_run(pipeline::run_calibration(o, console_log()));
-  return 0;
 }
 
 }  // namespace poecal::cli

@@ -1,6 +1,8 @@
 // `poecal compare`: a Monte Carlo comparison of the identification methods.
 #include "commands.hpp"
 
+#include "poecal/pipeline/compare.hpp"
+
 #include "poecal/pipeline/option_values.hpp"
 
 #include <fmt/format.h>
@@ -9,13 +11,38 @@ namespace poecal::cli {
 
 namespace {
 
+struct CompareArgs {
+  RobotArgs robot{"kr500", {}, {}, {}, false};
+  pipeline::CompareOptions options;
+  std::string methods;                       // comma-separated; empty: all
+  std::string noise = "gauss:0.0005,0.005";  // the paper's Calibration II, as given
+  bool no_report = false;
+};
+
 const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
                                                                   {"smr3", MeasurementKind::smr3},
                                                                   {"point", MeasurementKind::point}};
 
+int run(CompareArgs& a) {
+  pipeline::CompareOptions& o = a.options;
+  o.robot = robot_source(a.robot);
+  o.settings.methods = pipeline::parse_method_list(a.methods);
+  o.report = !a.no_report;
+  const pipeline::CompareRun run = pipeline::run_compare(o, console_log());
+  fmt::print("{}", run.study.full_report());
+  const std::string d = run.folder.string();
+  fmt::print("wrote {}/compare.json and {}/run_log.json (run times: {:.2f} s on {} threads)\n", d, d, run.wall_seconds,
+             run.study.threads);
+  if (run.report_files > 0)
+    fmt::print("wrote {}/compare.pdf and {} figure files into {}/figures/\n", d, run.report_files - 1, d);
+  return 0;
+}
+
 }  // namespace
 
-void add_compare_command(CLI::App& app, CompareArgs& a) {
+Command add_compare_command(CLI::App& app) {
+  auto args = std::make_shared<CompareArgs>();
+  CompareArgs& a = *args;
   StudySettings& s = a.options.settings;
   CLI::App* c = app.add_subcommand(
       "compare", "Compare the identification methods in a Monte Carlo study of simulated calibrations (each trial "
@@ -47,21 +74,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   c->add_option("--out", a.options.out, "Output folder")->capture_default_str();
   c->add_flag("--force", a.options.force, std::string(kForceHelp));
   c->add_flag("--no-report", a.no_report, "Do not write compare.pdf and figures/*.png");
-}
-
-int run_compare(CompareArgs& a) {
-  pipeline::CompareOptions& o = a.options;
-  o.robot = robot_source(a.robot);
-  o.settings.methods = pipeline::parse_method_list(a.methods);
-  o.report = !a.no_report;
-  const pipeline::CompareRun run = pipeline::run_compare(o, console_log());
-  fmt::print("{}", run.study.full_report());
-  const std::string d = run.folder.string();
-  fmt::print("wrote {}/compare.json and {}/run_log.json (run times: {:.2f} s on {} threads)\n", d, d, run.wall_seconds,
-             run.study.threads);
-  if (run.report_files > 0)
-    fmt::print("wrote {}/compare.pdf and {} figure files into {}/figures/\n", d, run.report_files - 1, d);
-  return 0;
+  return {c, [args] { return run(*args); }};
 }
 
 }  // namespace poecal::cli

@@ -1,13 +1,42 @@
 // `poecal export`: a model as a DH or MDH table, POE screw axes or a URDF.
 #include "commands.hpp"
 
+#include "poecal/pipeline/export_model.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
 
 namespace poecal::cli {
 
-void add_export_command(CLI::App& app, ExportArgs& a) {
+namespace {
+
+struct ExportArgs {
+  RobotArgs model;
+  pipeline::ExportCommandOptions options;
+  std::string format = "poe";  // as given, for the summary line
+};
+
+int run(ExportArgs& a) {
+  pipeline::ExportCommandOptions& o = a.options;
+  o.model = robot_source(a.model);
+  const pipeline::ExportRun run = pipeline::run_export(o, console_log());
+  for (std::size_t i = 0; i < run.unrepresented_angle.size(); ++i)
+    if (std::abs(run.unrepresented_angle[i]) > 0)
+      fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2,
+                 a.format, run.unrepresented_angle[i] * 1e3);
+  fmt::print(
+      "wrote {} model of {} to {}; loaded back, largest difference over {} configurations: {:.3g} mm, {:.3g} mrad\n",
+      a.format, run.robot, o.out, pipeline::kExportCheckConfigurations, run.residual.position * 1e3,
+      run.residual.orientation * 1e3);
+  return 0;
+}
+
+}  // namespace
+
+Command add_export_command(CLI::App& app) {
+  auto args = std::make_shared<ExportArgs>();
+  ExportArgs& a = *args;
   CLI::App* c =
       app.add_subcommand("export", "Write a model (calibrated.json) as a DH or MDH table, POE screw axes or a URDF");
   add_robot_options(*c, a.model, "Model file (calibrated.json), URDF or built-in robot", "--model,--robot")->required();
@@ -22,21 +51,7 @@ void add_export_command(CLI::App& app, ExportArgs& a) {
       &a.format)
       ->default_str(a.format);
   c->add_option("--out", a.options.out, "File to write (JSON model, or URDF)")->required();
-}
-
-int run_export(ExportArgs& a) {
-  pipeline::ExportCommandOptions& o = a.options;
-  o.model = robot_source(a.model);
-  const pipeline::ExportRun run = pipeline::run_export(o, console_log());
-  for (std::size_t i = 0; i < run.unrepresented_angle.size(); ++i)
-    if (std::abs(run.unrepresented_angle[i]) > 0)
-      fmt::print("joints {} and {}: nearly parallel; {} cannot represent a tilt of {:.4g} mrad\n", i + 1, i + 2,
-                 a.format, run.unrepresented_angle[i] * 1e3);
-  fmt::print(
-      "wrote {} model of {} to {}; loaded back, largest difference over {} configurations: {:.3g} mm, {:.3g} mrad\n",
-      a.format, run.robot, o.out, pipeline::kExportCheckConfigurations, run.residual.position * 1e3,
-      run.residual.orientation * 1e3);
-  return 0;
+  return {c, [args] { return run(*args); }};
 }
 
 }  // namespace poecal::cli

@@ -18,44 +18,11 @@ constexpr int kBadInput = 3;
 constexpr int kNotIdentifiable = 4;
 constexpr int kInternal = 1;
 
-/// Every subcommand's options, filled by the parse.
-struct Commands {
-  poecal::cli::CalibrateArgs calibrate;
-  poecal::cli::SimulateArgs simulate;
-  poecal::cli::DemoArgs demo;
-  poecal::cli::RenderArgs render;
-  poecal::cli::ReportArgs report;
-  poecal::cli::CompensateArgs compensate;
-  poecal::cli::PlanArgs plan;
-  poecal::cli::ExportArgs export_model;
-  poecal::cli::CompareArgs compare;
-};
-
-void add_commands(CLI::App& app, Commands& c) {
+std::vector<poecal::cli::Command> add_commands(CLI::App& app) {
   using namespace poecal::cli;
-  add_calibrate_command(app, c.calibrate);
-  add_simulate_command(app, c.simulate);
-  add_demo_command(app, c.demo);
-  add_render_command(app, c.render);
-  add_report_command(app, c.report);
-  add_compensate_command(app, c.compensate);
-  add_plan_command(app, c.plan);
-  add_export_command(app, c.export_model);
-  add_compare_command(app, c.compare);
-}
-
-int run(const CLI::App& app, Commands& c) {
-  using namespace poecal::cli;
-  if (app.got_subcommand("calibrate")) return run_calibrate(c.calibrate);
-  if (app.got_subcommand("simulate")) return run_simulate(c.simulate);
-  if (app.got_subcommand("demo")) return run_demo(c.demo);
-  if (app.got_subcommand("render")) return run_render(c.render);
-  if (app.got_subcommand("report")) return run_report(c.report);
-  if (app.got_subcommand("compensate")) return run_compensate(c.compensate);
-  if (app.got_subcommand("plan")) return run_plan(c.plan);
-  if (app.got_subcommand("export")) return run_export(c.export_model);
-  if (app.got_subcommand("compare")) return run_compare(c.compare);
-  return kInternal;
+  return {add_calibrate_command(app), add_simulate_command(app), add_demo_command(app),
+          add_render_command(app),    add_report_command(app),   add_compensate_command(app),
+          add_plan_command(app),      add_export_command(app),   add_compare_command(app)};
 }
 
 }  // namespace
@@ -63,8 +30,7 @@ int run(const CLI::App& app, Commands& c) {
 int main(int argc, char** argv) {
   CLI::App app{"poecal: kinematic calibration of serial robots (product of exponentials, minimal parameters)"};
   app.require_subcommand(1);
-  Commands commands;
-  add_commands(app, commands);
+  const std::vector<poecal::cli::Command> commands = add_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,7 +38,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kUsage;
   }
   try {
-    return run(app, commands);
+    for (const poecal::cli::Command& c : commands)
+      if (app.got_subcommand(c.app)) return c.run();
+    return kInternal;
   } catch (const poecal::UsageError& e) {
     fmt::print(stderr, "poecal: error: {}\n", e.what());
     return kUsage;

@@ -1,6 +1,8 @@
 // `poecal plan`: which configurations to measure.
 #include "commands.hpp"
 
+#include "poecal/pipeline/plan.hpp"
+
 #include "poecal/pipeline/option_values.hpp"
 
 #include <fmt/format.h>
@@ -8,6 +10,12 @@
 namespace poecal::cli {
 
 namespace {
+
+struct PlanArgs {
+  RobotArgs robot;
+  pipeline::PlanCommandOptions options;
+  std::string kind = "pose", criterion = "o1";  // as given, for the summary line
+};
 
 const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
                                                                   {"smr3", MeasurementKind::smr3},
@@ -23,9 +31,25 @@ void print_row(const char* name, const Observability& o, const StatisticalFloor&
   fmt::print("\n");
 }
 
+int run(PlanArgs& a) {
+  pipeline::PlanCommandOptions& o = a.options;
+  o.robot = robot_source(a.robot);
+  const pipeline::PlanRun run = pipeline::run_plan(o, console_log());
+  fmt::print("plan: {} of {} candidates for {} ({} data, criterion {}), {} exchanges, {:.3f} s\n", o.select,
+             run.candidates, run.robot, a.kind, a.criterion, run.selected.exchanges, run.seconds);
+  fmt::print("  {:<10} {:>10} {:>10} {:>10} {:>10} {:>12}{}\n", "", "log det", "O1", "O5", "condition", "floor (mm)",
+             o.plan.kind != MeasurementKind::point ? "  floor (mrad)" : "");
+  print_row("selected", run.selected.observability, run.selected_floor);
+  print_row("random", run.random, run.random_floor);
+  fmt::print("wrote {} configurations to {}\n", o.select, o.out);
+  return 0;
+}
+
 }  // namespace
 
-void add_plan_command(CLI::App& app, PlanArgs& a) {
+Command add_plan_command(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  PlanArgs& a = *args;
   pipeline::PlanCommandOptions& o = a.options;
   CLI::App* c = app.add_subcommand("plan", "Choose the configurations to measure: greedy selection on an observability "
                                            "criterion with exchange refinement");
@@ -53,20 +77,7 @@ void add_plan_command(CLI::App& app, PlanArgs& a) {
       ->capture_default_str();
   c->add_option("--seed", o.seed, "Seed of the candidates and the random baseline")->capture_default_str();
   c->add_option("--out", o.out, "CSV q1..qn of the selected configurations")->required();
-}
-
-int run_plan(PlanArgs& a) {
-  pipeline::PlanCommandOptions& o = a.options;
-  o.robot = robot_source(a.robot);
-  const pipeline::PlanRun run = pipeline::run_plan(o, console_log());
-  fmt::print("plan: {} of {} candidates for {} ({} data, criterion {}), {} exchanges, {:.3f} s\n", o.select,
-             run.candidates, run.robot, a.kind, a.criterion, run.selected.exchanges, run.seconds);
-  fmt::print("  {:<10} {:>10} {:>10} {:>10} {:>10} {:>12}{}\n", "", "log det", "O1", "O5", "condition", "floor (mm)",
-             o.plan.kind != MeasurementKind::point ? "  floor (mrad)" : "");
-  print_row("selected", run.selected.observability, run.selected_floor);
-  print_row("random", run.random, run.random_floor);
-  fmt::print("wrote {} configurations to {}\n", o.select, o.out);
-  return 0;
+  return {c, [args] { return run(*args); }};
 }
 
 }  // namespace poecal::cli

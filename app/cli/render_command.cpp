@@ -1,6 +1,8 @@
 // `poecal render`: the nominal robot and the models given, at given joint values, into a PNG.
 #include "commands.hpp"
 
+#include "poecal/pipeline/render_robots.hpp"
+
 #include "poecal/io/numbers.hpp"
 #include "poecal/pipeline/option_values.hpp"
 
@@ -9,6 +11,12 @@
 namespace poecal::cli {
 
 namespace {
+
+struct RenderArgs {
+  RobotArgs robot;
+  pipeline::RenderCommandOptions options;
+  std::pair<int, int> size{1280, 960};  // --size, in options.render when run
+};
 
 const std::vector<std::pair<std::string, render::View>> kViews{{"iso", render::View::iso},
                                                                {"front", render::View::front},
@@ -20,9 +28,21 @@ const std::vector<std::pair<std::string, render::Background>> kBackgrounds{
 const std::vector<std::pair<std::string, render::Layout>> kLayouts{{"overlay", render::Layout::overlay},
                                                                    {"side-by-side", render::Layout::side_by_side}};
 
+int run(RenderArgs& a) {
+  pipeline::RenderCommandOptions& o = a.options;
+  o.robot = robot_source(a.robot);
+  std::tie(o.render.width, o.render.height) = a.size;
+  const pipeline::RenderRun run = pipeline::run_render(o, console_log());
+  fmt::print("wrote {} ({}x{}, {} view): {}\n", o.out, o.render.width, o.render.height,
+             render::view_name(o.render.view), run.caption);
+  return 0;
+}
+
 }  // namespace
 
-void add_render_command(CLI::App& app, RenderArgs& a) {
+Command add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  RenderArgs& a = *args;
   pipeline::RenderCommandOptions& o = a.options;
   render::RenderOptions& r = o.render;
   CLI::App* c =
@@ -48,16 +68,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   add_named_option(*c, "--layout", r.layout, kLayouts, "overlay (see-through robots in one view) or side-by-side")
       ->default_str("overlay");
   c->add_option("--out", o.out, "PNG file to write")->required();
-}
-
-int run_render(RenderArgs& a) {
-  pipeline::RenderCommandOptions& o = a.options;
-  o.robot = robot_source(a.robot);
-  std::tie(o.render.width, o.render.height) = a.size;
-  const pipeline::RenderRun run = pipeline::run_render(o, console_log());
-  fmt::print("wrote {} ({}x{}, {} view): {}\n", o.out, o.render.width, o.render.height,
-             render::view_name(o.render.view), run.caption);
-  return 0;
+  return {c, [args] { return run(*args); }};
 }
 
 }  // namespace poecal::cli

@@ -1,6 +1,8 @@
 // `poecal simulate`: synthetic measurements of a robot with random kinematic errors.
 #include "commands.hpp"
 
+#include "poecal/pipeline/simulate.hpp"
+
 #include "poecal/pipeline/option_values.hpp"
 
 #include <fmt/format.h>
@@ -9,10 +11,25 @@ namespace poecal::cli {
 
 namespace {
 
+struct SimulateArgs {
+  RobotArgs robot;
+  pipeline::SimulateOptions options;
+  std::string kind = "pose", noise = "none";  // as given, for the summary line
+};
+
 const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
                                                                   {"smr3", MeasurementKind::smr3},
                                                                   {"point", MeasurementKind::point},
                                                                   {"points", MeasurementKind::points}};
+
+int run(SimulateArgs& a) {
+  pipeline::SimulateOptions& o = a.options;
+  o.robot = robot_source(a.robot);
+  const pipeline::SimulationRun run = pipeline::run_simulation(o, console_log());
+  fmt::print("wrote {} poses of {} data of {} (actual seed {}, seed {}, noise {}) to {}\n", run.set.size(), a.kind,
+             run.actual.name, o.actual_seed, o.seed, a.noise, o.out);
+  return 0;
+}
 
 }  // namespace
 
@@ -28,7 +45,9 @@ CLI::Option* add_noise_option(CLI::App& command, NoiseModel& target, std::string
       ->default_str(text);
 }
 
-void add_simulate_command(CLI::App& app, SimulateArgs& a) {
+Command add_simulate_command(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  SimulateArgs& a = *args;
   pipeline::SimulateOptions& o = a.options;
   CLI::App* c = app.add_subcommand("simulate", "Write synthetic measurements of a robot with random kinematic errors");
   add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
@@ -44,15 +63,7 @@ void add_simulate_command(CLI::App& app, SimulateArgs& a) {
   c->add_option("--actual-seed", o.actual_seed, "Seed of the actual robot's kinematic errors")->capture_default_str();
   c->add_option("--out", o.out, "Measurement CSV to write")->required();
   c->add_option("--write-actual", o.write_actual, "Also write the simulated actual robot as a model file (JSON)");
-}
-
-int run_simulate(SimulateArgs& a) {
-  pipeline::SimulateOptions& o = a.options;
-  o.robot = robot_source(a.robot);
-  const pipeline::SimulationRun run = pipeline::run_simulation(o, console_log());
-  fmt::print("wrote {} poses of {} data of {} (actual seed {}, seed {}, noise {}) to {}\n", run.set.size(), a.kind,
-             run.actual.name, o.actual_seed, o.seed, a.noise, o.out);
-  return 0;
+  return {c, [args] { return run(*args); }};
 }
 
 }  // namespace poecal::cli

@@ -49,10 +49,15 @@ std::string csv(const MeasurementSet& set) {
   return out.str();
 }
 
-constexpr std::string_view kHeader4 = "q1,q2,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3y,p3z,p4x,p4y,p4z\n";
+// Built by append: GCC 12 warns falsely (-Warray-bounds) on string + literal here.
+std::string with_header4(std::string_view rows) {
+  std::string text = "q1,q2,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3y,p3z,p4x,p4y,p4z\n";
+  text += rows;
+  return text;
+}
 
 TEST(PointsFile, ReadsKPointsAndTheFrameOfPoints1To3) {
-  const MeasurementSet set = parse(std::string(kHeader4) + "0.1,0.2,0,0,0,0,0.1,0,0.1,0,0,0.05,0.05,0.02\n");
+  const MeasurementSet set = parse(with_header4("0.1,0.2,0,0,0,0,0.1,0,0.1,0,0,0.05,0.05,0.02\n"));
   EXPECT_EQ(set.kind, MeasurementKind::points);
   EXPECT_EQ(kind_name(set.kind), "points");
   ASSERT_EQ(set.points_per_pose, 4u);
@@ -81,7 +86,7 @@ TEST(PointsFile, RoundTripsEveryDigit) {
 }
 
 TEST(PointsFile, RowWithAnotherKThanTheHeaderNamesFileAndLine) {
-  const std::string m = input_error_message(std::string(kHeader4) + "0.1,0.2,0,0,0,0,0.1,0,0.1,0,0\n");
+  const std::string m = input_error_message(with_header4("0.1,0.2,0,0,0,0,0.1,0,0.1,0,0\n"));
   EXPECT_THAT(m, AllOf(StartsWith("body.csv:2: "), HasSubstr("expected 14 fields"), HasSubstr("4 points"),
                        HasSubstr("got 11")));
 }
@@ -103,12 +108,12 @@ TEST(PointsFile, ColumnsOutOfOrderNameTheColumn) {
 }
 
 TEST(PointsFile, NonNumericCoordinateNamesItsColumn) {
-  const std::string m = input_error_message(std::string(kHeader4) + "0.1,0.2,0,0,0,0,0.1,0,0.1,0,0,0.05,x,0.02\n");
+  const std::string m = input_error_message(with_header4("0.1,0.2,0,0,0,0,0.1,0,0.1,0,0,0.05,x,0.02\n"));
   EXPECT_THAT(m, StartsWith("body.csv:2: column 'p4y': "));
 }
 
 TEST(PointsFile, CollinearFramePointsAreRejectedWithTheLine) {
-  const std::string m = input_error_message(std::string(kHeader4) + "0.1,0.2,0,0,0,0.1,0,0,0.2,0,0,0.05,0.05,0.02\n");
+  const std::string m = input_error_message(with_header4("0.1,0.2,0,0,0,0.1,0,0,0.2,0,0,0.05,0.05,0.02\n"));
   EXPECT_THAT(m, AllOf(StartsWith("body.csv:2: "), HasSubstr("collinear")));
 }
 
