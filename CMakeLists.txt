@@ -12,20 +12,18 @@ endif()
 option(POECAL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(POECAL_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 option(POECAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(POECAL_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; preset fuzz)" OFF)
+option(POECAL_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz too (clang, with POECAL_SANITIZE; preset asan)" OFF)
 
 add_library(poecal_warnings INTERFACE)
 target_compile_options(poecal_warnings INTERFACE -Wall -Wextra -Wpedantic)
-if(POECAL_SANITIZE)
+if(POECAL_SANITIZE OR POECAL_BUILD_FUZZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-
 if(POECAL_BUILD_FUZZERS)
   # Everything is instrumented for coverage; only the fuzz binaries link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # One build serves the sanitized tests and the fuzzers: the libraries compile once.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -21,6 +21,9 @@ add_library(poecal_render
   src/shaders.cpp
 )
 add_library(poecal::render ALIAS poecal_render)
+# Renderer::Impl holds types of the file's anonymous namespace, which GCC warns
+# about (-Wsubobject-linkage) in any file but the one compiled.
+set_source_files_properties(src/renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(poecal_render PUBLIC include PRIVATE src)
 target_include_directories(poecal_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # Built-in robots name their meshes "assets://..."; POECAL_ASSETS_DIR overrides this.

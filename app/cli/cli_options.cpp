@@ -39,4 +39,12 @@ pipeline::Log console_log() {
           [progress](int done, int total) { progress->update(done, total); }};
 }
 
+std::vector<std::pair<std::string, MeasurementKind>> kind_values(bool with_points) {
+  std::vector<std::pair<std::string, MeasurementKind>> values;
+  for (MeasurementKind kind : {MeasurementKind::pose, MeasurementKind::smr3, MeasurementKind::point})
+    values.emplace_back(kind_name(kind), kind);
+  if (with_points) values.emplace_back(kind_name(MeasurementKind::points), MeasurementKind::points);
+  return values;
+}
+
 }  // namespace poecal::cli

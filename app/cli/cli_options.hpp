@@ -3,6 +3,7 @@
 // robot options, and the console the workflow's messages go to.
 #pragma once
 
+#include "poecal/core/measurement.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 
@@ -13,6 +14,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace poecal::cli {
 
@@ -61,6 +63,10 @@ CLI::Option* add_named_option(CLI::App& command, const std::string& name, T& tar
           help)
       ->check(CLI::IsMember(names));
 }
+
+/// --kind's values, named as core's kind_name() spells them: pose, smr3,
+/// point and, if `with_points`, points.
+std::vector<std::pair<std::string, MeasurementKind>> kind_values(bool with_points);
 
 /// --robot and the URDF chain options, as given; robot_source() reads them.
 struct RobotArgs {

@@ -19,10 +19,6 @@ struct CompareArgs {
   bool no_report = false;
 };
 
-const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
-                                                                  {"smr3", MeasurementKind::smr3},
-                                                                  {"point", MeasurementKind::point}};
-
 int run(CompareArgs& a) {
   pipeline::CompareOptions& o = a.options;
   o.robot = robot_source(a.robot);
@@ -49,7 +45,8 @@ Command add_compare_command(CLI::App& app) {
                  "its own actual robot and noise); write compare.json, compare.pdf and figures/*.png");
   add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")
       ->capture_default_str();
-  add_named_option(*c, "--kind", s.kind, kKinds, "Calibration data: pose, smr3 or point")->default_str("pose");
+  add_named_option(*c, "--kind", s.kind, kind_values(false), "Calibration data: pose, smr3 or point")
+      ->default_str("pose");
   add_noise_option(*c, s.noise, a.noise);
   c->add_option("--poses", s.calibration_poses, "Calibration poses per trial")
       ->check(CLI::Range(1, StudySettings::kMaxPoses))

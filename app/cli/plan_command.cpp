@@ -17,9 +17,6 @@ struct PlanArgs {
   std::string kind = "pose", criterion = "o1";  // as given, for the summary line
 };
 
-const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
-                                                                  {"smr3", MeasurementKind::smr3},
-                                                                  {"point", MeasurementKind::point}};
 const std::vector<std::pair<std::string, PlanCriterion>> kCriteria{{"o1", PlanCriterion::o1},
                                                                    {"d", PlanCriterion::d},
                                                                    {"o5", PlanCriterion::o5}};
@@ -59,7 +56,7 @@ Command add_plan_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--candidates-file", o.candidates_file, "Candidates from a CSV q1..qn instead");
   c->add_option("--select", o.select, "Configurations to select")->check(CLI::Range(1, 1000000))->capture_default_str();
-  add_named_option(*c, "--kind", o.plan.kind, kKinds, "Measurements planned: pose, smr3 or point", &a.kind)
+  add_named_option(*c, "--kind", o.plan.kind, kind_values(false), "Measurements planned: pose, smr3 or point", &a.kind)
       ->default_str(a.kind);
   add_named_option(*c, "--criterion", o.plan.criterion, kCriteria,
                    "o1 (Borm and Menq), d (log det J^T J) or o5 (noise amplification)", &a.criterion)

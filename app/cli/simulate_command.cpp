@@ -17,11 +17,6 @@ struct SimulateArgs {
   std::string kind = "pose", noise = "none";  // as given, for the summary line
 };
 
-const std::vector<std::pair<std::string, MeasurementKind>> kKinds{{"pose", MeasurementKind::pose},
-                                                                  {"smr3", MeasurementKind::smr3},
-                                                                  {"point", MeasurementKind::point},
-                                                                  {"points", MeasurementKind::points}};
-
 int run(SimulateArgs& a) {
   pipeline::SimulateOptions& o = a.options;
   o.robot = robot_source(a.robot);
@@ -51,8 +46,8 @@ Command add_simulate_command(CLI::App& app) {
   pipeline::SimulateOptions& o = a.options;
   CLI::App* c = app.add_subcommand("simulate", "Write synthetic measurements of a robot with random kinematic errors");
   add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")->required();
-  add_named_option(*c, "--kind", o.kind, kKinds, "pose, smr3, point or points (a rigid body of --points markers)",
-                   &a.kind)
+  add_named_option(*c, "--kind", o.kind, kind_values(true),
+                   "pose, smr3, point or points (a rigid body of --points markers)", &a.kind)
       ->default_str(a.kind);
   c->add_option("--points", o.points, "k, the points of the rigid body of --kind points (simulated_body_layout)")
       ->check(CLI::Range(3, 80))

@@ -16,7 +16,7 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kPanelHeight = 265;
+constexpr double kComparePanelHeight = 265;
 constexpr double kBoxWidth = 0.55;
 
 using SpreadOf = std::function<std::optional<SpreadData>(const MethodData&)>;
@@ -168,7 +168,7 @@ std::optional<SpreadData> scaled_spread(const std::optional<SpreadData>& s, doub
 }  // namespace
 
 Figure compare_convergence_figure(const CompareData& c) {
-  Figure f{"convergence", "Convergence", "", 2 * kPanelHeight + 10, {}, !c.methods.empty()};
+  Figure f{"convergence", "Convergence", "", 2 * kComparePanelHeight + 10, {}, !c.methods.empty()};
   f.caption =
       fmt::format("RMS of the calibration set's errors after each update of the parameters: median over the "
                   "{} trials (line) and quartiles (band), up to the largest upper quartile of the iteration counts; "
@@ -176,7 +176,8 @@ Figure compare_convergence_figure(const CompareData& c) {
                   "a line (\"tim = cm2\"). Iteration 0 is the nominal model (the paper's Fig. 8).",
                   c.trials);
   f.draw = [&c](Canvas& canvas) {
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    const Rect top = panel_rect(0, kComparePanelHeight),
+               bottom = panel_rect(kComparePanelHeight + 10, kComparePanelHeight);
     if (c.methods.empty()) return draw_note(canvas, plot_area(top), "No method was run.");
     draw_convergence_panel(canvas, top, c, false, "(a) Position", "position RMS (mm)");
     if (c.has_orientation())
@@ -187,14 +188,15 @@ Figure compare_convergence_figure(const CompareData& c) {
 }
 
 Figure compare_errors_figure(const CompareData& c) {
-  Figure f{"verification", "Verification errors", "", 2 * kPanelHeight + 10, {}, !c.methods.empty()};
+  Figure f{"verification", "Verification errors", "", 2 * kComparePanelHeight + 10, {}, !c.methods.empty()};
   f.caption = fmt::format(
       "RMS error over the {} noise-free verification poses of each trial, after calibration with each method and "
       "with the nominal model: box from the lower to the upper quartile over the {} trials, bar at the median, "
       "whiskers to the extremes (the paper's Figs. 9-10). Dashed: the median statistical floor.",
       c.verification_poses, c.trials);
   f.draw = [&c](Canvas& canvas) {
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    const Rect top = panel_rect(0, kComparePanelHeight),
+               bottom = panel_rect(kComparePanelHeight + 10, kComparePanelHeight);
     BoxPanel p = method_boxes(
         c, [](const MethodData& m) { return scaled_spread(m.position_rms, kToMilli); },
         scaled_spread(c.before_position, kToMilli));
@@ -215,12 +217,13 @@ Figure compare_errors_figure(const CompareData& c) {
 
 Figure compare_floor_figure(const CompareData& c) {
   const bool any = std::any_of(c.methods.begin(), c.methods.end(), [](const MethodData& m) { return m.floor_ratio; });
-  Figure f{"floor_ratio", "Distance from the statistical floor", "", 2 * kPanelHeight + 10, {}, any};
+  Figure f{"floor_ratio", "Distance from the statistical floor", "", 2 * kComparePanelHeight + 10, {}, any};
   f.caption = "Each trial's verification RMS divided by that trial's statistical floor (the Cramer-Rao bound of "
               "METHOD.md carried to the verification poses, at ML's solution): 1 is the best any unbiased method "
               "can do with the data.";
   f.draw = [&c, any](Canvas& canvas) {
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    const Rect top = panel_rect(0, kComparePanelHeight),
+               bottom = panel_rect(kComparePanelHeight + 10, kComparePanelHeight);
     if (!any)
       return draw_note(canvas, plot_area(top),
                        "No floor: the noise is zero, or (pose frames built from SMR points) not independent per "
@@ -242,13 +245,14 @@ Figure compare_floor_figure(const CompareData& c) {
 }
 
 Figure compare_cost_figure(const CompareData& c) {
-  Figure f{"cost", "Iterations and run time", "", 2 * kPanelHeight + 10, {}, !c.methods.empty()};
+  Figure f{"cost", "Iterations and run time", "", 2 * kComparePanelHeight + 10, {}, !c.methods.empty()};
   f.caption = fmt::format("Updates of the parameters until the stopping rule held, and the wall time of one "
                           "calibration (identification and evaluation; {} threads shared the trials), over the trials. "
                           "Run times come from run_log.json and differ from run to run.",
                           c.threads);
   f.draw = [&c](Canvas& canvas) {
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    const Rect top = panel_rect(0, kComparePanelHeight),
+               bottom = panel_rect(kComparePanelHeight + 10, kComparePanelHeight);
     BoxPanel p = method_boxes(
         c, [](const MethodData& m) { return m.iterations; }, std::nullopt);
     p.from_zero = true;

@@ -8,7 +8,7 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kPanelHeight = 260;
+constexpr double kConvergencePanelHeight = 260;
 
 void draw_rms_panel(Canvas& canvas, const Rect& panel, const std::string& title, const std::string& axis_title,
                     const std::vector<double>& x, const std::vector<double>& y) {
@@ -25,7 +25,7 @@ void draw_rms_panel(Canvas& canvas, const Rect& panel, const std::string& title,
 }  // namespace
 
 Figure convergence_figure(const ResultRecord& r) {
-  Figure f{"convergence", "Convergence", "", 2 * kPanelHeight + 10, {}, !r.iterations.empty()};
+  Figure f{"convergence", "Convergence", "", 2 * kConvergencePanelHeight + 10, {}, !r.iterations.empty()};
   f.caption = "RMS of the calibration set's position and orientation errors after each update of the minimal "
               "parameters; iteration 0 is the nominal model.";
   f.draw = [&r](Canvas& canvas) {
@@ -35,7 +35,8 @@ Figure convergence_figure(const ResultRecord& r) {
       position.push_back(it.position_rms_m * kToMilli);
       if (it.orientation_rms_rad) orientation.push_back(*it.orientation_rms_rad * kToMilli);
     }
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    const Rect top = panel_rect(0, kConvergencePanelHeight),
+               bottom = panel_rect(kConvergencePanelHeight + 10, kConvergencePanelHeight);
     if (x.empty()) {
       draw_note(canvas, plot_area(top), "No iterations were recorded.");
       return;

@@ -8,7 +8,7 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kPanelHeight = 270;
+constexpr double kDistributionPanelHeight = 270;
 
 using Member = std::vector<double> PoseErrors::*;
 
@@ -43,11 +43,12 @@ void draw_cdf_panel(Canvas& canvas, const Rect& panel, const ResultRecord& r, Me
 }  // namespace
 
 Figure distributions_figure(const ResultRecord& r) {
-  Figure f{"distributions", "Error distributions", "", 2 * kPanelHeight + 10, {}, true};
+  Figure f{"distributions", "Error distributions", "", 2 * kDistributionPanelHeight + 10, {}, true};
   f.caption = "Empirical cumulative distribution of the pose errors before and after calibration: the fraction of "
               "poses whose error is at most the value on the horizontal axis.";
   f.draw = [&r](Canvas& canvas) {
-    const Rect top = panel_rect(0, kPanelHeight), bottom = panel_rect(kPanelHeight + 10, kPanelHeight);
+    const Rect top = panel_rect(0, kDistributionPanelHeight),
+               bottom = panel_rect(kDistributionPanelHeight + 10, kDistributionPanelHeight);
     draw_cdf_panel(canvas, top, r, &PoseErrors::position_m, "(a) Position", "position error (mm)");
     if (r.calibration.has_orientation() && !r.calibration.per_pose_before.orientation_rad.empty())
       draw_cdf_panel(canvas, bottom, r, &PoseErrors::orientation_rad, "(b) Orientation", "orientation error (mrad)");

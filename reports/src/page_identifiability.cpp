@@ -13,7 +13,7 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kPanelHeight = 300;
+constexpr double kSpectrumPanelHeight = 300;
 
 void draw_singular_values(Canvas& canvas, const Rect& panel, const Identifiability& id) {
   draw_panel_title(canvas, panel, "(a) Singular values");
@@ -72,18 +72,18 @@ std::string observability_text(const ColumnScaled& c) {
 
 Figure identifiability_figure(const ResultRecord& r) {
   const Identifiability& id = r.identifiability;
-  Figure f{"identifiability", "Identifiability", "", kPanelHeight + 320, {}, !id.singular_values.empty()};
+  Figure f{"identifiability", "Identifiability", "", kSpectrumPanelHeight + 320, {}, !id.singular_values.empty()};
   f.caption = "Singular values of the identification Jacobian at the solution, largest first. A large ratio of the "
               "largest to the smallest (the condition number) means some parameters are poorly determined by the "
               "poses; values beyond the rank correspond to combinations the data does not determine.";
   f.draw = [&id](Canvas& canvas) {
-    const Rect panel = panel_rect(0, kPanelHeight);
+    const Rect panel = panel_rect(0, kSpectrumPanelHeight);
     if (id.singular_values.empty()) {
       draw_note(canvas, plot_area(panel), "result.json holds no singular values.");
       return;
     }
     draw_singular_values(canvas, panel, id);
-    double y = kPanelHeight + 14;
+    double y = kSpectrumPanelHeight + 14;
     const std::string summary =
         fmt::format("Rank {} of {} parameters; condition number {}.", id.rank, id.singular_values.size(),
                     id.condition_number ? format_general(*id.condition_number) : "infinite (the Jacobian is singular)");

@@ -15,7 +15,7 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kPanelHeight = 165;
+constexpr double kParameterPanelHeight = 165;
 
 /// One parameter as the chart shows it. a, b (axis direction) and phi (tool
 /// rotation) are angles; c, d (axis point) and t (tool offset) are lengths.
@@ -118,18 +118,18 @@ Table axes_table(const ResultRecord& r) {
 }  // namespace
 
 Figure parameters_figure(const ResultRecord& r) {
-  Figure f{"parameters", "Identified parameters", "", 2 * kPanelHeight + 10 + 250, {}, true};
+  Figure f{"parameters", "Identified parameters", "", 2 * kParameterPanelHeight + 10 + 250, {}, true};
   f.caption = "Top: the minimal parameters eta (METHOD.md): per joint the axis direction (a, b) and the point where "
               "the axis crosses the auxiliary x-y plane (c, d); for the tool a rotation (\u03c6) and an offset (t). "
               "Grey: not identified (kept nominal). Bottom: each joint axis in {S}, nominal and calibrated, with the "
               "angle between them and the distance from the nominal axis point to the calibrated axis.";
   f.draw = [&r](Canvas& canvas) {
     const SplitParameters split = split_parameters(r.parameters);
-    draw_parameter_panel(canvas, panel_rect(0, kPanelHeight), "(a) Direction and rotation parameters", "value (mrad)",
-                         split.angles);
-    draw_parameter_panel(canvas, panel_rect(kPanelHeight + 10, kPanelHeight), "(b) Position parameters", "value (mm)",
-                         split.lengths);
-    const double y = 2 * kPanelHeight + 24;
+    draw_parameter_panel(canvas, panel_rect(0, kParameterPanelHeight), "(a) Direction and rotation parameters",
+                         "value (mrad)", split.angles);
+    draw_parameter_panel(canvas, panel_rect(kParameterPanelHeight + 10, kParameterPanelHeight),
+                         "(b) Position parameters", "value (mm)", split.lengths);
+    const double y = 2 * kParameterPanelHeight + 24;
     canvas.text({0, y}, "(c) Joint axes in {S}", {.size = theme::kPanelTitleFont, .bold = true});
     if (r.axes.empty()) draw_note(canvas, {0, y + 18, theme::kFigureWidth, 80}, "result.json holds no joint axes.");
     else draw_table(canvas, {0, y + 18}, axes_table(r));

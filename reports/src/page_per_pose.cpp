@@ -10,7 +10,7 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr double kPanelHeight = 270;
+constexpr double kPerPosePanelHeight = 270;
 /// With a rigidity panel (smr3 and points data) the three share the height.
 constexpr double kRigidPanelHeight = 176;
 
@@ -90,14 +90,15 @@ std::string bad_pose_text(const SetResult& set) {
 Figure per_pose_figure(const ResultRecord& r, bool verification) {
   const SetResult* set = verification ? (r.verification ? &*r.verification : nullptr) : &r.calibration;
   const std::string which = verification ? "verification" : "calibration";
-  Figure f{"per_pose_" + which, "Per-pose errors, " + which + " set", "", 2 * kPanelHeight + 10, {}, set != nullptr};
+  Figure f{"per_pose_" + which, "Per-pose errors, " + which + " set", "", 2 * kPerPosePanelHeight + 10, {},
+           set != nullptr};
   f.caption = fmt::format("Error of each pose of the {} set before (nominal model) and after calibration; dashed "
                           "lines: the RMS over the set.{}",
                           which, verification ? " These poses were not used to identify the parameters." : "");
   const bool rigid = set != nullptr && !set->rigidity_m().empty();
   if (rigid) f.caption += bad_pose_text(*set);
   f.draw = [set, rigid](Canvas& canvas) {
-    const double h = rigid ? kRigidPanelHeight : kPanelHeight;
+    const double h = rigid ? kRigidPanelHeight : kPerPosePanelHeight;
     const Rect top = panel_rect(0, h), bottom = panel_rect(h + 10, h);
     if (rigid) draw_rigidity_panel(canvas, panel_rect(2 * h + 20, h), *set);
     if (set == nullptr) {

@@ -9,8 +9,6 @@
 namespace poecal::architecture {
 namespace {
 
-bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
 std::size_t skip_spaces(std::string_view s, std::size_t i) {
   while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
   return i;

@@ -6,9 +6,10 @@
 #include <regex>
 
 namespace poecal::architecture {
-namespace {
 
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+namespace {
 
 // Blanks text[from, to) in `out`, newlines kept.
 void blank(std::string& out, std::size_t from, std::size_t to) {

@@ -14,6 +14,9 @@ namespace poecal::architecture {
 // number of the result is the original's.
 std::string mask_code(std::string_view text);
 
+/// A letter, digit or underscore: part of a C++ name.
+bool is_word_char(char c);
+
 // mask_code's result with the preprocessor directives blanked as well
 // (continuation lines too): a #define's braces are not code's.
 std::string mask_code_and_directives(std::string_view text);

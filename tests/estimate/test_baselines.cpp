@@ -28,7 +28,7 @@ using test::Scenario;
 using test::simulate;
 using ::testing::HasSubstr;
 
-constexpr double kNoiseFreeError = 1e-9;
+using test::kNoiseFreeError;
 
 const Method kBaselines[] = {Method::cm2, Method::cm3, Method::cm4, Method::dh};
 

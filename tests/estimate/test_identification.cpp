@@ -24,8 +24,7 @@ using test::Scenario;
 using test::simulate;
 using ::testing::HasSubstr;
 
-/// Noise-free data must calibrate to this (the bar: 1e-9 m and rad).
-constexpr double kNoiseFreeError = 1e-9;
+using test::kNoiseFreeError;
 
 class NoiseFree : public ::testing::TestWithParam<NoiseFreeCase> {};
 

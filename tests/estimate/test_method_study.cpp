@@ -26,7 +26,7 @@ std::string study_json(const MethodStudy& study) { return record::to_json(pipeli
 using test::builtin;
 using ::testing::HasSubstr;
 
-constexpr double kNoiseFreeError = 1e-9;
+using test::kNoiseFreeError;
 
 StudySettings small_study() {
   StudySettings s;

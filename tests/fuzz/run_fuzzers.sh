@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of the `fuzz` preset for SECONDS each (default 30)
+# Runs every libFuzzer target of the `asan` preset for SECONDS each (default 30)
 # on a copy of its seed corpus; fails on the first crash, leak, timeout or
 # invariant violation and prints the input libFuzzer saved.
-#   cmake --preset fuzz && cmake --build --preset fuzz
+#   cmake --workflow --preset asan          # builds the fuzzers beside the tests
 #   tests/fuzz/run_fuzzers.sh 30            # CI (.ci/run)
 #   tests/fuzz/run_fuzzers.sh 3600 fuzz_model_json   # one target, longer
 # A crash input belongs in tests/fuzz/regressions/TARGET/ once fixed: the
 # fuzz_replay_TARGET ctest cases replay it in every build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-bin=${POECAL_FUZZ_BIN:-$here/../../build/fuzz/tests/fuzz}
+bin=${POECAL_FUZZ_BIN:-$here/../../build/asan/tests/fuzz}
 seconds=${1:-30}
 shift || true
 targets=("$@")
@@ -19,7 +19,7 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for t in "${targets[@]}"; do
-  [[ -x $bin/$t ]] || { echo "run_fuzzers: $bin/$t is not built (cmake --build --preset fuzz)" >&2; exit 1; }
+  [[ -x $bin/$t ]] || { echo "run_fuzzers: $bin/$t is not built (cmake --build --preset asan)" >&2; exit 1; }
   mkdir -p "$work/$t"
   # New inputs go into the copy (the first folder); the repository's seeds stay as they are.
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

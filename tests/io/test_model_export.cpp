@@ -19,7 +19,7 @@ using test::builtin;
 
 /// The round-trip bar for calibrated.json and POE; DH tables of exact
 /// (non-parallel) geometry are built through a few more products.
-constexpr double kRoundTrip = 1e-12;
+constexpr double kExportRoundTrip = 1e-12;
 constexpr double kDhExact = 1e-11;
 
 /// A calibrated model as calibrate writes it: the minimal model's actual robot.
@@ -37,8 +37,8 @@ TEST(CalibratedJson, RoundTripsTheCalibratedPoses) {
   for (const std::string robot : {"ur5", "kr500", "scara"}) {
     const Model calibrated = calibrated_model(robot, 1);
     const ExportResidual r = compare_models(calibrated, load_back(model_to_json(calibrated)), 500, 2);
-    EXPECT_LT(r.position, kRoundTrip) << robot;
-    EXPECT_LT(r.orientation, kRoundTrip) << robot;
+    EXPECT_LT(r.position, kExportRoundTrip) << robot;
+    EXPECT_LT(r.orientation, kExportRoundTrip) << robot;
   }
 }
 
@@ -47,8 +47,8 @@ TEST(Export, PoeRoundTrips) {
   const ModelExport e = export_model(calibrated, ExportFormat::poe);
   EXPECT_NE(e.text.find("\"convention\": \"poe\""), std::string::npos);
   const ExportResidual r = compare_models(calibrated, load_back(e.text), 500, 4);
-  EXPECT_LT(r.position, kRoundTrip);
-  EXPECT_LT(r.orientation, kRoundTrip);
+  EXPECT_LT(r.position, kExportRoundTrip);
+  EXPECT_LT(r.orientation, kExportRoundTrip);
 }
 
 using DhCase = std::tuple<std::string, ExportFormat>;

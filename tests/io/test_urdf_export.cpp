@@ -21,7 +21,7 @@ namespace poecal {
 namespace {
 
 /// The brief's bar for a round trip of the kinematics.
-constexpr double kRoundTrip = 1e-9;
+constexpr double kUrdfRoundTrip = 1e-9;
 
 /// `packages`: where the package:// meshes of a model from a URDF are. The
 /// export names other meshes by absolute path, outside the URDF's folder:
@@ -44,7 +44,7 @@ void expect_same_robot(const Model& a, const Model& b) {
   Random rng(8);
   for (int trial = 0; trial < 100; ++trial) {
     const Eigen::VectorXd q = test::random_joint_vector(a, rng);
-    EXPECT_LT(test::pose_distance(forward_kinematics(a, q), forward_kinematics(b, q)), kRoundTrip);
+    EXPECT_LT(test::pose_distance(forward_kinematics(a, q), forward_kinematics(b, q)), kUrdfRoundTrip);
   }
 }
 
@@ -77,7 +77,7 @@ TEST(UrdfExport, VisualsStayOnTheirLinks) {
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(b.visuals[k].link, m.visuals[k].link);
     EXPECT_EQ(b.visuals[k].mesh, mesh);
-    EXPECT_LT(test::pose_distance(b.visuals[k].origin, m.visuals[k].origin), kRoundTrip);
+    EXPECT_LT(test::pose_distance(b.visuals[k].origin, m.visuals[k].origin), kUrdfRoundTrip);
     EXPECT_EQ(b.visuals[k].scale, m.visuals[k].scale);
   }
   ASSERT_TRUE(b.visuals[0].color);
@@ -160,7 +160,7 @@ TEST(UrdfExport, CalibratedModelKeepsTheUrdfsNamesFramesAndMeshes) {
     ASSERT_NE(b, back.visuals.end()) << v.uri;
     EXPECT_EQ(b->link, v.link);
     EXPECT_EQ(b->scale, v.scale);
-    EXPECT_LT(test::pose_distance(b->origin, v.origin), kRoundTrip);
+    EXPECT_LT(test::pose_distance(b->origin, v.origin), kUrdfRoundTrip);
   }
   // The link frames stay the URDF's, moved only onto the calibrated axes:
   // within the calibration's few centimetres of the nominal ones.

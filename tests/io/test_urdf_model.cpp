@@ -83,7 +83,7 @@ SE3 arm_by_hand(const Eigen::Vector3d& q) {
          rpy_pose(0, 0, 0.25, -0.4, 0.5, 0.6) * rot(Vec3(0, 0, -1), q[2]) * rpy_pose(0.01, 0.02, 0.1, 0, 0, 3.14159);
 }
 
-UrdfModel parse(const std::string& xml, const UrdfOptions& options = {}) {
+UrdfModel parse_xml(const std::string& xml, const UrdfOptions& options = {}) {
   return parse_urdf(xml, "arm.urdf", options);
 }
 
@@ -96,7 +96,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 TEST(UrdfModel, ChainEqualsTheUrdfTransformsLinkByLink) {
-  const Model m = parse(kArm, {"", "tool", {}}).model;
+  const Model m = parse_xml(kArm, {"", "tool", {}}).model;
   ASSERT_EQ(m.dof(), 3);
   EXPECT_EQ(m.name, "arm");
   EXPECT_EQ(m.joints[0].type, JointType::revolute);
@@ -110,7 +110,7 @@ TEST(UrdfModel, ChainEqualsTheUrdfTransformsLinkByLink) {
 }
 
 TEST(UrdfModel, KeepsJointLimits) {
-  const Model m = parse(kArm, {"", "tool", {}}).model;
+  const Model m = parse_xml(kArm, {"", "tool", {}}).model;
   EXPECT_EQ(m.joints[0].limits.lower, -1.5);
   EXPECT_EQ(m.joints[0].limits.upper, 2.5);
   EXPECT_EQ(m.joints[1].limits.lower, 0.0);
@@ -122,48 +122,48 @@ TEST(UrdfModel, KeepsJointLimits) {
 
 TEST(UrdfModel, BaseLinkBelowTheTopThroughFixedJoints) {
   // {S} = base: the chain is mount^-1 * (world -> tool).
-  const Model m = parse(kArm, {"base", "tool", {}}).model;
+  const Model m = parse_xml(kArm, {"base", "tool", {}}).model;
   const SE3 mount = rpy_pose(0.1, -0.2, 0.3, 0.1, 0.2, 0.3);
   const Eigen::Vector3d q(0.7, 0.12, -2.0);
   EXPECT_LT(pose_distance(forward_kinematics(m, q), mount.inverse() * arm_by_hand(q)), kChainTolerance);
   // and a base below a fixed joint of the same branch: l1b under l1 is the same frame chain minus j1
-  const Model from_l1b = parse(kArm, {"l1b", "tool", {}}).model;
+  const Model from_l1b = parse_xml(kArm, {"l1b", "tool", {}}).model;
   EXPECT_EQ(from_l1b.dof(), 2);
 }
 
 TEST(UrdfModel, DefaultTipIsTheEndOfTheLongestChain) {
-  const Model m = parse(kArm).model;  // tool: 3 movable joints; head_tip: 1
+  const Model m = parse_xml(kArm).model;  // tool: 3 movable joints; head_tip: 1
   EXPECT_EQ(m.dof(), 3);
   EXPECT_LT(pose_distance(m.home, arm_by_hand(Eigen::Vector3d::Zero())), kChainTolerance);
 }
 
 TEST(UrdfModel, Defects) {
-  EXPECT_THAT(input_error([] { parse("<robot name='x'><link name='a'/>"); }),
+  EXPECT_THAT(input_error([] { parse_xml("<robot name='x'><link name='a'/>"); }),
               HasSubstr("arm.urdf: cannot read the URDF"));
-  EXPECT_THAT(input_error([] { parse(replaced(kArm, "<parent link=\"l1\"/>", "<parent link=\"nowhere\"/>")); }),
+  EXPECT_THAT(input_error([] { parse_xml(replaced(kArm, "<parent link=\"l1\"/>", "<parent link=\"nowhere\"/>")); }),
               HasSubstr("arm.urdf: cannot read the URDF"));
   EXPECT_THAT(input_error([] {
-                parse(kArm, {"", "nolink", {}});
+                parse_xml(kArm, {"", "nolink", {}});
               }),
               HasSubstr("arm.urdf: --tip-link 'nolink': no such link; the links are base, head, head_tip, l1"));
-  EXPECT_THAT(input_error([] { parse(kArm, {"bad", "tool", {}}); }), HasSubstr("--base-link 'bad': no such link"));
+  EXPECT_THAT(input_error([] { parse_xml(kArm, {"bad", "tool", {}}); }), HasSubstr("--base-link 'bad': no such link"));
   EXPECT_THAT(input_error([] {
-                parse(kArm, {"head", "tool", {}});
+                parse_xml(kArm, {"head", "tool", {}});
               }),
               HasSubstr("arm.urdf: links 'head' and 'tool' are on different branches: the way between them goes up "
                         "through the revolute joint 'neck'"));
   EXPECT_THAT(input_error([] {
-                parse(kArm, {"l3", "tool", {}});
+                parse_xml(kArm, {"l3", "tool", {}});
               }),
               HasSubstr("no revolute, continuous or prismatic joint between links 'l3' and 'tool'"));
   EXPECT_THAT(
-      input_error([] { parse(replaced(kArm, "type=\"prismatic\"", "type=\"floating\"")); }),
+      input_error([] { parse_xml(replaced(kArm, "type=\"prismatic\"", "type=\"floating\"")); }),
       HasSubstr("arm.urdf: joint 'j2' is floating: the chain may hold revolute, continuous, prismatic and fixed "
                 "joints only"));
-  EXPECT_THAT(input_error([] { parse(replaced(kArm, "type=\"prismatic\"", "type=\"planar\"")); }),
+  EXPECT_THAT(input_error([] { parse_xml(replaced(kArm, "type=\"prismatic\"", "type=\"planar\"")); }),
               HasSubstr("joint 'j2' is planar"));
   EXPECT_THAT(input_error([] {
-                parse(replaced(kArm, "<axis xyz=\"0 0 -1\"/>", "<axis xyz=\"0 0 -1\"/><mimic joint=\"j1\"/>"));
+                parse_xml(replaced(kArm, "<axis xyz=\"0 0 -1\"/>", "<axis xyz=\"0 0 -1\"/><mimic joint=\"j1\"/>"));
               }),
               HasSubstr("arm.urdf: joint 'j3' mimics joint 'j1': mimic joints in the chain are not supported"));
   EXPECT_THAT(input_error([] { load_urdf("/nonexistent/robot.urdf", {}); }),
@@ -174,7 +174,7 @@ TEST(UrdfModel, Defects) {
 
 TEST(UrdfModel, MimicJointOffTheChainIsFine) {
   const std::string xml = replaced(kArm, "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><mimic joint=\"j1\"/>");
-  EXPECT_EQ(parse(xml, {"", "tool", {}}).model.dof(), 3);
+  EXPECT_EQ(parse_xml(xml, {"", "tool", {}}).model.dof(), 3);
 }
 
 TEST(UrdfModel, SplitsThePackagePath) {

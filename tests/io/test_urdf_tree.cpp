@@ -51,9 +51,7 @@ std::string chain(int n, const std::string& type) {
   return robot(l, j);
 }
 
-std::string input_error(const std::function<void()>& f) { return test::input_error_message(f); }
-
-UrdfModel parse(const std::string& xml, const std::string& base = "", const std::string& tip = "") {
+UrdfModel parse_tree(const std::string& xml, const std::string& base = "", const std::string& tip = "") {
   return parse_urdf(xml, "t.urdf", {base, tip, {}});
 }
 
@@ -63,15 +61,17 @@ TEST(UrdfTree, LoopApartFromTheRootIsAnError) {
                                 joint("ja", "revolute", "r", "a") + joint("jb", "revolute", "c", "b") +
                                     joint("jc", "revolute", "b", "c") + joint("jd", "revolute", "c", "d"));
   const std::string expected = "t.urdf: the joints form a loop through link 'c'";
-  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr(expected));
-  EXPECT_THAT(input_error([&] { parse(xml, "", "c"); }), HasSubstr(expected));  // was an endless walk up from c
+  EXPECT_THAT(test::input_error_message([&] { parse_tree(xml); }), HasSubstr(expected));
+  EXPECT_THAT(test::input_error_message([&] { parse_tree(xml, "", "c"); }),
+              HasSubstr(expected));  // was an endless walk up from c
 }
 
 TEST(UrdfTree, LoopWithoutARootIsAnError) {
   // a link its own parent and two roots (r, x): urdfdom fails and leaked what it had linked (ASan build)
   const std::string xml =
       robot(links({"r", "a", "b", "x"}), joint("ja", "revolute", "r", "a") + joint("jb", "fixed", "b", "b"));
-  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: the joints form a loop through link 'b'"));
+  EXPECT_THAT(test::input_error_message([&] { parse_tree(xml); }),
+              HasSubstr("t.urdf: the joints form a loop through link 'b'"));
 }
 
 TEST(UrdfTree, LinkUnderTwoJointsIsAnError) {
@@ -79,12 +79,13 @@ TEST(UrdfTree, LinkUnderTwoJointsIsAnError) {
   const std::string xml =
       robot(links({"r", "a", "b"}),
             joint("ja", "revolute", "r", "a") + joint("jb", "revolute", "r", "b") + joint("jc", "revolute", "b", "a"));
-  EXPECT_THAT(input_error([&] { parse(xml); }), HasSubstr("t.urdf: link 'a' is the child of more than one joint"));
+  EXPECT_THAT(test::input_error_message([&] { parse_tree(xml); }),
+              HasSubstr("t.urdf: link 'a' is the child of more than one joint"));
 }
 
 TEST(UrdfTree, MovableJointsAreBounded) {
-  EXPECT_EQ(parse(chain(kMaxUrdfChainJoints, "revolute")).model.dof(), kMaxUrdfChainJoints);
-  EXPECT_THAT(input_error([] { parse(chain(kMaxUrdfChainJoints + 1, "revolute")); }),
+  EXPECT_EQ(parse_tree(chain(kMaxUrdfChainJoints, "revolute")).model.dof(), kMaxUrdfChainJoints);
+  EXPECT_THAT(test::input_error_message([] { parse_tree(chain(kMaxUrdfChainJoints + 1, "revolute")); }),
               HasSubstr(fmt::format("t.urdf: more than {} movable joints between links 'base' and 'l{}'",
                                     kMaxUrdfChainJoints, kMaxUrdfChainJoints + 1)));
 }
@@ -95,7 +96,7 @@ TEST(UrdfTree, LongFixedChainsAreReadWhole) {
   constexpr int kLinks = 5000;
   std::string xml = chain(kLinks, "fixed");
   xml.replace(xml.find("type=\"fixed\""), 12, "type=\"revolute\"");
-  const UrdfModel m = parse(xml);
+  const UrdfModel m = parse_tree(xml);
   EXPECT_EQ(m.model.dof(), 1);
   // 5000 roundings of a sum below 500 (ulp 5.7e-14): 3e-10 at most
   EXPECT_NEAR(m.model.home.p.z(), kLinks * 0.1, 1e-9);
@@ -105,21 +106,21 @@ TEST(UrdfTree, NonFiniteChainsAreErrors) {
   const std::string big_origin =
       robot(links({"a", "b", "c"}), joint("j1", "revolute", "a", "b", R"(<origin xyz="1e308 0 0"/>)") +
                                         joint("j2", "fixed", "b", "c", R"(<origin xyz="1e308 0 0"/>)"));
-  EXPECT_THAT(input_error([&] { parse(big_origin); }),
+  EXPECT_THAT(test::input_error_message([&] { parse_tree(big_origin); }),
               HasSubstr("t.urdf: joint 'j2': origin too large: the chain's frame is not finite"));
   // an axis (1, -1, 0) / sqrt(2) through a point 1.5e308 (1, 1, 1) away: -w x p overflows
   const std::string far_axis =
       robot(links({"a", "b", "c"}), joint("j0", "fixed", "a", "b", R"(<origin xyz="1.5e308 1.5e308 1.5e308"/>)") +
                                         R"(<joint name="j1" type="continuous"><parent link="b"/><child link="c"/>)"
                                         R"(<axis xyz="1 -1 0"/></joint>)");
-  EXPECT_THAT(input_error([&] { parse(far_axis); }),
+  EXPECT_THAT(test::input_error_message([&] { parse_tree(far_axis); }),
               HasSubstr("joint 'j1': origin too large: its screw axis is not finite"));
 }
 
 TEST(UrdfTree, HugeAxesAreNormalizedWithoutOverflow) {
   const std::string xml = robot(links({"a", "b"}), R"(<joint name="j1" type="continuous"><parent link="a"/>)"
                                                    R"(<child link="b"/><axis xyz="1e200 -1e200 0"/></joint>)");
-  const Model m = parse(xml).model;
+  const Model m = parse_tree(xml).model;
   EXPECT_LT((m.joints[0].twist.head<3>() - Vec3(1, -1, 0) / std::sqrt(2.0)).norm(), 1e-15);
 }
 
@@ -142,7 +143,7 @@ TEST(UrdfTree, NonFiniteVisualIsAWarning) {
 
 TEST(UrdfTree, NoSuchLinkListsTwentyNames) {
   EXPECT_THAT(
-      input_error([] { parse(chain(30, "revolute"), "", "hand"); }),
+      test::input_error_message([] { parse_tree(chain(30, "revolute"), "", "hand"); }),
       HasSubstr("--tip-link 'hand': no such link; the links are base, l1, l10, l11, l12, l13, l14, l15, l16, l17, "
                 "l18, l19, l2, l20, l21, l22, l23, l24, l25, l26, ... (31 links)"));
 }

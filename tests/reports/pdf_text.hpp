@@ -28,6 +28,8 @@ inline std::string pdf_text(const std::string& pdf) {
   return text;
 }
 
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
 inline int page_count(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\f')); }
 
 }  // namespace poecal::reports::test

@@ -77,18 +77,16 @@ std::map<std::string, std::string> report(const record::CompareRecord& compare, 
   return files;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 TEST(CompareReport, PrintsTheTableAndTheMeasuredRanking) {
   const auto files = report(compare_record(), {.dpi = 150, .png = false, .svg = false});
   const std::string text = pdf_text(files.at("compare.pdf"));
   EXPECT_EQ(page_count(text), kComparePages);
-  EXPECT_TRUE(contains(text, "ml 0.3600 mm, tim = cm2 4.5000 mm")) << text;
-  EXPECT_TRUE(contains(text, "0.3240\u20130.3960"));  // ml's quartiles, mm
-  EXPECT_TRUE(contains(text, "0.90"));                // ml's median ratio to the floor
-  EXPECT_TRUE(contains(text, "12.00"));               // median run time, ms
-  EXPECT_TRUE(contains(text, "Skipped mim"));
-  EXPECT_FALSE(contains(text, "nan"));
+  EXPECT_TRUE(test::contains(text, "ml 0.3600 mm, tim = cm2 4.5000 mm")) << text;
+  EXPECT_TRUE(test::contains(text, "0.3240\u20130.3960"));  // ml's quartiles, mm
+  EXPECT_TRUE(test::contains(text, "0.90"));                // ml's median ratio to the floor
+  EXPECT_TRUE(test::contains(text, "12.00"));               // median run time, ms
+  EXPECT_TRUE(test::contains(text, "Skipped mim"));
+  EXPECT_FALSE(test::contains(text, "nan"));
 }
 
 TEST(CompareReport, WritesEachFigureAsAPngWithInk) {
@@ -108,7 +106,7 @@ TEST(CompareReport, IdenticalInputsGiveIdenticalBytes) {
 TEST(CompareReport, PointDataShowsNotesForOrientation) {
   const std::string text = pdf_text(report(compare_record(false), {.dpi = 150, .png = false}).at("compare.pdf"));
   EXPECT_EQ(page_count(text), kComparePages);
-  EXPECT_TRUE(contains(text, "Point data: the measurements carry no orientation."));
+  EXPECT_TRUE(test::contains(text, "Point data: the measurements carry no orientation."));
 }
 
 }  // namespace

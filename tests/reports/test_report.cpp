@@ -35,8 +35,6 @@ std::map<std::string, std::string> report_of(const FixtureOptions& o, const Repo
   return files;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 TEST(Report, PdfHasEveryPageAndTheNumbersOfResultJson) {
   const auto files = report_of({}, kPdfOnly);
   const std::string text = pdf_text(files.at("report.pdf"));
@@ -45,15 +43,15 @@ TEST(Report, PdfHasEveryPageAndTheNumbersOfResultJson) {
   for (const record::SetResult* s : {&r.calibration, &*r.verification})
     for (const record::SetStatistics* st : {&s->before, &s->after}) {
       for (double v : {st->position_m.mean, st->position_m.max, st->position_m.rms})
-        EXPECT_TRUE(contains(text, format_mm(v))) << format_mm(v);
+        EXPECT_TRUE(test::contains(text, format_mm(v))) << format_mm(v);
       for (double v : {st->orientation_rad->mean, st->orientation_rad->max, st->orientation_rad->rms})
-        EXPECT_TRUE(contains(text, format_mrad(v))) << format_mrad(v);
+        EXPECT_TRUE(test::contains(text, format_mrad(v))) << format_mrad(v);
     }
   // The printed format itself: 4.4 mm (1.1 x 4 mm) and 4.0e-5 m x 1.25 = 0.0500 mm.
-  EXPECT_TRUE(contains(text, "4.4000"));
-  EXPECT_TRUE(contains(text, "0.0500"));
-  EXPECT_TRUE(contains(text, "cal.csv (pose, 12 poses)"));
-  EXPECT_TRUE(contains(text, "condition number 275.6"));
+  EXPECT_TRUE(test::contains(text, "4.4000"));
+  EXPECT_TRUE(test::contains(text, "0.0500"));
+  EXPECT_TRUE(test::contains(text, "cal.csv (pose, 12 poses)"));
+  EXPECT_TRUE(test::contains(text, "condition number 275.6"));
 }
 
 TEST(Report, EachFigureIsAPngOfTheFigureSizeWithInk) {
@@ -76,7 +74,7 @@ TEST(Report, SvgOnRequest) {
   const auto files = report_of({}, {.dpi = 150, .png = false, .svg = true});
   EXPECT_EQ(files.count("figures/summary.png"), 0u);
   ASSERT_EQ(files.count("figures/convergence.svg"), 1u);
-  EXPECT_TRUE(contains(files.at("figures/convergence.svg"), "<svg"));
+  EXPECT_TRUE(test::contains(files.at("figures/convergence.svg"), "<svg"));
 }
 
 TEST(Report, IdenticalInputsGiveIdenticalBytes) {
@@ -89,7 +87,7 @@ TEST(Report, WithoutVerificationSetThePageShowsANote) {
   const auto files = report_of({.verification_poses = 0});
   const std::string text = pdf_text(files.at("report.pdf"));
   EXPECT_EQ(page_count(text), kReportPageCount);
-  EXPECT_TRUE(contains(text, "No verification set was given"));
+  EXPECT_TRUE(test::contains(text, "No verification set was given"));
   EXPECT_EQ(files.count("figures/per_pose_verification.png"), 0u);
   EXPECT_EQ(files.count("figures/per_pose_calibration.png"), 1u);
 }
@@ -98,9 +96,9 @@ TEST(Report, PointDataHasNoOrientation) {
   const auto files = report_of({.orientation = false}, kPdfOnly);
   const std::string text = pdf_text(files.at("report.pdf"));
   EXPECT_EQ(page_count(text), kReportPageCount);
-  EXPECT_TRUE(contains(text, "Point data: the measurements carry no orientation."));
-  EXPECT_TRUE(contains(text, "cal.csv (point, 12 poses)"));
-  EXPECT_FALSE(contains(text, "nan"));
+  EXPECT_TRUE(test::contains(text, "Point data: the measurements carry no orientation."));
+  EXPECT_TRUE(test::contains(text, "cal.csv (point, 12 poses)"));
+  EXPECT_FALSE(test::contains(text, "nan"));
 }
 
 /// The fixture with a floor of 0.04 mm and 0.038 mrad: the verification set's
@@ -120,18 +118,18 @@ std::string summary_with_floor(const char* configurations, int verification_pose
 
 TEST(Report, SummaryShowsTheFloorAndTheRatioToIt) {
   const std::string page = summary_with_floor("verification", 6);
-  EXPECT_TRUE(contains(page, "floor"));
-  EXPECT_TRUE(contains(page, "0.0400"));
-  EXPECT_TRUE(contains(page, "0.0380"));
-  EXPECT_TRUE(contains(page, "1.56"));
-  EXPECT_TRUE(contains(page, "2.50"));
-  EXPECT_TRUE(contains(page, "at the verification configurations"));
-  EXPECT_TRUE(contains(page, "pose 7 (line 8) weight 0.021"));
-  EXPECT_TRUE(contains(page, "Huber threshold 1.345"));
+  EXPECT_TRUE(test::contains(page, "floor"));
+  EXPECT_TRUE(test::contains(page, "0.0400"));
+  EXPECT_TRUE(test::contains(page, "0.0380"));
+  EXPECT_TRUE(test::contains(page, "1.56"));
+  EXPECT_TRUE(test::contains(page, "2.50"));
+  EXPECT_TRUE(test::contains(page, "at the verification configurations"));
+  EXPECT_TRUE(test::contains(page, "pose 7 (line 8) weight 0.021"));
+  EXPECT_TRUE(test::contains(page, "Huber threshold 1.345"));
   // Without a verification set the floor sits under the calibration set (after RMS 0.05 mm: 1.25).
   const std::string calibration_only = summary_with_floor("calibration", 0);
-  EXPECT_TRUE(contains(calibration_only, "1.25"));
-  EXPECT_TRUE(contains(calibration_only, "at the calibration configurations"));
+  EXPECT_TRUE(test::contains(calibration_only, "1.25"));
+  EXPECT_TRUE(test::contains(calibration_only, "at the calibration configurations"));
 }
 
 TEST(Report, AThousandPosesStillDraw) {
@@ -139,8 +137,8 @@ TEST(Report, AThousandPosesStillDraw) {
   const DecodedPng image(files.at("figures/per_pose_calibration.png"));
   EXPECT_GT(image.ink(), 0.05);
   const std::string text = pdf_text(files.at("report.pdf"));
-  EXPECT_TRUE(contains(text, "1000"));
-  EXPECT_FALSE(contains(text, "999"));  // thinned labels: 100, 200, ..., 1000
+  EXPECT_TRUE(test::contains(text, "1000"));
+  EXPECT_FALSE(test::contains(text, "999"));  // thinned labels: 100, 200, ..., 1000
 }
 
 TEST(Report, RendersAppearOnTheirPage) {
@@ -155,8 +153,8 @@ TEST(Report, RendersAppearOnTheirPage) {
   overlay.legend = {{"calibrated", "#0072b2"}};
   const auto with = make_report(test::fixture(), {overlay}, kPdfOnly);
   const std::string text = pdf_text(with.front().content);
-  EXPECT_TRUE(contains(text, "Deviations magnified 50x."));
-  EXPECT_FALSE(contains(text, "No render"));
+  EXPECT_TRUE(test::contains(text, "Deviations magnified 50x."));
+  EXPECT_FALSE(test::contains(text, "No render"));
 }
 
 }  // namespace

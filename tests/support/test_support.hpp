@@ -34,6 +34,9 @@ std::string input_error_message(F&& f) {
 }
 
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// Noise-free data must calibrate to this, in m and rad.
+inline constexpr double kNoiseFreeError = 1e-9;
 // Central differences: check_jacobian and its step and tolerance in
 // poecal/core/jacobian_check.hpp.
 

@@ -33,10 +33,6 @@ using detail::Layout;
 using detail::LineReader;
 using detail::split_fields;
 
-/// A quaternion further than this from unit norm is a data error (wrong column,
-/// truncated digits), not rounding, so it is rejected rather than normalised.
-constexpr double kQuaternionNormTolerance = 1e-3;
-
 /// One data row split into fields, with what its messages need.
 struct Row {
   const Layout& layout;

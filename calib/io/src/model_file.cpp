@@ -1,5 +1,6 @@
 // Reading JSON model files, with the JSON path of the field in every error.
 #include "poecal/io/model_file.hpp"
+#include "poecal/io/numbers.hpp"
 #include "poecal/io/urdf_model.hpp"
 
 #include "json_document.hpp"
@@ -37,7 +38,6 @@ using detail::read_string;
 using detail::read_vec3;
 
 constexpr double kMinAxisNorm = 1e-12;
-constexpr double kQuaternionNormTolerance = 1e-3;
 
 Vec3 read_axis(const Node& node) {
   const Vec3 axis = read_vec3(node);

@@ -16,6 +16,10 @@ struct ParsedNumber {
   explicit operator bool() const { return error == NumberError::none; }
 };
 
+/// A quaternion in a file further than this from unit norm is a data error
+/// (wrong column, truncated digits), not rounding: rejected, not normalised.
+inline constexpr double kQuaternionNormTolerance = 1e-3;
+
 /// The whole of `text` as a finite double; a leading '+' is accepted (some
 /// writers emit it), surrounding blanks are not.
 ParsedNumber parse_number(std::string_view text);
