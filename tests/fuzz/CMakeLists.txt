@@ -1,5 +1,5 @@
 # Fuzz targets, one per reader. poecal_add_fuzzer(NAME SOURCE LIBS...) makes
-#  - with POECAL_BUILD_FUZZERS (preset `fuzz`, clang++-14): the libFuzzer binary
+#  - with POECAL_BUILD_FUZZERS (preset `asan`, clang++-14): the libFuzzer binary
 #    NAME, run by run_fuzzers.sh on corpus/NAME;
 #  - always: the test fuzz_replay_NAME, which feeds corpus/NAME and
 #    regressions/NAME through the same function once.
