@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <memory>  // each command keeps its arguments in a shared_ptr its run() holds
 #include <string>
 #include <vector>
 
