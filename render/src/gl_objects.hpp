@@ -7,10 +7,18 @@
 
 namespace poecal::render {
 
-// `Delete` points at the loaded entry point (gl.hpp), which is set only at run time.
-template <void (**Delete)(GLsizei, const GLuint*)>
+// `Generate` and `Delete` point at the loaded entry points (gl.hpp), which are
+// set only at run time.
+template <void (**Generate)(GLsizei, GLuint*), void (**Delete)(GLsizei, const GLuint*)>
 class GlName {
  public:
+  /// A new name from the GL.
+  static GlName make() {
+    GLuint id = 0;
+    (*Generate)(1, &id);
+    return GlName(id);
+  }
+
   GlName() = default;
   explicit GlName(GLuint id) : id_(id) {}
   ~GlName() { reset(); }
@@ -32,37 +40,11 @@ class GlName {
   GLuint id_ = 0;
 };
 
-using GlBuffer = GlName<&glDeleteBuffers>;
-using GlVertexArray = GlName<&glDeleteVertexArrays>;
-using GlTexture = GlName<&glDeleteTextures>;
-using GlFramebuffer = GlName<&glDeleteFramebuffers>;
-using GlRenderbuffer = GlName<&glDeleteRenderbuffers>;
-
-inline GlBuffer make_buffer() {
-  GLuint id = 0;
-  glGenBuffers(1, &id);
-  return GlBuffer(id);
-}
-inline GlVertexArray make_vertex_array() {
-  GLuint id = 0;
-  glGenVertexArrays(1, &id);
-  return GlVertexArray(id);
-}
-inline GlTexture make_texture() {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  return GlTexture(id);
-}
-inline GlFramebuffer make_framebuffer() {
-  GLuint id = 0;
-  glGenFramebuffers(1, &id);
-  return GlFramebuffer(id);
-}
-inline GlRenderbuffer make_renderbuffer() {
-  GLuint id = 0;
-  glGenRenderbuffers(1, &id);
-  return GlRenderbuffer(id);
-}
+using GlBuffer = GlName<&glGenBuffers, &glDeleteBuffers>;
+using GlVertexArray = GlName<&glGenVertexArrays, &glDeleteVertexArrays>;
+using GlTexture = GlName<&glGenTextures, &glDeleteTextures>;
+using GlFramebuffer = GlName<&glGenFramebuffers, &glDeleteFramebuffers>;
+using GlRenderbuffer = GlName<&glGenRenderbuffers, &glDeleteRenderbuffers>;
 
 class GlProgram {
  public:

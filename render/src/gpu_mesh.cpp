@@ -31,9 +31,9 @@ Eigen::Vector3d corner(const TriangleMesh& m, bool upper) {
 }  // namespace
 
 GpuMesh::GpuMesh(const TriangleMesh& mesh)
-    : vao(make_vertex_array()),
-      vertices(make_buffer()),
-      indices(make_buffer()),
+    : vao(GlVertexArray::make()),
+      vertices(GlBuffer::make()),
+      indices(GlBuffer::make()),
       index_count(static_cast<GLsizei>(mesh.indices.size())),
       positions(mesh.positions),
       lo(corner(mesh, false)),

@@ -98,7 +98,7 @@ struct Targets {
   GlRenderbuffer color, depth;
   GlFramebuffer ms_fbo, resolved_fbo;
   GlProgram resolve = make_resolve_program();
-  GlVertexArray no_attributes = make_vertex_array();  // the core profile draws with a vertex array bound
+  GlVertexArray no_attributes = GlVertexArray::make();  // the core profile draws with a vertex array bound
 
   void ensure(int w, int h, int s) {
     if (w == width && h == height && s == samples) return;
@@ -107,14 +107,14 @@ struct Targets {
     samples = s;
     ms_color = make_samples(GL_RGBA8);
     ms_depth = make_samples(GL_DEPTH_COMPONENT32F);
-    ms_fbo = make_framebuffer();
+    ms_fbo = GlFramebuffer::make();
     glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, ms_color.get(), 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, ms_depth.get(), 0);
     check_complete("multisampled");
     color = make_storage(GL_RGBA8);
     depth = make_storage(GL_DEPTH_COMPONENT32F);
-    resolved_fbo = make_framebuffer();
+    resolved_fbo = GlFramebuffer::make();
     glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.get());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
@@ -170,7 +170,7 @@ struct Targets {
   }
 
   GlTexture make_samples(GLenum format) const {
-    GlTexture t = make_texture();
+    GlTexture t = GlTexture::make();
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.get());
     glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, format, width, height, GL_TRUE);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
@@ -178,7 +178,7 @@ struct Targets {
   }
 
   GlRenderbuffer make_storage(GLenum format) const {
-    GlRenderbuffer b = make_renderbuffer();
+    GlRenderbuffer b = GlRenderbuffer::make();
     glBindRenderbuffer(GL_RENDERBUFFER, b.get());
     glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
     return b;
