@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the built-in robots' link meshes (assets/meshes/<robot>/link<i>.obj).
 
-Each robot is built from its nominal DH table (DESIGN.md, Robots) at q = 0:
+Each robot is built from its nominal DH table (calib/core/src/builtin_robots.cpp) at q = 0:
 joint housings are bevelled cylinders on the joint axes, links are capsules
 along the DH offsets d_i (on axis i) and a_i (the common normal), the last
 link ends in a flange whose face is the tool frame. Link i's mesh is written in

@@ -219,7 +219,7 @@ Figure compare_floor_figure(const CompareData& c) {
   const bool any = std::any_of(c.methods.begin(), c.methods.end(), [](const MethodData& m) { return m.floor_ratio; });
   Figure f{"floor_ratio", "Distance from the statistical floor", "", 2 * kComparePanelHeight + 10, {}, any};
   f.caption = "Each trial's verification RMS divided by that trial's statistical floor (the Cramer-Rao bound of "
-              "METHOD.md carried to the verification poses, at ML's solution): 1 is the best any unbiased method "
+              "docs/method.md carried to the verification poses, at ML's solution): 1 is the best any unbiased method "
               "can do with the data.";
   f.draw = [&c, any](Canvas& canvas) {
     const Rect top = panel_rect(0, kComparePanelHeight),

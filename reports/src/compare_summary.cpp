@@ -105,7 +105,8 @@ Figure compare_summary_figure(const CompareData& c) {
   Figure f{"summary", "Summary", "", height, {}, false};
   f.caption = fmt::format(
       "Verification RMS errors over the {} trials: median and quartiles; nominal is the uncalibrated model, floor "
-      "the statistical floor (METHOD.md). / floor: median over the trials of the verification position RMS divided "
+      "the statistical floor (docs/method.md). / floor: median over the trials of the verification position RMS "
+      "divided "
       "by the trial's floor. iter.: median updates of the parameters; ms: median wall time of one calibration "
       "(run_log.json, not reproducible); failed: trials in which the method diverged.",
       c.trials);

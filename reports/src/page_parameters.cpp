@@ -1,4 +1,4 @@
-// Page 6: the identified minimal parameters eta (METHOD.md) per joint, and
+// Page 6: the identified minimal parameters eta (docs/method.md) per joint, and
 // the calibrated joint axes in {S} beside the nominal ones.
 #include "figures.hpp"
 #include "plots.hpp"
@@ -119,10 +119,11 @@ Table axes_table(const ResultRecord& r) {
 
 Figure parameters_figure(const ResultRecord& r) {
   Figure f{"parameters", "Identified parameters", "", 2 * kParameterPanelHeight + 10 + 250, {}, true};
-  f.caption = "Top: the minimal parameters eta (METHOD.md): per joint the axis direction (a, b) and the point where "
-              "the axis crosses the auxiliary x-y plane (c, d); for the tool a rotation (\u03c6) and an offset (t). "
-              "Grey: not identified (kept nominal). Bottom: each joint axis in {S}, nominal and calibrated, with the "
-              "angle between them and the distance from the nominal axis point to the calibrated axis.";
+  f.caption =
+      "Top: the minimal parameters eta (docs/method.md): per joint the axis direction (a, b) and the point where "
+      "the axis crosses the auxiliary x-y plane (c, d); for the tool a rotation (\u03c6) and an offset (t). "
+      "Grey: not identified (kept nominal). Bottom: each joint axis in {S}, nominal and calibrated, with the "
+      "angle between them and the distance from the nominal axis point to the calibrated axis.";
   f.draw = [&r](Canvas& canvas) {
     const SplitParameters split = split_parameters(r.parameters);
     draw_parameter_panel(canvas, panel_rect(0, kParameterPanelHeight), "(a) Direction and rotation parameters",

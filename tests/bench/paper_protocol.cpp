@@ -1,4 +1,4 @@
-// The paper's Calibration I and II (METHOD.md, The paper's numbers) on kr500,
+// The paper's Calibration I and II (docs/method.md, The paper's simulation) on kr500,
 // printed as figures: 50 calibration poses with noise, 20 noise-free
 // verification poses, every method (TIM, MIM, ML and the baselines) against
 // the statistical floor. The trials are run_method_study's, as `poecal compare`

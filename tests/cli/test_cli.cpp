@@ -1,4 +1,4 @@
-// End-to-end tests of the `poecal` executable (DESIGN.md: Command line,
+// End-to-end tests of the `poecal` executable (docs/workflow.md,
 // result.json, exit codes). Every case runs the binary with fork/exec in its own
 // fresh temporary folder and checks the exit code, stdout, stderr and the files
 // it wrote (or did not write).

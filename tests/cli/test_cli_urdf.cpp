@@ -1,6 +1,6 @@
 // End-to-end runs of `poecal` with URDF robots and registration: a small
 // hand-written URDF simulated and calibrated, the URDF options' defects by exit
-// code and message, and the real TIAGo case (skipped without ../shared/data/real).
+// code and message, and the real TIAGo case (skipped without POECAL_REAL_DATA_DIR).
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -150,7 +150,7 @@ TEST_F(CliUrdf, Defects) {
 constexpr double kFigarohHeldOut = 4.23e-3;
 
 TEST_F(CliUrdf, TiagoTrainingSessionVerifiedOnTheNextOne) {
-  const fs::path tiago = fs::path(POECAL_SHARED_DIR) / "data/real/tiago";
+  const fs::path tiago = fs::path(POECAL_REAL_DATA_DIR) / "tiago";
   if (!fs::exists(tiago / "urdf/tiago_48_schunk.urdf")) GTEST_SKIP() << "no " << tiago;
   const fs::path data = tiago / "poecal";
   const RunResult c =

@@ -1,4 +1,4 @@
-// Crash-safe output folders (DESIGN.md: output is written to a temporary name
+// Crash-safe output folders (docs/reliability.md: output is written to a temporary name
 // and renamed): a run killed at any moment leaves the previous or the new
 // complete folder; leftovers of killed runs are removed by the next run; a
 // folder poecal did not write is refused unless --force, and its files kept.

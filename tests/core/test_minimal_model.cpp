@@ -1,5 +1,5 @@
 // Auxiliary frames, minimal parameters, actual kinematics and the
-// identification Jacobian (METHOD.md).
+// identification Jacobian (docs/method.md).
 #include "poecal/core/auxiliary_frames.hpp"
 #include "poecal/core/jacobian_check.hpp"
 #include "poecal/core/kinematics.hpp"

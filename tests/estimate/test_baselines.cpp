@@ -1,4 +1,4 @@
-// The baselines of METHOD.md (cm2, cm3, cm4, dh): Jacobians against central
+// The baselines of docs/method.md (cm2, cm3, cm4, dh): Jacobians against central
 // differences of their own updates, and noise-free completeness.
 #include "baseline_models.hpp"
 

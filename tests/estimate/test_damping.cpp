@@ -1,4 +1,4 @@
-// Levenberg-Marquardt damping (METHOD.md, Identification): a step that would
+// Levenberg-Marquardt damping (docs/method.md, Identification): a step that would
 // raise the cost is damped until it does not, for every method.
 #include "poecal/core/error.hpp"
 #include "poecal/estimate/calibration.hpp"

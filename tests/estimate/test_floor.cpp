@@ -1,4 +1,4 @@
-// The statistical floor in the result (METHOD.md, The statistical floor),
+// The statistical floor in the result (docs/method.md, The statistical floor),
 // against a Monte Carlo of the same configuration.
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/identification.hpp"

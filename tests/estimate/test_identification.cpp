@@ -1,4 +1,4 @@
-// Identification end to end on simulated data (METHOD.md, Identification).
+// Identification end to end on simulated data (docs/method.md, Identification).
 #include "poecal/core/error.hpp"
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/identification.hpp"

@@ -1,4 +1,4 @@
-// The robust estimator (METHOD.md, Estimators beyond the paper): Huber IRLS on
+// The robust estimator (docs/method.md, Identification): Huber IRLS on
 // top of ML, against gross measurement errors.
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/estimate/identification.hpp"

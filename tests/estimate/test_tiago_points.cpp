@@ -1,6 +1,6 @@
 // The real TIAGo with all four markers of its Qualisys body as points data
 // (issue 6), built from the raw files in a temporary folder; skipped without
-// ../shared/data/real.
+// POECAL_REAL_DATA_DIR.
 #include "poecal/core/measurement.hpp"
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/io/measurement_csv.hpp"
@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 /// FIGAROH's joint-offset calibration on the same files: 4.23 mm held-out RMSE on 11-26.
 constexpr double kFigarohHeldOut = 4.23e-3;
 
-fs::path tiago_dir() { return fs::path(POECAL_SHARED_DIR) / "data/real/tiago"; }
+fs::path tiago_dir() { return fs::path(POECAL_REAL_DATA_DIR) / "tiago"; }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;

@@ -88,8 +88,7 @@ TEST(UrdfExport, VisualsStayOnTheirLinks) {
 }
 
 TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
-  const std::filesystem::path urdf = std::filesystem::path(POECAL_SHARED_DIR) /
-                                     "data/real/tiago/urdf/tiago_48_schunk.urdf";
+  const std::filesystem::path urdf = std::filesystem::path(POECAL_REAL_DATA_DIR) / "tiago/urdf/tiago_48_schunk.urdf";
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
   const Model tiago = load_urdf(urdf.string(), {"", "wrist_ft_tool_link", {}}).model;
   // The export names the meshes as the URDF did: package://tiago_description/...

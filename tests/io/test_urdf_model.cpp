@@ -1,6 +1,6 @@
 // URDF models: the chain's kinematics against a link-by-link evaluation of the
 // URDF transforms, the real UR5 and TIAGo descriptions (when
-// ../shared/data/real exists), mesh resolution, and every defect by its message.
+// POECAL_REAL_DATA_DIR is set), mesh resolution, and every defect by its message.
 #include "poecal/io/urdf_model.hpp"
 
 #include "poecal/core/error.hpp"
@@ -262,9 +262,9 @@ TEST_F(UrdfMeshes, MissingMeshesAreWarningsAndTheLinkIsDrawnWithout) {
 }
 
 // ---------------------------------------------------------------------------
-// Real descriptions (skipped without ../shared/data/real)
+// Real descriptions (skipped without POECAL_REAL_DATA_DIR)
 
-fs::path real_data() { return fs::path(POECAL_SHARED_DIR) / "data/real"; }
+fs::path real_data() { return fs::path(POECAL_REAL_DATA_DIR); }
 
 TEST(UrdfRealData, Ur5BaseToTool0IsTheBuiltinUr5) {
   const fs::path urdf = real_data() / "ur/ur_description/urdf/ur5_robot.urdf";

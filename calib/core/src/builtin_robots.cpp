@@ -1,4 +1,5 @@
-// The built-in robots, with exactly the nominal values of DESIGN.md (Robots).
+// The built-in robots and their nominal DH tables, the values every test and
+// demo file was made with.
 #include "poecal/core/model.hpp"
 
 #include <fmt/format.h>

@@ -20,7 +20,7 @@ namespace poecal::detail {
 namespace {
 
 /// The stacked rows of one baseline at its current geometry: the twist
-/// residual of METHOD.md for pose and smr3 data (their frames), the position
+/// residual of docs/method.md for pose and smr3 data (their frames), the position
 /// residual for point data. Holds its buffers, so a pass does not allocate.
 class BaselinePass {
  public:

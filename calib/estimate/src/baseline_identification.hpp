@@ -1,4 +1,4 @@
-// Internal: identification with a baseline model of METHOD.md, with the same
+// Internal: identification with a baseline model of docs/method.md, with the same
 // error y, stopping rule and damping as the POE methods; the result is
 // carried over into eta.
 #pragma once

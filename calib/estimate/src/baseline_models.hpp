@@ -1,4 +1,4 @@
-// Internal: the comparison models of METHOD.md, Baselines (the paper's CM II,
+// Internal: the comparison models of docs/method.md, Baselines (the paper's CM II,
 // CM III, CM IV, and DH with Hayati's beta), each in its own error parameters,
 // linearised about its current geometry.
 #pragma once

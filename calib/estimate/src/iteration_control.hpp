@@ -1,5 +1,5 @@
 // Internal: what every identification method shares besides its rows: the
-// stopping rule (METHOD.md, Identification) and Levenberg-Marquardt damping of
+// stopping rule (docs/method.md, Identification) and Levenberg-Marquardt damping of
 // any step that would raise the method's cost.
 #pragma once
 

@@ -129,7 +129,7 @@ TrialResult run_trial(const Model& nominal, const MinimalModel& model, const Stu
   std::optional<CalibrationResult> ml;
   for (Method m : methods) t.runs.push_back(run_method(nominal, d, m, settings, m == Method::ml ? &ml : nullptr));
   if (!sigma) return t;
-  // The floor is taken at ML's solution (METHOD.md: J at the solution), found here if ML was not asked for.
+  // The floor is taken at ML's solution (docs/method.md: J at the solution), found here if ML was not asked for.
   if (!ml && std::find(methods.begin(), methods.end(), Method::ml) == methods.end())
     run_method(nominal, d, Method::ml, settings, &ml);
   if (ml) t.floor = statistical_floor(model, ml->identification.eta, d.calibration, *sigma, d.verification.joints);

@@ -1,5 +1,5 @@
 // Internal: the rows each pose adds to the stacked identification problem, in
-// the residual forms of METHOD.md, folded into StackedQr accumulators.
+// the residual forms of docs/method.md, folded into StackedQr accumulators.
 #pragma once
 
 #include "poecal/core/measurement.hpp"

@@ -1,4 +1,4 @@
-// Internal: Huber's weights of the robust estimator (METHOD.md, Estimators
+// Internal: Huber's weights of the robust estimator (docs/method.md, Identification
 // beyond the paper), one per pose and unit block of ML's residual.
 #pragma once
 
@@ -11,7 +11,7 @@ namespace poecal::detail {
 
 /// Huber's threshold c_d on a block's standardised residual u = |y_b| / s (the
 /// norm of its d rows over the group's scale s, per row), weight min(1, c_d / u).
-/// METHOD.md names no threshold: c_1 = 1.345 is the usual one, which makes the
+/// docs/method.md names no threshold: c_1 = 1.345 is the usual one, which makes the
 /// estimator 95% efficient at the normal distribution; c_3 and c_9 have that
 /// same efficiency for blocks of 3 and 9 rows (a larger c would also do so on
 /// sqrt(d) times the RMS, but bounds an outlier's pull less tightly).

@@ -1,4 +1,4 @@
-// The auxiliary frames g_i of the minimal model (METHOD.md, Auxiliary frames).
+// The auxiliary frames g_i of the minimal model (docs/method.md, Auxiliary frames).
 #pragma once
 
 #include "poecal/core/model.hpp"

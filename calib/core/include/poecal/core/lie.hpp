@@ -1,7 +1,7 @@
 // SO(3) and SE(3), the geometry of the kinematics: hat, vee, exp and log (exp
 // gives its left Jacobian, log_so3 its right-perturbation Jacobian, as optional
 // outputs), adjoints. Twist coordinates put rotation first, xi = [w; v]
-// (METHOD.md, Notation).
+// (docs/method.md, Notation).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,7 +21,7 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 /// Below this rotation angle every coefficient is taken from its Taylor series,
 /// so that log and the Jacobians stay accurate to machine precision near the
-/// identity (METHOD.md, Notation: `acos` loses half the digits there).
+/// identity (docs/method.md, Notation: `acos` loses half the digits there).
 inline constexpr double kSmallAngle = 1e-3;
 
 /// A rigid transform g = (R, p). `X_AB` is the pose of frame B in frame A.
@@ -250,7 +250,7 @@ inline Mat3 rotation_from_quaternion(double w, double x, double y, double z) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
 
-/// Unit quaternion (w, x, y, z) of a rotation, with w >= 0 (DESIGN.md, Units).
+/// Unit quaternion (w, x, y, z) of a rotation, with w >= 0 (docs/workflow.md).
 inline Vec4 quaternion_from_rotation(const Mat3& R) {
   Eigen::Quaterniond q(R);
   q.normalize();

@@ -49,7 +49,7 @@ struct MeasurementSet {
   std::size_t body_point_count() const;
 };
 
-/// The tool frame of three SMR points (METHOD.md, Measurements): origin T1,
+/// The tool frame of three SMR points (docs/method.md, Measurements): origin T1,
 /// x along T1T3, z normal to the plane T1T2T3, y = z x x. Throws InputError at
 /// `source:line` when the points are coincident or nearly collinear.
 SE3 smr_frame(const SmrPoints& t, std::string_view source, std::size_t line);

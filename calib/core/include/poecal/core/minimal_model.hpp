@@ -1,4 +1,4 @@
-// The minimal-parameter POE model of METHOD.md: constant auxiliary frames g_i
+// The minimal-parameter POE model of docs/method.md: constant auxiliary frames g_i
 // and f(0), and the 4r + 2p + 6 parameters eta that describe the actual robot.
 #pragma once
 
@@ -16,7 +16,7 @@ namespace poecal {
 using PoseJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// One entry of eta: joint index (0-based; dof for the tool) and its name in
-/// METHOD.md (a, b, c, d; phi_x.. t_z for the tool). Orientation parameters
+/// docs/method.md (a, b, c, d; phi_x.. t_z for the tool). Orientation parameters
 /// (a, b of revolute joints, phi) move the rotation rows; all others only the
 /// position rows.
 struct Parameter {
@@ -43,7 +43,7 @@ class MinimalModel {
                          const Eigen::Ref<const Eigen::VectorXd>& eta) const;
 
   /// f^a(q; eta), and in J the derivative of vee(log(f^a(eta + d) f^a(eta)^-1))
-  /// with respect to d (METHOD.md, Error model): column block of joint i is
+  /// with respect to d (docs/method.md, Error model): column block of joint i is
   /// Ad(P_i g_i) q_i Jl(zeta_i^a q_i) d(zeta_i^a)/d(eta_i), of the tool
   /// Ad(P_{n+1} f(0)) [[Jl_SO3(phi), 0], [hat(t) Jl_SO3(phi), I]].
   SE3 identification_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& eta,

@@ -97,7 +97,7 @@ struct Model {
 /// or of frame i (modified) at q = 0, in {S}; f(0) is the chain at q = 0.
 Model model_from_dh(std::string name, const DhTable& table);
 
-/// The built-in robots of DESIGN.md: "ur5", "kr500", "scara".
+/// The built-in robots: "ur5", "kr500", "scara".
 const std::vector<std::string>& builtin_robot_names();
 std::optional<Model> builtin_robot(std::string_view name);
 

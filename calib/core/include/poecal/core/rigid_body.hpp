@@ -11,7 +11,7 @@
 
 namespace poecal {
 
-/// The body's points c_1..c_k in {T} (METHOD.md, ML): c_1 = 0, c_3 on x, c_2
+/// The body's points c_1..c_k in {T} (docs/method.md, Identification): c_1 = 0, c_3 on x, c_2
 /// in the x-y plane from the mean distances between points 1-3 over all poses
 /// (smr3's layout); every further point c_j the mean over poses of
 /// F_k^-1 P_j,k, its least-squares position in the frame F_k that points 1-3

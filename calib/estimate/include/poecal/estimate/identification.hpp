@@ -1,6 +1,6 @@
-// Identification of eta from measurements (METHOD.md, Identification): the
+// Identification of eta from measurements (docs/method.md, Identification): the
 // paper's traditional (TIM) and modified (MIM) methods, maximum likelihood
-// (ML, the default), Huber's robust reweighting of ML, and the baselines of METHOD.md (cm2, cm3, cm4, dh), whose
+// (ML, the default), Huber's robust reweighting of ML, and the baselines of docs/method.md (cm2, cm3, cm4, dh), whose
 // results are carried over into eta.
 #pragma once
 
@@ -135,7 +135,7 @@ struct IdentificationResult {
 IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
                               const IdentificationOptions& options);
 
-/// The SMR points in {T} (METHOD.md, ML): c_1 = 0, c_3 on x, c_2 in the x-y
+/// The SMR points in {T} (docs/method.md, Identification): c_1 = 0, c_3 on x, c_2 in the x-y
 /// plane, from the mean distances between the points over all poses.
 std::array<Vec3, 3> smr_layout(const MeasurementSet& data);
 

@@ -51,7 +51,7 @@ class StackedQr {
 };
 
 /// min |A x - b| of smallest norm by SVD; singular values below
-/// `rank_tolerance` times the largest count as zero (METHOD.md: rank deficiency
+/// `rank_tolerance` times the largest count as zero (docs/method.md: rank deficiency
 /// is solved in the identifiable subspace).
 struct LeastSquaresSolution {
   Eigen::VectorXd x;

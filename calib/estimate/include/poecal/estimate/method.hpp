@@ -11,7 +11,7 @@ enum class Method { ml, mim, tim, cm2, cm3, cm4, dh, robust };
 
 /// Every method, in the order comparisons list them.
 const std::vector<Method>& all_methods();
-/// The baselines of METHOD.md, which identify in their own parameters.
+/// The baselines of docs/method.md, which identify in their own parameters.
 bool is_baseline(Method method);
 
 std::string_view method_name(Method method);

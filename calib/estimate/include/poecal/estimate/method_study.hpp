@@ -1,5 +1,5 @@
-// A Monte Carlo study of the paper's simulation protocol (its Section 4,
-// METHOD.md "The paper's numbers"): per trial an actual robot with its own
+// A Monte Carlo study of the paper's simulation protocol (its Section 4;
+// docs/method.md, The paper's simulation): per trial an actual robot with its own
 // random kinematic errors, noisy calibration data, noise-free verification
 // poses; every method calibrates the same data and is verified against the
 // actual robot, beside the trial's statistical floor.

@@ -1,4 +1,4 @@
-// The statistical floor (METHOD.md): the Cramer-Rao bound on the parameters,
+// The statistical floor (docs/method.md): the Cramer-Rao bound on the parameters,
 // carried to the verification configurations.
 #pragma once
 

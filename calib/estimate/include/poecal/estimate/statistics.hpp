@@ -1,4 +1,4 @@
-// Pose errors per pose and per set (METHOD.md, Errors reported).
+// Pose errors per pose and per set (docs/method.md, Errors reported).
 #pragma once
 
 #include "poecal/core/measurement.hpp"

@@ -44,7 +44,7 @@ struct ExportResidual {
 
 ExportResidual compare_models(const Model& original, const Model& exported, int configurations, std::uint64_t seed);
 
-/// The model as a JSON model file of the format (DESIGN.md, Robots), or as a
+/// The model as a JSON model file of the format (docs/workflow.md, Model files), or as a
 /// URDF (urdf_export.hpp).
 struct ModelExport {
   std::string text;

@@ -1,5 +1,5 @@
 // URDF robot descriptions (urdfdom): the serial chain between two links as a
-// POE model, with its joint limits and its link meshes (DESIGN.md, Robots).
+// POE model, with its joint limits and its link meshes (docs/workflow.md, Model files).
 #pragma once
 
 #include "poecal/core/model.hpp"

@@ -1,4 +1,4 @@
-// The content of result.json (schema poecal.result/1, DESIGN.md) as plain
+// The content of result.json (schema poecal.result/1, docs/workflow.md) as plain
 // structs: what `poecal calibrate` writes and what the report draws from. It
 // holds every key of the file, in the file's units (metres, radians); where
 // a key may be missing from older files, the comment says what a reader gets.
