@@ -3,13 +3,12 @@
 # into images of poecal::image.
 add_subdirectory(image)
 
-find_package(assimp REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED osmesa)
 
 add_library(poecal_render
   src/assets.cpp
   src/camera.cpp
+  src/dependency_versions.cpp
   src/draw_list.cpp
   src/gl_functions.cpp
   src/gpu_mesh.cpp
@@ -20,16 +19,19 @@ add_library(poecal_render
   src/renderer.cpp
   src/shaders.cpp
 )
-add_library(poecal::render ALIAS poecal_render)
+poecal_library(poecal_render render)
 # Renderer::Impl holds types of the file's anonymous namespace, which GCC warns
 # about (-Wsubobject-linkage) in any file but the one compiled.
 set_source_files_properties(src/renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-target_include_directories(poecal_render PUBLIC include PRIVATE src)
+target_include_directories(poecal_render PRIVATE src)
 target_include_directories(poecal_render PRIVATE ${OSMESA_INCLUDE_DIRS})
-# Built-in robots name their meshes "assets://..."; POECAL_ASSETS_DIR overrides this.
-target_compile_definitions(poecal_render PRIVATE POECAL_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Built-in robots name their meshes "assets://..." (src/assets.cpp says where they are looked for).
+target_compile_definitions(poecal_render PRIVATE
+  POECAL_INSTALL_DATADIR="${POECAL_INSTALL_DATADIR}"
+  POECAL_FULL_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/poecal"
+  POECAL_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 # libOSMesa is opened with dlopen when the first renderer is made (src/gl.hpp):
 # only its headers are needed at build time.
 target_link_libraries(poecal_render
   PUBLIC poecal::core poecal::image
-  PRIVATE assimp::assimp ${CMAKE_DL_LIBS} fmt::fmt poecal_warnings)
+  PRIVATE assimp::assimp ${CMAKE_DL_LIBS} fmt::fmt)

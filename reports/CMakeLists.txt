@@ -1,9 +1,6 @@
 # poecal::reports: PDF pages and PNG/SVG figures of a calibration result, drawn
 # with cairo and pango. Its input is result.json's record (plus renders as PNG
 # bytes), so `poecal report` and `poecal calibrate` draw from the same values.
-find_package(PkgConfig REQUIRED)
-# GLOBAL: the plotting tests include the internal headers and need cairo too.
-pkg_check_modules(POECAL_CAIRO REQUIRED IMPORTED_TARGET GLOBAL pangocairo cairo)
 
 add_library(poecal_reports
   src/axes.cpp
@@ -13,6 +10,7 @@ add_library(poecal_reports
   src/compare_plots.cpp
   src/compare_report.cpp
   src/compare_summary.cpp
+  src/dependency_versions.cpp
   src/figures.cpp
   src/format.cpp
   src/page_convergence.cpp
@@ -29,8 +27,8 @@ add_library(poecal_reports
   src/surfaces.cpp
   src/table.cpp
 )
-add_library(poecal::reports ALIAS poecal_reports)
-target_include_directories(poecal_reports PUBLIC include PRIVATE src)
+poecal_library(poecal_reports reports)
+target_include_directories(poecal_reports PRIVATE src)
 target_link_libraries(poecal_reports
   PUBLIC poecal::record
-  PRIVATE poecal::image PkgConfig::POECAL_CAIRO fmt::fmt poecal_warnings)
+  PRIVATE poecal::image PkgConfig::POECAL_CAIRO fmt::fmt)

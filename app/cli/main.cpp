@@ -4,6 +4,7 @@
 #include "commands.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/pipeline/version.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -30,6 +31,14 @@ std::vector<poecal::cli::Command> add_commands(CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"poecal: kinematic calibration of serial robots (product of exponentials, minimal parameters)"};
   app.require_subcommand(1);
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string text = poecal::pipeline::version_text();
+        text.pop_back();  // CLI11 ends the line
+        return text;
+      },
+      "Print poecal's version and commit, the versions of the libraries it uses and where its meshes are, and exit");
   const std::vector<poecal::cli::Command> commands = add_commands(app);
   try {
     app.parse(argc, argv);

@@ -28,10 +28,20 @@ add_library(poecal_pipeline
   src/result_record.cpp
   src/robot_source.cpp
   src/simulate.cpp
+  src/version.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp
 )
-add_library(poecal::pipeline ALIAS poecal_pipeline)
-target_include_directories(poecal_pipeline PUBLIC include PRIVATE src)
+# The commit is read at every build; the file changes only when it does.
+add_custom_target(poecal_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp
+  COMMENT "Reading the git commit")
+poecal_library(poecal_pipeline pipeline)
+target_include_directories(poecal_pipeline PRIVATE src)
 target_link_libraries(poecal_pipeline
   PUBLIC poecal::io poecal::record poecal::render poecal::reports
-  PRIVATE poecal::image fmt::fmt poecal_warnings)
+  PRIVATE poecal::image fmt::fmt)
+add_dependencies(poecal_pipeline poecal_git_commit)
+target_compile_definitions(poecal_pipeline PRIVATE POECAL_VERSION="${PROJECT_VERSION}")

@@ -5,6 +5,7 @@
 add_library(poecal_core
   src/auxiliary_frames.cpp
   src/builtin_robots.cpp
+  src/dependency_versions.cpp
   src/jacobian_check.cpp
   src/joint_limits.cpp
   src/kinematics.cpp
@@ -14,6 +15,5 @@ add_library(poecal_core
   src/model.cpp
   src/rigid_body.cpp
 )
-add_library(poecal::core ALIAS poecal_core)
-target_include_directories(poecal_core PUBLIC include)
-target_link_libraries(poecal_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE poecal_warnings)
+poecal_library(poecal_core core)
+target_link_libraries(poecal_core PUBLIC Eigen3::Eigen fmt::fmt)

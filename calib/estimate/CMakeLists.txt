@@ -30,6 +30,6 @@ add_library(poecal_estimate
   src/statistical_floor.cpp
   src/statistics.cpp
 )
-add_library(poecal::estimate ALIAS poecal_estimate)
-target_include_directories(poecal_estimate PUBLIC include PRIVATE src)
-target_link_libraries(poecal_estimate PUBLIC poecal::core PRIVATE poecal_warnings)
+poecal_library(poecal_estimate estimate)
+target_include_directories(poecal_estimate PRIVATE src)
+target_link_libraries(poecal_estimate PUBLIC poecal::core)

@@ -1,12 +1,11 @@
 # poecal::io: measurement CSV, model JSON, URDF (urdfdom, which reads the XML
 # with tinyxml), number parsing, staged output folders.
 # The URDF joint-graph check reads the XML itself, before urdfdom links the
-# joints (urdf_joint_graph.cpp): tinyxml, the library urdfdom reads it with.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(POECAL_TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+# joints (urdf_joint_graph.cpp).
 
 add_library(poecal_io
   src/csv_lines.cpp
+  src/dependency_versions.cpp
   src/json_document.cpp
   src/measurement_columns.cpp
   src/measurement_csv.cpp
@@ -22,8 +21,11 @@ add_library(poecal_io
   src/urdf_meshes.cpp
   src/urdf_model.cpp
 )
-add_library(poecal::io ALIAS poecal_io)
-target_include_directories(poecal_io PUBLIC include PRIVATE src)
+poecal_library(poecal_io io)
+# urdfdom's CMake package has no version; its pkg-config file has.
+pkg_check_modules(POECAL_URDFDOM_PC QUIET urdfdom)
+target_compile_definitions(poecal_io PRIVATE POECAL_URDFDOM_VERSION="${POECAL_URDFDOM_PC_VERSION}")
+target_include_directories(poecal_io PRIVATE src)
 target_link_libraries(poecal_io
   PUBLIC poecal::estimate
-  PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model PkgConfig::POECAL_TINYXML poecal_warnings)
+  PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model PkgConfig::POECAL_TINYXML)

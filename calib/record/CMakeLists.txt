@@ -11,6 +11,6 @@ add_library(poecal_record
   src/result_json.cpp
   src/result_record.cpp
 )
-add_library(poecal::record ALIAS poecal_record)
-target_include_directories(poecal_record PUBLIC include PRIVATE src)
-target_link_libraries(poecal_record PRIVATE nlohmann_json::nlohmann_json fmt::fmt poecal_warnings)
+poecal_library(poecal_record record)
+target_include_directories(poecal_record PRIVATE src)
+target_link_libraries(poecal_record PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,8 +1,6 @@
 # poecal::image: images in cairo's ARGB32 layout, their PNG files (libpng, the
 # same bytes for the same pixels) and their comparison. No cairo, no GL: the
 # renderer, the reports and the tests all use it.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(POECAL_LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(poecal_image
   src/image.cpp
@@ -10,6 +8,5 @@ add_library(poecal_image
   src/png_decode.cpp
   src/png_encode.cpp
 )
-add_library(poecal::image ALIAS poecal_image)
-target_include_directories(poecal_image PUBLIC include)
-target_link_libraries(poecal_image PRIVATE PkgConfig::POECAL_LIBPNG fmt::fmt poecal_warnings)
+poecal_library(poecal_image image)
+target_link_libraries(poecal_image PRIVATE PkgConfig::POECAL_LIBPNG fmt::fmt)

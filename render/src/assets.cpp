@@ -6,14 +6,32 @@
 
 namespace poecal::render {
 
-std::filesystem::path assets_dir() {
-  if (const char* dir = std::getenv("POECAL_ASSETS_DIR"); dir && *dir) return dir;
-  return POECAL_DEFAULT_ASSETS_DIR;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool has_meshes(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir / "meshes", ec);
 }
 
-std::filesystem::path resolve_asset_path(std::string_view path) {
+}  // namespace
+
+fs::path assets_dir() {
+  if (const char* dir = std::getenv("POECAL_ASSETS_DIR"); dir && *dir) return dir;
+  std::error_code ec;
+  if (const fs::path exe = fs::read_symlink("/proc/self/exe", ec); !ec) {
+    const fs::path installed = exe.parent_path().parent_path() / POECAL_INSTALL_DATADIR;
+    if (has_meshes(installed)) return installed;
+  }
+  if (has_meshes(POECAL_SOURCE_ASSETS_DIR)) return POECAL_SOURCE_ASSETS_DIR;
+  if (has_meshes(POECAL_FULL_INSTALL_DATADIR)) return POECAL_FULL_INSTALL_DATADIR;
+  return POECAL_SOURCE_ASSETS_DIR;  // the error names where the meshes were expected
+}
+
+fs::path resolve_asset_path(std::string_view path) {
   if (path.starts_with(kAssetsScheme)) return assets_dir() / path.substr(kAssetsScheme.size());
-  return std::filesystem::path(path);
+  return fs::path(path);
 }
 
 }  // namespace poecal::render

@@ -6,8 +6,10 @@
 
 namespace poecal::render {
 
-/// $POECAL_ASSETS_DIR when set, else the source tree's assets/ folder
-/// compiled in (an installed poecal sets the variable).
+/// The first of: $POECAL_ASSETS_DIR; <folder of the executable>/../share/poecal
+/// (an installed poecal, wherever its prefix was moved); the source
+/// tree's assets/ folder; the configured install prefix's share/poecal (a
+/// program linked against an installed poecal).
 std::filesystem::path assets_dir();
 
 /// "assets://meshes/ur5/link1.ply" -> <assets_dir()>/meshes/ur5/link1.ply;
