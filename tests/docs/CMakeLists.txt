@@ -1,0 +1,7 @@
+# The user documentation's tests: the examples of docs/*.md read by poecal.
+# Debian's python (package python3), not whichever python3 is first on PATH.
+set(POECAL_PYTHON3 /usr/bin/python3 CACHE FILEPATH "Debian's python3, for the documentation tests")
+
+add_test(NAME DocsExamples
+         COMMAND ${POECAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_examples.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:poecal>)
