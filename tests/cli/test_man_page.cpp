@@ -303,10 +303,10 @@ TEST(ManPage, DocumentsEveryOptionOfHelpInItsCommandsSection) {
   for (const auto& [command, help] : all_help()) {
     options += help.options.size();
     EXPECT_TRUE(std::any_of(help.options.begin(), help.options.end(),
-                            [](auto& o) { return o.names.back() == "--help"; }))
+                            [](const HelpOption& o) { return o.names.back() == "--help"; }))
         << command_name(command) << " --help: no -h,--help read";
     const auto section = man_page().find(command);
-    if (section == man_page().end()) continue;  // HasASectionForEveryCommand says so
+    if (section == man_page().end()) continue;  // HasASectionForEveryCommandAndNoOther says so
     for (const HelpOption& o : help.options)
       for (const std::string& name : o.names)
         EXPECT_TRUE(find_entry(section->second, name))
@@ -326,9 +326,10 @@ TEST(ManPage, ListsOnlyOptionsThatHelpHas) {
         // --version is being added in parallel: the page documents it before
         // --help has it. Remove this exception once `poecal --help` lists it.
         if (command.empty() && name == "--version") continue;
-        const bool in_help = std::any_of(help->second.options.begin(), help->second.options.end(), [&](auto& o) {
-          return std::find(o.names.begin(), o.names.end(), name) != o.names.end();
-        });
+        const bool in_help =
+            std::any_of(help->second.options.begin(), help->second.options.end(), [&](const HelpOption& o) {
+              return std::find(o.names.begin(), o.names.end(), name) != o.names.end();
+            });
         EXPECT_TRUE(in_help) << command_name(command) << ": option " << name << " has an entry in " << kManPage << ":"
                              << e.line << " but is not in " << command_name(command) << " --help";
       }
@@ -342,7 +343,7 @@ TEST(ManPage, StatesTheDefaultsRequiredOptionsAndValuesOfHelp) {
     if (section == man_page().end()) continue;
     for (const HelpOption& o : help.options) {
       const ManEntry* e = find_entry(section->second, o.names.back());
-      if (!e) continue;  // DocumentsEveryOptionOfHelp says so
+      if (!e) continue;  // DocumentsEveryOptionOfHelpInItsCommandsSection says so
       const std::string where =
           fmt::format("{}: option {} ({}:{})", command_name(command), o.names.back(), kManPage, e->line);
       if (o.required) {
