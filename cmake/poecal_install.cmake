@@ -20,3 +20,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/poecalConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/poecalConfig.cmake ${PROJECT_BINARY_DIR}/poecalConfigVersion.cmake
   cmake/poecal_dependencies.cmake DESTINATION ${POECAL_CMAKE_DIR} COMPONENT development)
+
+# Debian installs man pages gzipped; -n keeps the time stamp out: the same bytes every build.
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/poecal.1.gz
+  COMMAND gzip -9n -c ${PROJECT_SOURCE_DIR}/docs/man/poecal.1 > ${PROJECT_BINARY_DIR}/poecal.1.gz
+  DEPENDS ${PROJECT_SOURCE_DIR}/docs/man/poecal.1)
+add_custom_target(poecal_man_page ALL DEPENDS ${PROJECT_BINARY_DIR}/poecal.1.gz)
+install(FILES ${PROJECT_BINARY_DIR}/poecal.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
