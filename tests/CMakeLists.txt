@@ -1,11 +1,9 @@
 include(GoogleTest)
 
 # poecal_add_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, its
-# cases registered with ctest one by one.
-# The real-robot descriptions and measurements (tiago/, ur/ with their
-# licences) are not in the repository yet: the tests that read them skip
-# unless this names their folder.
-set(POECAL_REAL_DATA_DIR "" CACHE PATH "Folder of real-robot data for the tests that use it")
+# cases registered with ctest one by one. POECAL_TEST_DATA_DIR is tests/data:
+# the real robots' descriptions and measurements, each folder with its licence
+# and a SOURCE.md.
 
 function(poecal_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -16,7 +14,7 @@ function(poecal_add_test name)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <fmt/format.h>)
   target_compile_definitions(${name} PRIVATE
     POECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    POECAL_REAL_DATA_DIR="${POECAL_REAL_DATA_DIR}")
+    POECAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

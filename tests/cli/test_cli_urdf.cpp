@@ -1,6 +1,6 @@
 // End-to-end runs of `poecal` with URDF robots and registration: a small
 // hand-written URDF simulated and calibrated, the URDF options' defects by exit
-// code and message, and the real TIAGo case (skipped without POECAL_REAL_DATA_DIR).
+// code and message, and the real TIAGo and UR10e data of tests/data.
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,10 +9,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -150,8 +153,7 @@ TEST_F(CliUrdf, Defects) {
 constexpr double kFigarohHeldOut = 4.23e-3;
 
 TEST_F(CliUrdf, TiagoTrainingSessionVerifiedOnTheNextOne) {
-  const fs::path tiago = fs::path(POECAL_REAL_DATA_DIR) / "tiago";
-  if (!fs::exists(tiago / "urdf/tiago_48_schunk.urdf")) GTEST_SKIP() << "no " << tiago;
+  const fs::path tiago = fs::path(POECAL_TEST_DATA_DIR) / "tiago";
   const fs::path data = tiago / "poecal";
   const RunResult c =
       poecal({"calibrate", "--robot", (tiago / "urdf/tiago_48_schunk.urdf").string(), "--tip-link",
@@ -164,10 +166,57 @@ TEST_F(CliUrdf, TiagoTrainingSessionVerifiedOnTheNextOne) {
   EXPECT_GT(j["calibration"]["before_unregistered"]["position_m"]["rms"].get<double>(), 0.1);
   const double registered = j["verification"]["before"]["position_m"]["rms"].get<double>();
   const double calibrated = j["verification"]["after"]["position_m"]["rms"].get<double>();
-  // SOURCE.md: registration alone leaves 4.88 mm on this session (point T1)
+  // tests/data/tiago/SOURCE.md: registration alone leaves 4.88 mm on this session (point T1)
   EXPECT_GT(registered, 4e-3);
   EXPECT_LT(registered, 6e-3);
   EXPECT_LT(calibrated, kFigarohHeldOut);
+}
+
+/// The angle of a rotation given as a unit quaternion [w, x, y, z].
+double quaternion_angle(const nlohmann::json& q) { return 2 * std::acos(std::min(1.0, std::abs(q[0].get<double>()))); }
+
+double norm3(const nlohmann::json& p) { return std::hypot(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()); }
+
+TEST_F(CliUrdf, Ur10eWristCameraPosesRegisterAndCalibrate) {
+  const fs::path ur10e = fs::path(POECAL_TEST_DATA_DIR) / "ur10e-camera";
+  const fs::path poses = ur10e / "poecal/calibration_pose.csv";
+  // The poses are of the wrist camera's colour optical frame, in a world frame
+  // a few centimetres from the URDF's: registered first.
+  const RunResult c =
+      poecal({"calibrate", "--robot", (ur10e / "robot.urdf").string(), "--tip-link", "camera_color_optical_frame",
+              "--calibration", poses.string(), "--register", "--no-render", "--no-report", "--out", "out"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const nlohmann::json j = result("out");
+  EXPECT_EQ(j["robot"]["name"], "ur10e");
+  EXPECT_TRUE(j["converged"].get<bool>());
+  // every data row of the file, 23 as published (tests/data/ur10e-camera/SOURCE.md)
+  std::ifstream in(poses);
+  int rows = -1;  // the header
+  for (std::string line; std::getline(in, line);) rows += line.empty() ? 0 : 1;
+  EXPECT_EQ(rows, 23);
+  EXPECT_EQ(j["calibration"]["poses"].get<int>(), rows);
+  // 6 revolute joints: 4 per joint and 6 for the tool, all identifiable from these poses
+  EXPECT_EQ(j["parameter_count"].get<int>(), 30);
+  EXPECT_EQ(j["identifiability"]["rank"].get<int>(), 30);
+
+  // SOURCE.md's own fit of the two frames alone: the measurement base 7.0 cm and
+  // 1.9 deg from the URDF's world, the measured frame 1.2 mm and 2.9 deg from the
+  // camera's; 3.46 mm and 0.60 deg RMS left.
+  constexpr double kDegree = std::numbers::pi / 180;
+  const nlohmann::json& registration = j["registration"];
+  EXPECT_NEAR(norm3(registration["base"]["position_m"]), 0.070, 0.005);
+  EXPECT_NEAR(quaternion_angle(registration["base"]["quaternion_wxyz"]), 1.9 * kDegree, 0.5 * kDegree);
+  EXPECT_LT(norm3(registration["tool"]["position_m"]), 2e-3);
+  EXPECT_NEAR(quaternion_angle(registration["tool"]["quaternion_wxyz"]), 2.9 * kDegree, 0.5 * kDegree);
+  EXPECT_GT(j["calibration"]["before_unregistered"]["position_m"]["rms"].get<double>(), 0.05);
+  const nlohmann::json& before = j["calibration"]["before"];
+  const nlohmann::json& after = j["calibration"]["after"];
+  EXPECT_NEAR(before["position_m"]["rms"].get<double>(), 3.46e-3, 0.2e-3);
+  EXPECT_NEAR(before["orientation_rad"]["rms"].get<double>(), 0.60 * kDegree, 0.1 * kDegree);
+  // calibrated on the same poses: lower, though 138 equations for 30 parameters leave most of the noise
+  EXPECT_LT(after["position_m"]["rms"].get<double>(), before["position_m"]["rms"].get<double>());
+  EXPECT_LT(after["orientation_rad"]["rms"].get<double>(), before["orientation_rad"]["rms"].get<double>());
+  EXPECT_GT(after["position_m"]["rms"].get<double>(), 1e-3);
 }
 
 }  // namespace

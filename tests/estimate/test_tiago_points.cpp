@@ -1,6 +1,5 @@
 // The real TIAGo with all four markers of its Qualisys body as points data
-// (issue 6), built from the raw files in a temporary folder; skipped without
-// POECAL_REAL_DATA_DIR.
+// (issue 6), built from the raw files of tests/data/tiago in a temporary folder.
 #include "poecal/core/measurement.hpp"
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/io/measurement_csv.hpp"
@@ -25,7 +24,7 @@ namespace fs = std::filesystem;
 /// FIGAROH's joint-offset calibration on the same files: 4.23 mm held-out RMSE on 11-26.
 constexpr double kFigarohHeldOut = 4.23e-3;
 
-fs::path tiago_dir() { return fs::path(POECAL_REAL_DATA_DIR) / "tiago"; }
+fs::path tiago_dir() { return fs::path(POECAL_TEST_DATA_DIR) / "tiago"; }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -39,6 +38,7 @@ std::vector<std::string> split(const std::string& line) {
 /// points data's frames are those of the pose and smr3 files.
 fs::path points_file(const std::string& stem, const fs::path& folder) {
   std::ifstream in(tiago_dir() / (stem + ".csv"));
+  if (!in) ADD_FAILURE() << "cannot read " << tiago_dir() / (stem + ".csv");
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split(line);
@@ -62,7 +62,6 @@ fs::path points_file(const std::string& stem, const fs::path& folder) {
 }
 
 TEST(TiagoPoints, FourMarkersCalibrateBelowFigarohOnEveryHeldOutSession) {
-  if (!fs::exists(tiago_dir() / "urdf/tiago_48_schunk.urdf")) GTEST_SKIP() << "no " << tiago_dir();
   const fs::path folder = fs::temp_directory_path() / "poecal_tiago_points";
   fs::create_directories(folder);
   const Model nominal =
@@ -80,7 +79,7 @@ TEST(TiagoPoints, FourMarkersCalibrateBelowFigarohOnEveryHeldOutSession) {
     EXPECT_TRUE(r.identification.converged);
     const double registered = r.verification->before_stats.position.rms;
     const double calibrated = r.verification->after_stats.position.rms;
-    EXPECT_GT(registered, 4e-3);  // SOURCE.md: 4.3-4.9 mm with registration alone
+    EXPECT_GT(registered, 4e-3);  // tests/data/tiago/SOURCE.md: 4.3-4.9 mm with registration alone
     EXPECT_LT(calibrated, kFigarohHeldOut);
     EXPECT_LT(calibrated, 0.75 * registered);
     // The markers are virtual points of one tracked body: rigid to far below a

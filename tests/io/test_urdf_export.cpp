@@ -88,13 +88,20 @@ TEST(UrdfExport, VisualsStayOnTheirLinks) {
 }
 
 TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
-  const std::filesystem::path urdf = std::filesystem::path(POECAL_REAL_DATA_DIR) / "tiago/urdf/tiago_48_schunk.urdf";
-  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
-  const Model tiago = load_urdf(urdf.string(), {"", "wrist_ft_tool_link", {}}).model;
-  // The export names the meshes as the URDF did: package://tiago_description/...
-  const Model b = read_back(tiago, {urdf.parent_path().parent_path().string()});
+  const std::filesystem::path tiago_dir = std::filesystem::path(POECAL_TEST_DATA_DIR) / "tiago";
+  const Model tiago =
+      load_urdf((tiago_dir / "urdf/tiago_48_schunk.urdf").string(), {"", "wrist_ft_tool_link", {tiago_dir.string()}})
+          .model;
+  // tests/data/tiago has one of the meshes (arm_6's); the export names it as
+  // the URDF did, package://tiago_description/..., found again in that folder.
+  ASSERT_EQ(tiago.visuals.size(), 1u);
+  const Model b = read_back(tiago, {tiago_dir.string()});
   expect_same_robot(tiago, b);
-  EXPECT_EQ(b.visuals.size(), tiago.visuals.size());
+  ASSERT_EQ(b.visuals.size(), 1u);
+  EXPECT_EQ(b.visuals[0].uri, tiago.visuals[0].uri);
+  EXPECT_EQ(b.visuals[0].mesh, tiago.visuals[0].mesh);
+  EXPECT_EQ(b.visuals[0].link, tiago.visuals[0].link);
+  EXPECT_LT(test::pose_distance(b.visuals[0].origin, tiago.visuals[0].origin), kUrdfRoundTrip);
 }
 
 /// A two-joint arm with fixed joints folded in, named links and a package mesh.

@@ -1,6 +1,6 @@
 // URDF models: the chain's kinematics against a link-by-link evaluation of the
-// URDF transforms, the real UR5 and TIAGo descriptions (when
-// POECAL_REAL_DATA_DIR is set), mesh resolution, and every defect by its message.
+// URDF transforms, the real UR5 and TIAGo descriptions of tests/data, mesh
+// resolution, and every defect by its message.
 #include "poecal/io/urdf_model.hpp"
 
 #include "poecal/core/error.hpp"
@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -262,41 +263,65 @@ TEST_F(UrdfMeshes, MissingMeshesAreWarningsAndTheLinkIsDrawnWithout) {
 }
 
 // ---------------------------------------------------------------------------
-// Real descriptions (skipped without POECAL_REAL_DATA_DIR)
+// Real descriptions in tests/data, each with one of its visual meshes: that one
+// resolves and sits on its link, the others are warnings naming what is missing.
 
-fs::path real_data() { return fs::path(POECAL_REAL_DATA_DIR); }
+fs::path real_data() { return fs::path(POECAL_TEST_DATA_DIR); }
+
+std::size_t count_containing(const std::vector<std::string>& lines, const std::string& text) {
+  return static_cast<std::size_t>(std::count_if(lines.begin(), lines.end(),
+                                                [&](const std::string& l) { return l.find(text) != l.npos; }));
+}
 
 TEST(UrdfRealData, Ur5BaseToTool0IsTheBuiltinUr5) {
-  const fs::path urdf = real_data() / "ur/ur_description/urdf/ur5_robot.urdf";
-  if (!fs::exists(urdf)) GTEST_SKIP() << "no " << urdf;
-  const UrdfModel m = load_urdf(urdf.string(), {"base", "tool0", {}});
-  EXPECT_TRUE(m.warnings.empty());
+  const fs::path package = real_data() / "ur/ur_description";
+  const UrdfModel m = load_urdf((package / "urdf/ur5_robot.urdf").string(), {"base", "tool0", {}});
   ASSERT_EQ(m.model.dof(), 6);
-  EXPECT_EQ(m.model.visuals.size(), 7u);  // Base ... Wrist3, found above the URDF without a package path
+  // Seven visuals, of which only Wrist3.dae is copied. The package is found
+  // above the URDF by its package.xml, so the six others are missing files.
+  ASSERT_EQ(m.model.visuals.size(), 1u);
+  EXPECT_TRUE(fs::equivalent(m.model.visuals[0].mesh, package / "meshes/ur5/visual/Wrist3.dae"));
+  EXPECT_EQ(m.model.visuals[0].link, 6);
+  // wrist_3_link's visual has no origin: it is the link frame, tool0 less its fixed joint
+  const SE3 tool0_in_wrist_3 = rpy_pose(0, 0.0823, 0, -1.570796325, 0, 0);
+  EXPECT_LT(pose_distance(m.model.visuals[0].origin, m.model.home * tool0_in_wrist_3.inverse()), kChainTolerance);
+  EXPECT_EQ(m.warnings.size(), 6u);
+  EXPECT_EQ(count_containing(m.warnings, "not found: no file " + (package / "meshes/ur5/visual/").string()), 6u);
   EXPECT_DOUBLE_EQ(m.model.joints[0].limits.upper, 6.2831853);
   const Model builtin = test::builtin("ur5");
   Random rng(11);
   for (int trial = 0; trial < 200; ++trial) {
     const Eigen::VectorXd q = test::random_joint_vector(builtin, rng);
     const SE3 a = forward_kinematics(m.model, q), b = forward_kinematics(builtin, q);
-    // The URDF rounds pi/2 to 1.570796325 (3.2e-9 off): SOURCE.md measured 3.4e-9 m and 3.7e-8 rad.
+    // The URDF rounds pi/2 to 1.570796325 (3.2e-9 off): tests/data/ur/SOURCE.md, 3.4e-9 m and 3.7e-8 rad.
     EXPECT_LT((a.p - b.p).norm(), 1e-8);
     EXPECT_LT(rotation_angle_between(a.R, b.R), 1e-7);
   }
 }
 
 TEST(UrdfRealData, TiagoArmChainAndItsMeshes) {
-  const fs::path urdf = real_data() / "tiago/urdf/tiago_48_schunk.urdf";
-  if (!fs::exists(urdf)) GTEST_SKIP() << "no " << urdf;
-  const UrdfModel m = load_urdf(urdf.string(), {"", "wrist_ft_tool_link", {(real_data() / "tiago").string()}});
+  const fs::path tiago = real_data() / "tiago";
+  const UrdfModel m =
+      load_urdf((tiago / "urdf/tiago_48_schunk.urdf").string(), {"", "wrist_ft_tool_link", {tiago.string()}});
   ASSERT_EQ(m.model.dof(), 8);
   EXPECT_EQ(m.model.joints[0].type, JointType::prismatic);
   EXPECT_EQ(m.model.joints[0].limits.lower, 0.0);
   EXPECT_DOUBLE_EQ(m.model.joints[0].limits.upper, 0.35);
   EXPECT_DOUBLE_EQ(m.model.joints[1].limits.upper, 2.74889357189);
-  // SOURCE.md: the gripper's meshes are absent (three visuals use them), every other one resolves
-  ASSERT_EQ(m.warnings.size(), 3u);
-  for (const std::string& w : m.warnings) EXPECT_THAT(w, HasSubstr("no package 'pal_wsg_gripper_description'"));
+  // 31 visual meshes: 18 of pmb2_description (the base), 10 of tiago_description
+  // of which only arm_6's is copied, 3 of the gripper's (a proprietary package).
+  ASSERT_EQ(m.model.visuals.size(), 1u);
+  EXPECT_TRUE(fs::equivalent(m.model.visuals[0].mesh, tiago / "tiago_description/meshes/arm/arm_6-wrist-2010.stl"));
+  EXPECT_EQ(m.model.visuals[0].link, 7);  // arm_6_link moves with arm_6_joint, the chain's 7th
+  // arm_6_link's visual has a zero origin: {T} less arm_7_joint at zero and the three fixed joints
+  const double h = 1.57079632679;
+  const SE3 tip_in_arm_6 = rpy_pose(0, 0, 0, h, 0, h) * rpy_pose(0, 0, 0.046, h, -h, 3.14159265359) *
+                           rpy_pose(0.00785, 0, 0, h, 0, h) * rpy_pose(0, 0, 0.012725, -h, -h, 0);
+  EXPECT_LT(pose_distance(m.model.visuals[0].origin, m.model.home * tip_in_arm_6.inverse()), kChainTolerance);
+  EXPECT_EQ(m.warnings.size(), 30u);
+  EXPECT_EQ(count_containing(m.warnings, "no package 'pmb2_description'"), 18u);
+  EXPECT_EQ(count_containing(m.warnings, "not found: no file " + (tiago / "tiago_description/meshes/").string()), 9u);
+  EXPECT_EQ(count_containing(m.warnings, "no package 'pal_wsg_gripper_description'"), 3u);
   // torso prismatic along z of {S} at 0.0985 + 0.193 + 0.597 m
   EXPECT_LT((Vec3(m.model.joints[0].twist.tail<3>()) - Vec3::UnitZ()).norm(), kChainTolerance);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(8);
