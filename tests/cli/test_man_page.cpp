@@ -146,12 +146,11 @@ std::string plain(const std::string& line) {
     text.clear();
     for (const std::string& w : words) text += (text.empty() || alternating ? "" : " ") + w;
   }
-  static const std::regex font(R"(\\f(\[[^\]]*\]|\(..|.))"), space(R"(\\~)"), nothing(R"(\\&)");
+  static const std::regex font(R"(\\f(\[[^\]]*\]|\(..|.))"), space(R"(\\~)"), nothing(R"(\\&)"), minus(R"(\\-)");
   text = std::regex_replace(text, font, "");
   text = std::regex_replace(text, space, " ");
   text = std::regex_replace(text, nothing, "");
-  for (std::size_t at; (at = text.find("\\-")) != std::string::npos;) text.replace(at, 2, "-");
-  return text;
+  return std::regex_replace(text, minus, "-");
 }
 
 std::vector<std::string> option_names(const std::string& tag) {
