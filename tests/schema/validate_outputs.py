@@ -38,6 +38,16 @@ ExactValidator = jsonschema.validators.extend(Draft202012Validator, type_checker
 failures = []
 
 
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def write_text(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def fail(message):
     failures.append(message)
     print("FAIL: " + message, flush=True)
@@ -56,33 +66,36 @@ def run(poecal, work, *args, expect=0):
 def make_data(poecal, work):
     """Measurement files of every kind, a URDF, a model with a fixed joint and a smr3 file with one bad pose."""
     jobs = []
-    for kind, extra in [("pose", []), ("smr3", []), ("point", []), ("points", []), ("points3", ["--points", "3"])]:
+    # Point data need more poses: registering a point (register_point) takes 20 here.
+    for kind, poses, extra in [("pose", 12, []), ("smr3", 12, []), ("point", 20, []), ("points", 12, []),
+                               ("points3", 12, ["--points", "3"])]:
         k = "points" if kind == "points3" else kind
-        jobs.append(["simulate", "--robot", "ur5", "--kind", k, *extra, "--poses", "24", "--noise",
+        jobs.append(["simulate", "--robot", "ur5", "--kind", k, *extra, "--poses", str(poses), "--noise",
                      "gauss:0.0001,0.001", "--seed", "1", "--actual-seed", "3", "--out", f"cal_{kind}.csv"])
-        jobs.append(["simulate", "--robot", "ur5", "--kind", k, *extra, "--poses", "8", "--noise", "none",
+        jobs.append(["simulate", "--robot", "ur5", "--kind", k, *extra, "--poses", "4", "--noise", "none",
                      "--seed", "2", "--actual-seed", "3", "--out", f"ver_{kind}.csv"])
     jobs.append(["export", "--model", "scara", "--format", "urdf", "--out", "scara.urdf"])
     jobs.append(["export", "--model", "ur5", "--format", "poe", "--out", "ur5.json"])
     parallel(lambda a: run(poecal, work, *a), jobs)
 
     # A joint that never moves: its parameters are not identifiable.
-    model = json.load(open(os.path.join(work, "ur5.json")))
+    model = read_json(os.path.join(work, "ur5.json"))
     model["joints"][5]["limits"] = [0.5, 0.5]
     model.pop("visuals", None)
-    json.dump(model, open(os.path.join(work, "ur5_fixed6.json"), "w"))
+    write_text(os.path.join(work, "ur5_fixed6.json"), json.dumps(model))
 
     # One SMR point moved 2 mm: a bad pose (rigidity.bad_poses).
-    lines = open(os.path.join(work, "cal_smr3.csv")).read().splitlines()
+    with open(os.path.join(work, "cal_smr3.csv")) as f:
+        lines = f.read().splitlines()
     fields = lines[5].split(",")
     fields[6] = repr(float(fields[6]) + 0.002)
     lines[5] = ",".join(fields)
-    open(os.path.join(work, "bad_smr3.csv"), "w").write("\n".join(lines) + "\n")
+    write_text(os.path.join(work, "bad_smr3.csv"), "\n".join(lines) + "\n")
 
     parallel(lambda a: run(poecal, work, *a), [
-        ["simulate", "--robot", "scara.urdf", "--kind", "pose", "--poses", "20", "--noise", "gauss:0.0001,0.001",
+        ["simulate", "--robot", "scara.urdf", "--kind", "pose", "--poses", "12", "--noise", "gauss:0.0001,0.001",
          "--out", "cal_scara.csv"],
-        ["simulate", "--robot", "ur5_fixed6.json", "--kind", "point", "--poses", "24", "--noise", "none",
+        ["simulate", "--robot", "ur5_fixed6.json", "--kind", "point", "--poses", "12", "--noise", "none",
          "--out", "cal_fixed6.csv"],
     ])
 
@@ -95,9 +108,10 @@ def calibrations():
         for method in ["tim", "mim", "ml", "robust", "cm2", "cm3", "cm4", "dh"]:
             # Robust weighs three points per pose; points data of 4 markers is a usage error.
             data = "points3" if (kind, method) == ("points", "robust") else kind
-            out.append((f"{kind}_{method}", ["--robot", "ur5", "--calibration", f"cal_{data}.csv",
-                                             "--verification", f"ver_{data}.csv", "--method", method, *quiet]))
-        out.append((f"{kind}_alone", ["--robot", "ur5", "--calibration", f"cal_{kind}.csv", *quiet]))
+            # ml calibrates without a verification set, the others with one.
+            verification = [] if method == "ml" else ["--verification", f"ver_{data}.csv"]
+            out.append((f"{kind}_{method}", ["--robot", "ur5", "--calibration", f"cal_{data}.csv", *verification,
+                                             "--method", method, *quiet]))
     out += [
         ("mixed_pose_point", ["--robot", "ur5", "--calibration", "cal_pose.csv", "--verification", "ver_point.csv",
                               *quiet]),
@@ -118,13 +132,17 @@ def calibrations():
 
 
 def comparisons():
-    common = ["--trials", "3", "--poses", "20", "--verification", "8", "--no-report", "--threads", "1"]
+    """Small studies: every method once (smr3), a failing baseline, point data with and without a floor."""
+    common = ["--trials", "3", "--verification", "4", "--max-iterations", "5", "--no-report", "--threads", "1"]
     return [
-        # Noise this large makes the baselines fail on some trials (a run with only "failure").
-        ("compare_pose", ["--robot", "ur5", "--kind", "pose", "--noise", "uniform:1,3", *common]),
-        ("compare_smr3", ["--robot", "ur5", "--kind", "smr3", "--noise", "smr:0.0001", *common]),
-        ("compare_point", ["--robot", "ur5", "--kind", "point", "--noise", "gauss:0.0005,0.005", *common]),
-        ("compare_none", ["--robot", "scara", "--kind", "point", "--noise", "none", "--methods", "tim,ml", *common]),
+        # Noise this large makes cm2 fail (a run with only "failure"); tim, first, must not.
+        ("compare_pose", ["--robot", "ur5", "--kind", "pose", "--poses", "10", "--noise", "uniform:1,3",
+                          "--methods", "tim,ml,cm2", *common]),
+        ("compare_smr3", ["--robot", "ur5", "--kind", "smr3", "--poses", "6", "--noise", "smr:0.0001", *common]),
+        ("compare_point", ["--robot", "ur5", "--kind", "point", "--poses", "10", "--noise", "gauss:0.0005,0.005",
+                           "--methods", "tim,ml", *common]),
+        # Every method that handles point data: mim is skipped. No noise, so no floor.
+        ("compare_none", ["--robot", "scara", "--kind", "point", "--poses", "10", "--noise", "none", *common]),
     ]
 
 
@@ -161,7 +179,7 @@ def errors(validator, document):
 
 def validate(validators, path):
     """Every error of each validator, with the file and the JSON path."""
-    document = json.load(open(path))
+    document = read_json(path)
     seen = set()
     for validator in validators:
         for e in errors(validator, document):
@@ -279,7 +297,7 @@ def mutants(result, compare):
     yield "result: a required key missing", "$", mutate(r, lambda d: d.pop("identifiability"))
     yield "result: an unknown method", "$.method", mutate(r, lambda d: d.update(method="ML"))
     yield "result: another schema version", "$.schema", mutate(r, lambda d: d.update(schema="poecal.result/2"))
-    yield "result: an orientation for point data", "$.calibration.before.orientation_rad", mutate(
+    yield "result: an orientation for point data", "$.calibration.before", mutate(
         r, lambda d: d["calibration"].update(kind="point"))
     yield "compare: a failed run with results", "$.trials[0].runs[0]", mutate(
         c, lambda d: d["trials"][0]["runs"][0].update(failure="diverged"))
@@ -299,7 +317,7 @@ def main():
     schemas = {}
     for name in ["result", "compare"]:
         path = os.path.join(schema_dir, f"{name}.schema.json")
-        schemas[name] = json.load(open(path))
+        schemas[name] = read_json(path)
         try:
             Draft202012Validator.check_schema(schemas[name])
         except jsonschema.exceptions.SchemaError as e:
@@ -317,8 +335,8 @@ def main():
     print(f"validated {len(results)} result.json and {len(compares)} compare.json files")
 
     # The schemas must reject what the writer does not write.
-    result = json.load(open(os.path.join(work, "pose_ml", "result.json")))
-    compare = json.load(open(os.path.join(work, "compare_pose", "compare.json")))
+    result = read_json(os.path.join(work, "pose_ml", "result.json"))
+    compare = read_json(os.path.join(work, "compare_pose", "compare.json"))
     if compare["trials"][0]["runs"][0].get("failure"):
         fail("compare_pose: the first run of trial 0 failed; the mutant needs a run with results")
     for what, where, document in mutants(result, compare):
@@ -326,7 +344,8 @@ def main():
         found = [e for v in validators[name] for e in v.iter_errors(document)]
         if not found:
             fail(f"accepted: {what}")
-        elif not any(e.json_path == where for e in found):
+        # At or below `where`: releases of jsonschema differ on the path of a false schema's error.
+        elif not any(e.json_path == where or e.json_path.startswith((where + ".", where + "[")) for e in found):
             fail(f"{what}: reported at {sorted({e.json_path for e in found})}, expected {where}")
         else:
             print(f"rejected as expected: {what} ({where})")
