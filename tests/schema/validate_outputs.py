@@ -21,10 +21,14 @@ import time
 
 try:
     import jsonschema
-    from jsonschema import Draft202012Validator
 except ImportError as error:
     sys.exit(f"FAIL: {error}: the schema test needs the Debian package python3-jsonschema "
              f"(apt-get install python3-jsonschema) for {sys.executable}")
+try:
+    from jsonschema import Draft202012Validator
+except ImportError:
+    sys.exit(f"FAIL: {jsonschema.__file__}: too old for JSON Schema draft 2020-12, which needs jsonschema 4.0 or "
+             f"later (Debian 12's python3-jsonschema is 4.10.3)")
 
 # JSON Schema calls 30.0 an integer and 30 a number. The writer puts an
 # integer member as "30" and a double as "30.0", so the stricter check tells a
@@ -277,6 +281,18 @@ class Coverage:
                 fail(f"{name}: {where}: optional '{key}' was written by every run: required, or a case missing")
 
 
+def check_report(work):
+    """`report --reference` writes the result it read, with the references given (mm on the command line)."""
+    before = read_json(os.path.join(work, "demo", "result.json"))
+    after = read_json(os.path.join(work, "report_demo", "result.json"))
+    references = after.pop("references", None)
+    if after != before:
+        fail("report_demo/result.json: differs from demo/result.json in more than its references")
+    if not (references and len(references) == 1 and references[0]["label"] == "paper"
+            and abs(references[0]["position_rms_m"] - 0.05e-3) < 1e-15):
+        fail(f"report_demo/result.json: references {references}, expected paper at 0.05 mm")
+
+
 def mutants(result, compare):
     """Small drifts from what the writer writes, each with where it must be reported."""
     def mutate(document, change):
@@ -333,6 +349,7 @@ def main():
             coverage[name].walk(schemas[name], validate(validators[name], path))
         coverage[name].check(f"{name}.schema.json")
     print(f"validated {len(results)} result.json and {len(compares)} compare.json files")
+    check_report(work)
 
     # The schemas must reject what the writer does not write.
     result = read_json(os.path.join(work, "pose_ml", "result.json"))
