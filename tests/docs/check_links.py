@@ -19,10 +19,6 @@ import tempfile
 import unicodedata
 import urllib.parse
 
-# Pages that another branch is writing: a link to one is accepted while it is
-# missing, and checked like any other once it exists.
-PENDING = {"docs/result-json.md"}
-
 # Spelled in pieces, so that this file does not mention them itself.
 FORBIDDEN = ["../" + "shared", "/work/" + "shared", "METHOD" + ".md", "DESIGN" + ".md", "STYLE" + ".md"]
 
@@ -124,8 +120,7 @@ def check_page(root, page, errors):
             continue
         relative = resolved.relative_to(root.resolve()).as_posix()
         if not resolved.exists():
-            if relative not in PENDING:
-                errors.append(f"{where}: no file {relative}")
+            errors.append(f"{where}: no file {relative}")
             continue
         if not anchor:
             continue
