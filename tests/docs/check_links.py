@@ -179,8 +179,7 @@ def self_test():
                          "## Calibration I (uniform 0.1 mm, ±1 mrad)\n\n## Two robots\n\n## Two robots\n\n"
                          "Setext heading\n--------------\n\n<a id=\"custom\"></a>\n\n"
                          "[self](#calibration-i-uniform-01-mm-1-mrad), [code](#--robot-and-urdf_files-a-b), "
-                         "[setext](#setext-heading), [custom](#custom), [line](../src/a.cpp#L3-L5), "
-                         "[pending](result-json.md#keys)\n",
+                         "[setext](#setext-heading), [custom](#custom), [line](../src/a.cpp#L3-L5)\n",
         "docs/c.md": "# C\n",
         "docs/figures/a.png": "",
         "src/a.cpp": "int main() {}\n",
