@@ -250,7 +250,7 @@ inline Mat3 rotation_from_quaternion(double w, double x, double y, double z) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
 
-/// Unit quaternion (w, x, y, z) of a rotation, with w >= 0 (docs/workflow.md).
+/// Unit quaternion (w, x, y, z) of a rotation, with w >= 0 (docs/measurement-files.md).
 inline Vec4 quaternion_from_rotation(const Mat3& R) {
   Eigen::Quaterniond q(R);
   q.normalize();

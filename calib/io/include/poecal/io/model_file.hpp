@@ -1,4 +1,4 @@
-// JSON model files (docs/workflow.md, Model files): `convention: dh | mdh | poe`.
+// JSON model files (docs/model-files.md): `convention: dh | mdh | poe`.
 #pragma once
 
 #include "poecal/core/model.hpp"
