@@ -9,7 +9,7 @@ install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 # docs/ beside README.md, as in the repository, so that the README's links hold.
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime
   PATTERN make_figures.sh EXCLUDE PATTERN man EXCLUDE)
-install(DIRECTORY examples DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT development)
+install(DIRECTORY examples DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT development USE_SOURCE_PERMISSIONS)
 
 set(POECAL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/poecal)
 install(EXPORT poecalTargets NAMESPACE poecal:: DESTINATION ${POECAL_CMAKE_DIR} COMPONENT development)
