@@ -17,6 +17,10 @@ add_library(poecal_io
   src/numbers.cpp
   src/output_folder.cpp
   src/urdf_export.cpp
+  src/urdf_frames.cpp
+  src/ur_kinematics.cpp
+  src/urdf_update.cpp
+  src/xml_scan.cpp
   src/urdf_joint_graph.cpp
   src/urdf_meshes.cpp
   src/urdf_model.cpp

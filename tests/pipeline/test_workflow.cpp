@@ -154,7 +154,7 @@ TEST_F(Workflow, StudyWritesItsRecordsAndReportsProgress) {
 }
 
 TEST_F(Workflow, CompensationPlanningAndExport) {
-  ExportCommandOptions e{{"ur5", {}}, ExportFormat::dh, path("ur5_dh.json")};
+  ExportCommandOptions e{{"ur5", {}}, ExportFormat::dh, path("ur5_dh.json"), {}};
   EXPECT_LT(run_export(e).residual.position, 1e-9);
   PlanCommandOptions p;
   p.robot.robot = "ur5";

@@ -1,5 +1,6 @@
 #include "poecal/io/model_export.hpp"
 
+#include "poecal/core/error.hpp"
 #include "poecal/core/kinematics.hpp"
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/simulation.hpp"
@@ -100,7 +101,7 @@ double robot_size(const Model& model) {
 
 /// In the order of ExportFormat.
 const std::vector<std::string_view>& export_format_names() {
-  static const std::vector<std::string_view> names{"dh", "mdh", "poe", "urdf"};
+  static const std::vector<std::string_view> names{"dh", "mdh", "poe", "urdf", "ur-kinematics"};
   return names;
 }
 
@@ -181,6 +182,7 @@ ModelExport export_model(const Model& model, ExportFormat format) {
   Model written = model;
   switch (format) {
     case ExportFormat::urdf: out.text = model_to_urdf(model); return out;
+    case ExportFormat::ur_kinematics: throw UsageError("the ur-kinematics file is written against the robot's URDF");
     case ExportFormat::poe: written.dh.reset(); break;
     case ExportFormat::dh:
     case ExportFormat::mdh: {

@@ -2,33 +2,18 @@
 
 #include "poecal/core/auxiliary_frames.hpp"
 #include "poecal/io/urdf_model.hpp"
+#include "urdf_frames.hpp"
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
 
 namespace poecal {
 
 namespace {
 
-/// Below this cos(pitch) roll and yaw are one rotation about z: roll = 0.
-constexpr double kGimbalLock = 1e-9;
-
-/// URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
-Vec3 rpy(const Mat3& R) {
-  const double cp = std::hypot(R(0, 0), R(1, 0));
-  if (cp < kGimbalLock) {
-    const double pitch = R(2, 0) < 0 ? M_PI / 2 : -M_PI / 2;
-    return {0, pitch, std::atan2(-R(0, 1), R(1, 1))};
-  }
-  return {std::atan2(R(2, 1), R(2, 2)), std::atan2(-R(2, 0), cp), std::atan2(R(1, 0), R(0, 0))};
-}
-
 std::string origin(const SE3& g) {
-  const Vec3 a = rpy(g.R);
-  return fmt::format(R"(<origin xyz="{:.17g} {:.17g} {:.17g}" rpy="{:.17g} {:.17g} {:.17g}"/>)", g.p.x(), g.p.y(),
-                     g.p.z(), a.x(), a.y(), a.z());
+  return fmt::format(R"(<origin xyz="{}" rpy="{}"/>)", detail::xyz_text(g.p), detail::xyz_text(detail::rpy(g.R)));
 }
 
 bool has_urdf_names(const Model& model) { return model.urdf && model.urdf->joints.size() == model.joints.size(); }
@@ -39,26 +24,13 @@ std::string mesh_uri(const LinkVisual& v) {
   return std::filesystem::path(v.mesh).is_absolute() ? "file://" + v.mesh : v.mesh;
 }
 
-/// Joint i's frame at q = 0 and its axis in that frame. A model from a URDF
-/// keeps that URDF's link frame with its origin moved onto the (calibrated)
-/// axis, so the links stay where the user's tools expect them; other models
-/// use the auxiliary frame, z along the axis.
-struct JointFrame {
-  SE3 frame;
-  Vec3 axis;
-};
-
-JointFrame joint_frame(const Model& model, std::size_t i) {
+/// Joint i's frame at q = 0 and its axis in that frame: a model from a URDF
+/// keeps that URDF's link frames (calibrated_link_frame); other models use the
+/// auxiliary frame, z along the axis.
+detail::JointFrame joint_frame(const Model& model, std::size_t i) {
   const Joint& j = model.joints[i];
   if (!has_urdf_names(model)) return {auxiliary_frame(j), Vec3::UnitZ()};
-  SE3 g = model.urdf->joints[i].frame;
-  const bool revolute = j.type == JointType::revolute;
-  const Vec3 w = revolute ? Vec3(j.twist.head<3>()) : Vec3(j.twist.tail<3>());
-  if (revolute) {
-    const Vec3 p = joint_axis_point(j);
-    g.p = p + (g.p - p).dot(w) * w;
-  }
-  return {g, g.R.transpose() * w};
+  return detail::calibrated_link_frame(j, model.urdf->joints[i].frame);
 }
 
 std::string link_name(const Model& model, int link) {
@@ -109,7 +81,7 @@ std::string model_to_urdf(const Model& model) {
   out += link_xml(model, 0, previous);
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[static_cast<std::size_t>(i)];
-    const JointFrame g = joint_frame(model, static_cast<std::size_t>(i));
+    const detail::JointFrame g = joint_frame(model, static_cast<std::size_t>(i));
     const bool revolute = j.type == JointType::revolute;
     out += link_xml(model, i + 1, g.frame);
     out += fmt::format("  <joint name=\"{0}\" type=\"{1}\">\n    <parent link=\"{2}\"/>\n    <child link=\"{3}\"/>\n"

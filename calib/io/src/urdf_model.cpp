@@ -208,11 +208,14 @@ Joint poe_joint(const urdf::Joint& j, const SE3& frame, const std::string& sourc
 struct LinkPlacement {
   SE3 pose;             // in the root frame with every joint at zero
   int moving_with = 0;  // 1 + the last chain joint above the link (0: the base)
+  std::string parent_link, parent_joint;
 };
 
 /// Every link's placement, in one walk down from the root.
-std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface& urdf,
-                                                     const std::map<std::string, int>& chain_joint_index) {
+std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface& urdf, const Chain& chain) {
+  std::map<std::string, int> chain_joint_index;
+  for (const JointPtr& j : chain.down)
+    if (is_movable(*j)) chain_joint_index.emplace(j->name, static_cast<int>(chain_joint_index.size()));
   std::map<std::string, LinkPlacement> placed{{urdf.getRoot()->name, {}}};
   std::vector<LinkPtr> todo{urdf.getRoot()};
   while (!todo.empty()) {
@@ -222,7 +225,8 @@ std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface&
     for (const auto& child : link->child_links) {
       const auto it = chain_joint_index.find(child->parent_joint->name);
       placed[child->name] = {above.pose * to_se3(child->parent_joint->parent_to_joint_origin_transform),
-                             it == chain_joint_index.end() ? above.moving_with : it->second + 1};
+                             it == chain_joint_index.end() ? above.moving_with : it->second + 1, link->name,
+                             child->parent_joint->name};
       todo.push_back(child);
     }
   }
@@ -231,13 +235,8 @@ std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface&
 
 bool is_finite(const SE3& g) { return g.R.allFinite() && g.p.allFinite(); }
 
-void add_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const MeshSearch& search, UrdfModel& out) {
-  std::map<std::string, int> index;
-  int dof = 0;
-  for (const JointPtr& j : chain.down)
-    if (is_movable(*j)) index[j->name] = dof++;
-  const std::map<std::string, LinkPlacement> placed = link_placements(urdf, index);
-  const SE3 S_from_root = placed.at(chain.base->name).pose.inverse();
+void add_visuals(const urdf::ModelInterface& urdf, const std::map<std::string, LinkPlacement>& placed,
+                 const SE3& S_from_root, const MeshSearch& search, UrdfModel& out) {
   for (const auto& [name, link] : urdf.links_) {
     for (const urdf::VisualSharedPtr& visual : link->visual_array) {
       if (!visual || !visual->geometry || visual->geometry->type != urdf::Geometry::MESH) continue;
@@ -318,16 +317,26 @@ UrdfModel parse_urdf(const std::string& xml, const std::string& source, const Ur
                       chain.base->name, chain.tip->name);
   out.model.home = g;
   out.model.urdf = std::move(names);
-  add_visuals(*urdf, chain, MeshSearch(source, options.package_path, options.allow_any_path), out);
+  for (const JointPtr& j : chain.down)
+    out.chain.push_back({j->name, j->parent_link_name, j->child_link_name, is_movable(*j),
+                         to_se3(j->parent_to_joint_origin_transform)});
+  const std::map<std::string, LinkPlacement> placed = link_placements(*urdf, chain);
+  const SE3 S_from_root = placed.at(chain.base->name).pose.inverse();
+  for (const auto& [name, p] : placed) out.links[name] = {S_from_root * p.pose, p.parent_link, p.parent_joint};
+  add_visuals(*urdf, placed, S_from_root, MeshSearch(source, options.package_path, options.allow_any_path), out);
   return out;
 }
 
-UrdfModel load_urdf(const std::string& path, const UrdfOptions& options) {
+std::string read_urdf_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, 0, "", "cannot open the URDF file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_urdf(text.str(), path, options);
+  return text.str();
+}
+
+UrdfModel load_urdf(const std::string& path, const UrdfOptions& options) {
+  return parse_urdf(read_urdf_text(path), path, options);
 }
 
 std::vector<std::string> split_package_path(std::string_view text) {

@@ -1,11 +1,13 @@
 // `poecal export`: a (calibrated) model as a DH or MDH table, as POE screw
-// axes or as a URDF, checked by loading the written file back.
+// axes, as a URDF (alone, or written into the robot's own URDF) or as UR's
+// kinematics file, checked by reading the written file back.
 #pragma once
 
 #include "poecal/io/model_export.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,9 @@ struct ExportCommandOptions {
   RobotSource model;  // calibrated.json, any model file, a URDF or a built-in robot
   ExportFormat format = ExportFormat::poe;
   std::string out;
+  /// The robot's own URDF: urdf writes the calibration into a copy of it;
+  /// ur-kinematics (which needs it) takes UR's base frame from it.
+  std::string into;
 };
 
 struct ExportRun {
@@ -27,6 +32,13 @@ struct ExportRun {
   std::vector<double> unrepresented_angle;
   /// The written file read back, against the model, over kExportCheckConfigurations.
   ExportResidual residual;
+  /// --into: the joints changed, the link added for the tool frame (empty:
+  /// none), and the joints kept, each checked to have its transform.
+  std::vector<std::string> changed_joints;
+  std::string tool_link;
+  std::size_t kept_joints = 0;
+  /// ur-kinematics: the tool frame in tool0, the TCP the file cannot hold.
+  std::optional<SE3> tcp;
 };
 
 ExportRun run_export(const ExportCommandOptions& options, const Log& log = {});

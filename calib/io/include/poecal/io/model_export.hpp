@@ -12,9 +12,9 @@
 
 namespace poecal {
 
-/// The formats of `poecal export`; further formats (URDF) add an entry here
-/// and a case in export_model.
-enum class ExportFormat { dh, mdh, poe, urdf };
+/// The formats of `poecal export`. export_model writes the first four from the
+/// model alone; ur_kinematics needs the robot's URDF (ur_kinematics.hpp).
+enum class ExportFormat { dh, mdh, poe, urdf, ur_kinematics };
 std::optional<ExportFormat> parse_export_format(std::string_view name);
 const std::vector<std::string_view>& export_format_names();
 
@@ -51,6 +51,7 @@ struct ModelExport {
   std::vector<double> unrepresented_angle;  // dh, mdh: as in DhFit; empty for poe
 };
 
+/// dh, mdh, poe or urdf; a UsageError for ur_kinematics.
 ModelExport export_model(const Model& model, ExportFormat format);
 
 }  // namespace poecal

@@ -4,6 +4,7 @@
 
 #include "poecal/core/model.hpp"
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,11 +26,29 @@ struct UrdfOptions {
   bool allow_any_path = false;
 };
 
+/// A joint of the chain from the base's branch down to the tip, fixed or
+/// movable, with its <origin> (parent link -> child link at q = 0).
+struct UrdfChainJoint {
+  std::string name, parent_link, child_link;
+  bool movable = false;
+  SE3 origin;
+};
+
+/// A link of the URDF: its frame in {S} with every joint at zero, and the
+/// joint it hangs from (empty for the root).
+struct UrdfLink {
+  SE3 frame;
+  std::string parent_link, parent_joint;
+};
+
 /// A model read from a URDF, and what the reader could not use but did not
-/// need (missing meshes: the link is drawn without them).
+/// need (missing meshes: the link is drawn without them); with the chain and
+/// the whole tree, for writing a calibration back into the URDF.
 struct UrdfModel {
   Model model;
   std::vector<std::string> warnings;
+  std::vector<UrdfChainJoint> chain;
+  std::map<std::string, UrdfLink> links;
 };
 
 /// The chain base -> tip: fixed joints are folded into the neighbouring
@@ -43,6 +62,9 @@ struct UrdfModel {
 /// than kMaxUrdfChainJoints movable joints in the chain.
 UrdfModel load_urdf(const std::string& path, const UrdfOptions& options);
 UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options);
+
+/// The text of a URDF file; InputError when it cannot be read.
+std::string read_urdf_text(const std::string& path);
 
 /// "A:B:C" -> {"A", "B", "C"}, empty entries dropped; each must be a folder.
 std::vector<std::string> split_package_path(std::string_view text);
