@@ -67,6 +67,7 @@ Command add_calibrate_command(CLI::App& app) {
   c->add_option("--calibration", o.calibration, "Measurement CSV to identify from (pose, smr3, point or points)")
       ->required();
   c->add_option("--verification", o.verification, "Measurement CSV to verify the result on");
+  add_read_options(*c, o.read, true);
   add_named_option(
       *c, "--method", o.identification.method, method_values(),
       "ml (maximum likelihood), mim (the paper's modified method), tim, robust (ML with Huber weights), or "

@@ -39,6 +39,25 @@ pipeline::Log console_log() {
           [progress](int done, int total) { progress->update(done, total); }};
 }
 
+void add_read_options(CLI::App& command, ReadOptions& options, bool strict_columns) {
+  std::vector<std::pair<std::string, LengthUnit>> lengths;
+  for (const LengthUnit u : {LengthUnit::m, LengthUnit::mm, LengthUnit::um, LengthUnit::in})
+    lengths.emplace_back(unit_name(u), u);
+  std::vector<std::pair<std::string, AngleUnit>> angles;
+  for (const AngleUnit u : {AngleUnit::rad, AngleUnit::deg}) angles.emplace_back(unit_name(u), u);
+  add_named_option(command, "--length-unit", options.length_unit, lengths,
+                   "m, mm, um or in: the unit of the files' positions and prismatic joints, where a column's "
+                   "header names none (as in 'x[mm]')")
+      ->default_str("m");
+  add_named_option(command, "--angle-unit", options.angle_unit, angles,
+                   "rad or deg: the unit of the files' revolute joints, where a column's header names none "
+                   "(as in 'q1[deg]')")
+      ->default_str("rad");
+  if (strict_columns)
+    command.add_flag("--strict-columns", options.strict_columns,
+                     "A measurement file's columns other than q1..qn and the data's are an error, not a warning");
+}
+
 std::vector<std::pair<std::string, MeasurementKind>> kind_values(bool with_points) {
   std::vector<std::pair<std::string, MeasurementKind>> values;
   for (MeasurementKind kind : {MeasurementKind::pose, MeasurementKind::smr3, MeasurementKind::point})

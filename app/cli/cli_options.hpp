@@ -4,6 +4,7 @@
 #pragma once
 
 #include "poecal/core/measurement.hpp"
+#include "poecal/io/measurement_units.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 
@@ -67,6 +68,10 @@ CLI::Option* add_named_option(CLI::App& command, const std::string& name, T& tar
 /// --kind's values, named as core's kind_name() spells them: pose, smr3,
 /// point and, if `with_points`, points.
 std::vector<std::pair<std::string, MeasurementKind>> kind_values(bool with_points);
+
+/// --length-unit and --angle-unit of the files a command reads, and, when
+/// `strict_columns`, --strict-columns (measurement and target files only).
+void add_read_options(CLI::App& command, ReadOptions& options, bool strict_columns);
 
 /// --robot and the URDF chain options, as given; robot_source() reads them.
 struct RobotArgs {

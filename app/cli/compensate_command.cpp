@@ -40,6 +40,7 @@ Command add_compensate_command(CLI::App& app) {
                 "Target tool poses: CSV [q1..qn,]x,y,z,qw,qx,qy,qz (joint columns seed the solution)")
       ->required();
   c->add_option("--seed-joints", o.seed_joints, "Seeds: CSV q1..qn, one row per target");
+  add_read_options(*c, o.read, true);
   c->add_option("--out", o.out, "CSV to write: q1..qn,status,position_residual_m,orientation_residual_rad")->required();
   return {c, [args] { return run(*args); }};
 }

@@ -64,6 +64,7 @@ Command add_plan_command(CLI::App& app) {
   c->add_option("--limits", o.limits,
                 "Joint limits: CSV q1..qn with the lower limits in row 1 and the upper in row 2 "
                 "(default: the model's)");
+  add_read_options(*c, o.read, false);
   c->add_option("--z-min", o.z_min, "Keep candidates whose tool origin is above this plane z (m, in {S})");
   add_parsed_option(*c, "--sigma", o.plan.sigma, pipeline::parse_sigma,
                     "SP,SR: noise sigmas (m, rad) that weight the rows and predict the floor")

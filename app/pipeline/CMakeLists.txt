@@ -23,6 +23,7 @@ add_library(poecal_pipeline
   src/figures.cpp
   src/option_values.cpp
   src/plan.cpp
+  src/read_options.cpp
   src/render_robots.cpp
   src/report.cpp
   src/result_record.cpp

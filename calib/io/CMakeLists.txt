@@ -7,8 +7,10 @@ add_library(poecal_io
   src/csv_lines.cpp
   src/dependency_versions.cpp
   src/json_document.cpp
+  src/column_units.cpp
   src/measurement_columns.cpp
   src/measurement_csv.cpp
+  src/measurement_units.cpp
   src/model_export.cpp
   src/model_file.cpp
   src/model_file_write.cpp

@@ -7,6 +7,7 @@
 #include "poecal/io/output_folder.hpp"
 #include "poecal/pipeline/comparison.hpp"
 #include "poecal/pipeline/figures.hpp"
+#include "poecal/pipeline/read_options.hpp"
 #include "poecal/pipeline/report.hpp"
 #include "poecal/pipeline/result_record.hpp"
 #include "poecal/record/result_json.hpp"
@@ -57,6 +58,8 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, const Calibratio
   return images;
 }
 
+record::SetUnits units_record(const FileUnits& u) { return {u.length, u.angle, u.columns}; }
+
 void warn_joint_limits(const MeasurementSet& set, const Model& nominal, const Log& log) {
   for (const std::string& w : joint_limit_warnings(set, nominal)) log.warn(w);
 }
@@ -78,6 +81,9 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   std::vector<record::RenderRecord> renders;
   if (output.render) images = write_renders(dir, result, in, renderer, renders, log);
   run.record = result_record(result, renders, output.references);
+  if (in.calibration_units) run.record.calibration.units = units_record(*in.calibration_units);
+  if (in.verification_units && run.record.verification)
+    run.record.verification->units = units_record(*in.verification_units);
   dir.write("result.json", record::to_json(run.record));
   dir.write("calibrated.json", model_to_json(result.calibrated));
   // calibrated.json is in the measurement frame; this one in the robot's own base frame
@@ -94,13 +100,23 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
 
 CalibrationRun run_calibration(const CalibrateOptions& o, const Log& log) {
   const Model nominal = load_robot(o.robot, log);
-  const MeasurementSet calibration = read_measurements(o.calibration);
+  const ReadOptions read = read_options_for(o.read, nominal);
+  ReadNotes calibration_notes, verification_notes;
+  const MeasurementSet calibration = read_measurements(o.calibration, read, &calibration_notes);
+  warn_all(calibration_notes, log);
   std::optional<MeasurementSet> verification;
-  if (!o.verification.empty()) verification = read_measurements(o.verification);
+  if (!o.verification.empty()) {
+    verification = read_measurements(o.verification, read, &verification_notes);
+    warn_all(verification_notes, log);
+  }
   std::optional<Model> actual;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
-  const CalibrationInput input{nominal, calibration, verification ? &*verification : nullptr,
-                               actual ? &*actual : nullptr};
+  const CalibrationInput input{nominal,
+                               calibration,
+                               verification ? &*verification : nullptr,
+                               actual ? &*actual : nullptr,
+                               &calibration_notes.units,
+                               verification ? &verification_notes.units : nullptr};
   return calibrate_and_write(input, o.identification, o.registration, o.output, o.out, log);
 }
 

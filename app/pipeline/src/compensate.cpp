@@ -6,6 +6,7 @@
 #include "poecal/io/measurement_csv.hpp"
 #include "poecal/io/model_file.hpp"
 #include "poecal/io/output_folder.hpp"
+#include "poecal/pipeline/read_options.hpp"
 
 #include <fmt/format.h>
 
@@ -22,7 +23,7 @@ namespace {
 Eigen::MatrixXd seeds(const CompensateOptions& o, const Model& nominal, const MeasurementSet& targets) {
   const auto dof = static_cast<Eigen::Index>(nominal.dof());
   if (!o.seed_joints.empty()) {
-    Eigen::MatrixXd q = read_joints(o.seed_joints);
+    Eigen::MatrixXd q = read_joints(o.seed_joints, read_options_for(o.read, nominal));
     if (q.rows() != dof || q.cols() != targets.joints.cols())
       throw_input_error(o.seed_joints, 1, "", "expected {} joint columns and {} rows (one per target), got {} and {}",
                         dof, targets.joints.cols(), q.rows(), q.cols());
@@ -74,7 +75,9 @@ CompensationRun run_compensation(const CompensateOptions& o, const Log& log) {
   if (calibrated.dof() != nominal.dof())
     throw_input_error(o.model, 0, "", "the calibrated model has {} joints, robot '{}' {}", calibrated.dof(),
                       nominal.name, nominal.dof());
-  const MeasurementSet targets = read_targets(o.targets);
+  ReadNotes notes;
+  const MeasurementSet targets = read_targets(o.targets, read_options_for(o.read, nominal), &notes);
+  warn_all(notes, log);
   const auto start = std::chrono::steady_clock::now();
   const Eigen::MatrixXd seed = seeds(o, nominal, targets);
 

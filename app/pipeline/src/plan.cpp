@@ -6,6 +6,7 @@
 #include "poecal/io/input_guard.hpp"
 #include "poecal/io/measurement_csv.hpp"
 #include "poecal/io/output_folder.hpp"
+#include "poecal/pipeline/read_options.hpp"
 
 #include <fmt/format.h>
 
@@ -22,8 +23,8 @@ constexpr int kVerificationPoses = 200;
 constexpr int kDrawsPerPose = 100;
 
 /// Row 1 of the file: lower limits; row 2: upper limits.
-void apply_limits(Model& model, const std::string& path) {
-  const Eigen::MatrixXd l = read_joints(path);
+void apply_limits(Model& model, const std::string& path, const ReadOptions& read) {
+  const Eigen::MatrixXd l = read_joints(path, read_options_for(read, model));
   if (l.rows() != model.dof() || l.cols() != 2)
     throw_input_error(path, 0, "",
                       "expected {} joint columns q1..q{} and two rows (lower, upper limits), got {} and {}",
@@ -56,8 +57,9 @@ Eigen::MatrixXd columns(const Eigen::MatrixXd& q, const std::vector<int>& which)
 }
 
 Eigen::MatrixXd read_candidates(const PlanCommandOptions& o, const Model& model, Random& rng) {
-  const Eigen::MatrixXd candidates = o.candidates_file.empty() ? draw_configurations(model, o.candidates, o.z_min, rng)
-                                                               : read_joints(o.candidates_file);
+  const Eigen::MatrixXd candidates = o.candidates_file.empty()
+                                         ? draw_configurations(model, o.candidates, o.z_min, rng)
+                                         : read_joints(o.candidates_file, read_options_for(o.read, model));
   if (candidates.rows() != model.dof())
     throw_input_error(o.candidates_file, 1, "", "expected {} joint columns for robot '{}', got {}", model.dof(),
                       model.name, candidates.rows());
@@ -73,7 +75,7 @@ PlanRun run_plan(const PlanCommandOptions& o, const Log& log) {
                                                {"--candidates-file", o.candidates_file},
                                                {"--limits", o.limits}});
   Model model = load_robot(o.robot, log);
-  if (!o.limits.empty()) apply_limits(model, o.limits);
+  if (!o.limits.empty()) apply_limits(model, o.limits, o.read);
   Random rng(o.seed);
   const Eigen::MatrixXd candidates = read_candidates(o, model, rng);
 

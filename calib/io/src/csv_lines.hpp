@@ -25,8 +25,11 @@ inline constexpr std::string_view kBlank = " \t\r\v\f";
 std::string_view trim(std::string_view s);
 
 /// Fills `fields` (reused across rows) with the trimmed comma-separated fields.
-void split_fields(std::string_view line, std::vector<std::string_view>& fields, std::string_view source,
-                  std::size_t line_number);
+/// A field in double quotes (RFC 4180) may hold commas, and "" stands for a
+/// quote; it ends on its line. The views point into `line` or, for a field with
+/// "" inside, into `unquoted` (reused across rows).
+void split_fields(std::string_view line, std::vector<std::string_view>& fields, std::string& unquoted,
+                  std::string_view source, std::size_t line_number);
 
 char ascii_lower(char c);
 

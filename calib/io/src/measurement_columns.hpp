@@ -3,13 +3,13 @@
 #pragma once
 
 #include "poecal/core/measurement.hpp"
-
-#include <fmt/format.h>
+#include "poecal/io/measurement_units.hpp"
 
 #include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace poecal::detail {
 
@@ -28,36 +28,31 @@ std::string accepted_column_groups();
 /// The data columns of a kind (points data: of k = points_per_pose points).
 std::span<const std::string_view> data_columns(MeasurementKind kind, std::size_t points_per_pose = 0);
 
-/// The columns of a file as its header names them.
+/// What a reader looks for in a header: joints and one kind's data
+/// (measurements), pose data with optional joints (targets), or joints only,
+/// where other columns are the file's own business (joints: plans, seeds).
+enum class HeaderMode { measurements, targets, joints };
+
+/// The columns of a file as its header names them: where each of q1..qn and
+/// each of the kind's data columns stands, and the factor to SI of each.
 struct Layout {
-  MeasurementKind kind;
-  std::size_t dof;
-  std::span<const std::string_view> data_columns;
+  MeasurementKind kind = MeasurementKind::pose;
+  std::size_t dof = 0;
+  std::span<const std::string_view> data_columns;  // in the kind's own order
+  std::vector<std::size_t> joint_field, data_field;
+  std::vector<double> joint_factor, data_factor;
+  std::vector<std::string> names;  // of every field: "q1", "x" (lower case, no unit), or as written
+  bool canonical = true;           // q1..qn, then the data columns in order, nothing else
 
-  std::size_t field_count() const { return dof + data_columns.size(); }
-
-  /// Built only for messages, so rows need no per-field strings.
-  std::string column_name(std::size_t i) const {
-    return i < dof ? fmt::format("q{}", i + 1) : std::string(data_columns[i - dof]);
-  }
-
-  std::string describe() const {
-    if (dof == 0) return join(data_columns);  // targets without seed joints
-    if (kind == MeasurementKind::points) {
-      const std::size_t k = data_columns.size() / 3;
-      return fmt::format("{},p1x,p1y,p1z,...,p{}x,p{}y,p{}z: {} points", joint_columns_text(dof), k, k, k, k);
-    }
-    return fmt::format("{},{}", joint_columns_text(dof), join(data_columns));
-  }
+  std::size_t field_count() const { return names.size(); }
+  const std::string& column_name(std::size_t field) const { return names[field]; }
+  /// The header, for messages about a row's field count.
+  std::string describe() const;
 };
 
-/// The number of leading columns q1, q2, ..., qn; throws unless n >= 1 and they
-/// come in order (or there are none and `joints_optional`).
-std::size_t leading_joint_columns(std::span<const std::string_view> names, std::string_view source, std::size_t line,
-                                  bool joints_optional);
-
 /// The layout a header row names; InputError at `source:line` for any other.
-Layout parse_header(std::span<const std::string_view> names, std::string_view source, std::size_t line,
-                    bool joints_optional);
+/// The warnings about ignored columns and the units read go to `notes`.
+Layout parse_header(std::span<const std::string_view> names, std::string_view source, std::size_t line, HeaderMode mode,
+                    const ReadOptions& options, ReadNotes& notes);
 
 }  // namespace poecal::detail

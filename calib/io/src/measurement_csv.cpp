@@ -41,8 +41,8 @@ struct Row {
   std::size_t line;
 
   template <typename... Args>
-  [[noreturn]] void fail(std::size_t column, fmt::format_string<Args...> format, Args&&... args) const {
-    throw_input_error(source, line, layout.column_name(column), format, std::forward<Args>(args)...);
+  [[noreturn]] void fail(std::size_t field, fmt::format_string<Args...> format, Args&&... args) const {
+    throw_input_error(source, line, layout.column_name(field), format, std::forward<Args>(args)...);
   }
 
   void check_field_count() const {
@@ -62,28 +62,33 @@ struct Row {
   }
 
   /// A finite double, read by from_chars: locale independent, the whole field.
-  double number(std::size_t column) const {
-    const ParsedNumber n = parse_number(fields[column]);
-    if (!n) fail(column, "{}", number_error_text(n.error, fields[column]));
+  double number(std::size_t field) const {
+    const ParsedNumber n = parse_number(fields[field]);
+    if (!n) fail(field, "{}", number_error_text(n.error, fields[field]));
     return n.value;
   }
 
+  /// Joint j (0-based) in SI.
+  double joint(std::size_t j) const { return number(layout.joint_field[j]) * layout.joint_factor[j]; }
+
+  /// Data column i of the kind's columns, in SI.
+  double data(std::size_t i) const { return number(layout.data_field[i]) * layout.data_factor[i]; }
+
   Vec3 point(std::size_t first) const {
     // Separate statements: the first bad column is the one reported.
-    const double x = number(first);
-    const double y = number(first + 1);
-    const double z = number(first + 2);
+    const double x = data(first);
+    const double y = data(first + 1);
+    const double z = data(first + 2);
     return {x, y, z};
   }
 
-  SE3 pose(std::size_t first) const {
+  SE3 pose() const {
     SE3 g;
-    g.p = point(first);
-    const std::size_t qw = first + 3;
-    const double w = number(qw), x = number(qw + 1), y = number(qw + 2), z = number(qw + 3);
+    g.p = point(0);
+    const double w = data(3), x = data(4), y = data(5), z = data(6);
     const double norm = std::sqrt(w * w + x * x + y * y + z * z);
     if (!(std::abs(norm - 1) <= kQuaternionNormTolerance))
-      fail(qw, "expected a unit quaternion (qw,qx,qy,qz), got norm {:.6g} (tolerance {})", norm,
+      fail(layout.data_field[3], "expected a unit quaternion (qw,qx,qy,qz), got norm {:.6g} (tolerance {})", norm,
            kQuaternionNormTolerance);
     g.R = rotation_from_quaternion(w, x, y, z);
     return g;
@@ -92,21 +97,20 @@ struct Row {
 
 /// Appends one row's joints (to `joints`, pose-major) and measurement to `set`.
 void append_row(const Row& row, MeasurementSet& set, std::vector<double>& joints) {
-  const std::size_t dof = row.layout.dof;
-  for (std::size_t j = 0; j < dof; ++j) joints.push_back(row.number(j));
+  for (std::size_t j = 0; j < row.layout.dof; ++j) joints.push_back(row.joint(j));
   switch (row.layout.kind) {
-    case MeasurementKind::pose: set.poses.push_back(row.pose(dof)); break;
+    case MeasurementKind::pose: set.poses.push_back(row.pose()); break;
     case MeasurementKind::smr3: {
-      const Vec3 t1 = row.point(dof), t2 = row.point(dof + 3), t3 = row.point(dof + 6);
+      const Vec3 t1 = row.point(0), t2 = row.point(3), t3 = row.point(6);
       const SmrPoints t{t1, t2, t3};
       set.poses.push_back(smr_frame(t, row.source, row.line));
       set.smr.push_back(t);
       break;
     }
-    case MeasurementKind::point: set.poses.push_back({Mat3::Identity(), row.point(dof)}); break;
+    case MeasurementKind::point: set.poses.push_back({Mat3::Identity(), row.point(0)}); break;
     case MeasurementKind::points: {
       const std::size_t first = set.points.size();
-      for (std::size_t i = 0; i < set.points_per_pose; ++i) set.points.push_back(row.point(dof + 3 * i));
+      for (std::size_t i = 0; i < set.points_per_pose; ++i) set.points.push_back(row.point(3 * i));
       const SmrPoints t{set.points[first], set.points[first + 1], set.points[first + 2]};
       set.poses.push_back(smr_frame(t, row.source, row.line));
       break;
@@ -161,18 +165,28 @@ std::ifstream open_measurement_file(const std::string& path) {
   return in;
 }
 
-MeasurementSet parse_rows(std::istream& in, const std::string& source, bool joints_optional) {
+/// The header of a file: its first line that is not blank or a comment.
+Layout read_header(LineReader& reader, std::vector<std::string_view>& fields, std::string& unquoted,
+                   const std::string& source, detail::HeaderMode mode, const ReadOptions& options, ReadNotes& notes) {
+  std::string_view line;
+  if (!reader.next_content(line)) {
+    if (mode == detail::HeaderMode::joints)
+      throw_input_error(source, 0, "", "empty file: expected a header row of the joint columns q1..qn");
+    throw_input_error(source, 0, "", "empty file: expected a header row of the joint columns q1..qn and {}",
+                      accepted_column_groups());
+  }
+  split_fields(line, fields, unquoted, source, reader.line_number());
+  return detail::parse_header(fields, source, reader.line_number(), mode, options, notes);
+}
+
+MeasurementSet parse_rows(std::istream& in, const std::string& source, detail::HeaderMode mode,
+                          const ReadOptions& options, ReadNotes* notes) {
   LineReader reader(in, source);
   std::vector<std::string_view> fields;
-  std::string_view line;
-  if (!reader.next_content(line))
-    throw_input_error(source, 0, "",
-                      "empty file: expected a header row of the joint columns q1..qn followed by "
-                      "{}",
-                      accepted_column_groups());
-  split_fields(line, fields, source, reader.line_number());
+  std::string unquoted;
+  ReadNotes ignored;
+  const Layout layout = read_header(reader, fields, unquoted, source, mode, options, notes ? *notes : ignored);
   const std::size_t header_line = reader.line_number();
-  const Layout layout = detail::parse_header(fields, source, header_line, joints_optional);
 
   MeasurementSet set;
   set.source = source;
@@ -180,8 +194,9 @@ MeasurementSet parse_rows(std::istream& in, const std::string& source, bool join
   if (layout.kind == MeasurementKind::points) set.points_per_pose = layout.data_columns.size() / 3;
   set.header_line = header_line;
   std::vector<double> joints;  // pose-major, so it maps onto the dof x m matrix
+  std::string_view line;
   while (reader.next_content(line)) {
-    split_fields(line, fields, source, reader.line_number());
+    split_fields(line, fields, unquoted, source, reader.line_number());
     const Row row{layout, fields, source, reader.line_number()};
     row.check_field_count();
     append_row(row, set, joints);
@@ -194,10 +209,14 @@ MeasurementSet parse_rows(std::istream& in, const std::string& source, bool join
 
 }  // namespace
 
-MeasurementSet parse_measurements(std::istream& in, const std::string& source) { return parse_rows(in, source, false); }
+MeasurementSet parse_measurements(std::istream& in, const std::string& source, const ReadOptions& options,
+                                  ReadNotes* notes) {
+  return parse_rows(in, source, detail::HeaderMode::measurements, options, notes);
+}
 
-MeasurementSet parse_targets(std::istream& in, const std::string& source) {
-  MeasurementSet set = parse_rows(in, source, true);
+MeasurementSet parse_targets(std::istream& in, const std::string& source, const ReadOptions& options,
+                             ReadNotes* notes) {
+  MeasurementSet set = parse_rows(in, source, detail::HeaderMode::targets, options, notes);
   if (set.kind != MeasurementKind::pose)
     throw_input_error(source, set.header_line, "",
                       "header: targets are tool poses: expected the columns {}, got {} data",
@@ -205,33 +224,33 @@ MeasurementSet parse_targets(std::istream& in, const std::string& source) {
   return set;
 }
 
-Eigen::MatrixXd parse_joints(std::istream& in, const std::string& source) {
+Eigen::MatrixXd parse_joints(std::istream& in, const std::string& source, const ReadOptions& options,
+                             ReadNotes* notes) {
   LineReader reader(in, source);
   std::vector<std::string_view> fields;
-  std::string_view line;
-  if (!reader.next_content(line))
-    throw_input_error(source, 0, "", "empty file: expected a header row of the joint columns q1..qn");
-  split_fields(line, fields, source, reader.line_number());
+  std::string unquoted;
+  ReadNotes ignored;
+  const Layout layout =
+      read_header(reader, fields, unquoted, source, detail::HeaderMode::joints, options, notes ? *notes : ignored);
   const std::size_t header_line = reader.line_number();
-  const std::size_t columns = fields.size();
-  const Layout layout{MeasurementKind::pose, detail::leading_joint_columns(fields, source, header_line, false), {}};
   std::vector<double> joints;  // pose-major
+  std::string_view line;
   while (reader.next_content(line)) {
-    split_fields(line, fields, source, reader.line_number());
-    if (fields.size() != columns)
-      throw_input_error(source, reader.line_number(), "", "expected {} fields as in the header, got {}", columns,
-                        fields.size());
+    split_fields(line, fields, unquoted, source, reader.line_number());
+    if (fields.size() != layout.field_count())
+      throw_input_error(source, reader.line_number(), "", "expected {} fields as in the header, got {}",
+                        layout.field_count(), fields.size());
     const Row row{layout, fields, source, reader.line_number()};
-    for (std::size_t j = 0; j < layout.dof; ++j) joints.push_back(row.number(j));
+    for (std::size_t j = 0; j < layout.dof; ++j) joints.push_back(row.joint(j));
   }
   if (joints.empty()) throw_input_error(source, 0, "", "no data rows after the header on line {}", header_line);
   const auto dof = static_cast<Eigen::Index>(layout.dof);
   return Eigen::Map<const Eigen::MatrixXd>(joints.data(), dof, static_cast<Eigen::Index>(joints.size()) / dof);
 }
 
-Eigen::MatrixXd read_joints(const std::string& path) {
+Eigen::MatrixXd read_joints(const std::string& path, const ReadOptions& options, ReadNotes* notes) {
   std::ifstream in = open_measurement_file(path);
-  return parse_joints(in, path);
+  return parse_joints(in, path, options, notes);
 }
 
 void write_joints(std::ostream& out, const Eigen::MatrixXd& joints) {
@@ -248,29 +267,23 @@ void write_joints(std::ostream& out, const Eigen::MatrixXd& joints) {
   }
 }
 
-MeasurementSet read_measurements(const std::string& path) {
+MeasurementSet read_measurements(const std::string& path, const ReadOptions& options, ReadNotes* notes) {
   std::ifstream in = open_measurement_file(path);
-  return parse_measurements(in, path);
+  return parse_measurements(in, path, options, notes);
 }
 
-MeasurementSet read_targets(const std::string& path) {
+MeasurementSet read_targets(const std::string& path, const ReadOptions& options, ReadNotes* notes) {
   std::ifstream in = open_measurement_file(path);
-  return parse_targets(in, path);
+  return parse_targets(in, path, options, notes);
 }
 
 void write_measurements(std::ostream& out, const MeasurementSet& set) {
   assert(set.joints.cols() == static_cast<Eigen::Index>(set.size()));
   assert(set.kind != MeasurementKind::smr3 || set.smr.size() == set.size());
   assert(set.kind != MeasurementKind::points || set.points.size() == set.size() * set.points_per_pose);
-  const Layout layout{set.kind, static_cast<std::size_t>(set.joints.rows()),
-                      detail::data_columns(set.kind, set.points_per_pose)};
   fmt::memory_buffer row;
-  for (std::size_t i = 0; i < layout.field_count(); ++i) {
-    if (i != 0) row.push_back(',');
-    const std::string name = layout.column_name(i);
-    row.append(name.data(), name.data() + name.size());
-  }
-  row.push_back('\n');
+  for (Eigen::Index j = 0; j < set.joints.rows(); ++j) fmt::format_to(std::back_inserter(row), "q{},", j + 1);
+  fmt::format_to(std::back_inserter(row), "{}\n", join(detail::data_columns(set.kind, set.points_per_pose)));
   out.write(row.data(), static_cast<std::streamsize>(row.size()));
   for (std::size_t k = 0; k < set.size(); ++k) {
     row.clear();

@@ -45,9 +45,17 @@ void describe(Io& io, Rigidity& r) {
 }
 
 template <class Io>
+void describe(Io& io, SetUnits& u) {
+  io.field("length", u.length);
+  io.field("angle", u.angle);
+  io.unless_empty("columns", u.columns);
+}
+
+template <class Io>
 void describe(Io& io, SetResult& s) {
   io.defaulted("file", s.file);
   io.defaulted("kind", s.kind);
+  io.optional("units", s.units);
   io.field("poses", s.poses);
   io.field("before", s.before);
   io.field("after", s.after);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "poecal/estimate/calibration.hpp"
+#include "poecal/io/measurement_units.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 #include "poecal/record/result_record.hpp"
@@ -26,6 +27,7 @@ struct CalibrateOptions {
   RobotSource robot;
   std::string calibration;   // measurement CSV
   std::string verification;  // empty: none
+  ReadOptions read;          // units and --strict-columns (the joint types come from the robot)
   IdentificationOptions identification;
   RegistrationMode registration = RegistrationMode::automatic;
   std::string actual;  // model file of the true robot (simulated data), drawn in the renders; empty: none
@@ -39,6 +41,9 @@ struct CalibrationInput {
   const MeasurementSet& calibration;
   const MeasurementSet* verification = nullptr;
   const Model* actual = nullptr;  // the true robot, when known
+  /// The units the files were read in, for result.json; null: not read from a file.
+  const FileUnits* calibration_units = nullptr;
+  const FileUnits* verification_units = nullptr;
 };
 
 struct CalibrationRun {

@@ -2,6 +2,7 @@
 // target tool poses (the compensation step of calibration), as a CSV file.
 #pragma once
 
+#include "poecal/io/measurement_units.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 
@@ -15,6 +16,7 @@ struct CompensateOptions {
   std::string targets;      // pose CSV, joint columns optional (seeds)
   std::string seed_joints;  // joints CSV, one row per target; empty: none
   std::string out;          // q1..qn,status,position_residual_m,orientation_residual_rad
+  ReadOptions read;         // of the targets and seeds (the joint types come from the robot)
 };
 
 struct CompensationRun {

@@ -5,6 +5,7 @@
 
 #include "poecal/estimate/pose_plan.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
+#include "poecal/io/measurement_units.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 
@@ -22,7 +23,8 @@ struct PlanCommandOptions {
   std::string limits;     // joints CSV: row 1 lower, row 2 upper limits; empty: the model's
   double z_min = -1e300;  // workspace filter: tool origin above this plane
   std::uint64_t seed = 1;
-  std::string out;  // CSV q1..qn of the selection
+  std::string out;   // CSV q1..qn of the selection
+  ReadOptions read;  // units of --candidates-file and --limits (the joint types come from the robot)
 };
 
 struct PlanRun {

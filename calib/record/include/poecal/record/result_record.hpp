@@ -44,8 +44,17 @@ struct Rigidity {
   friend bool operator==(const Rigidity&, const Rigidity&) = default;
 };
 
+/// The units a measurement file was read in ("units"): of its length and
+/// angle columns, and the columns whose header gave them another unit.
+struct SetUnits {
+  std::string length, angle;                                 // "m", "mm", "um", "in"; "rad", "deg"
+  std::vector<std::pair<std::string, std::string>> columns;  // an object in the file; absent when empty
+  friend bool operator==(const SetUnits&, const SetUnits&) = default;
+};
+
 struct SetResult {
-  std::string file, kind;  // "" when absent
+  std::string file, kind;         // "" when absent
+  std::optional<SetUnits> units;  // read from a file (not the demo's data); absent in older files
   int poses = 0;
   SetStatistics before, after;
   PoseErrors per_pose_before, per_pose_after;        // "per_pose": {"before", "after"}
