@@ -85,6 +85,26 @@ def check_measurements(poecal, folder, examples):
             fail(f"{name}: orientation RMS {c['after']['orientation_rad']['rms']} rad after: not a measured scara")
 
 
+def check_instrument(poecal, folder):
+    """instrument.csv is pose.csv with its columns moved, two more, quotes, mm
+    and degrees: the same poses, so the same errors pose by pose."""
+    reference, _ = calibrate(poecal, folder, "scara", "pose.csv", "out-reference")
+    result, r = calibrate(poecal, folder, "scara", "instrument.csv", "out-instrument")
+    if result is None or reference is None:
+        return
+    warning = "instrument.csv:1: ignored columns 'index', 'time' (not a joint or pose column)"
+    if warning not in r.stderr:
+        fail(f"instrument.csv: expected the warning {warning!r}, got {r.stderr!r}")
+    if result["calibration"].get("units") != {"length": "mm", "angle": "deg"}:
+        fail(f"instrument.csv: result.json records the units {result['calibration'].get('units')}")
+    for key in ["position_m", "orientation_rad"]:
+        got = result["calibration"]["per_pose"]["before"][key]
+        want = reference["calibration"]["per_pose"]["before"][key]
+        # The degrees have ten digits: 1e-10 rad, far below the page's five decimals.
+        if not close(got, want, 1e-8):
+            fail(f"instrument.csv: errors {key} {got} differ from pose.csv's {want}")
+
+
 def check_targets(poecal, folder):
     r = run(poecal, ["export", "--robot", "scara", "--format", "poe", "--out", "scara-nominal.json"], folder)
     r = r.returncode == 0 and run(poecal, ["compensate", "--robot", "scara", "--model", "scara-nominal.json",
@@ -164,8 +184,10 @@ def main():
     source, poecal = pathlib.Path(sys.argv[1]).resolve(), str(pathlib.Path(sys.argv[2]).resolve())
     checks = {
         "measurement-files.md": {
-            "names": {"pose.csv", "smr3.csv", "point.csv", "points.csv", "targets.csv", "limits.csv"},
+            "names": {"pose.csv", "smr3.csv", "point.csv", "points.csv", "targets.csv", "limits.csv",
+                      "instrument.csv"},
             "run": lambda folder, ex, dirs: (check_measurements(poecal, folder, ex),
+                                            check_instrument(poecal, folder),
                                             check_targets(poecal, folder), check_limits(poecal, folder)),
         },
         "model-files.md": {

@@ -1,5 +1,6 @@
 poecal_add_test(io_tests
   SOURCES
+    test_measurement_columns.cpp
     test_measurement_csv.cpp
     test_model_export.cpp
     test_model_file.cpp

@@ -372,31 +372,34 @@ TEST(MeasurementErrors, LineTooLong) {
 
 // ---------------------------------------------------------------- header errors
 
-TEST(MeasurementErrors, HeaderMatchingNoKindListsTheColumnGroups) {
+TEST(MeasurementErrors, HeaderMissingADataColumnNamesIt) {
   EXPECT_EQ(parse_error("# c\nq1,q2,x,y\n1,2,3,4\n"),
-            "cal.csv:2: header: after the joint columns q1..q2 expected one of "
+            "cal.csv:2: column 'z': header: column missing: point data has the columns x,y,z");
+}
+
+TEST(MeasurementErrors, HeaderWithOnlyJointColumnsListsTheColumnGroups) {
+  EXPECT_EQ(parse_error("q1,q2,q3\n1,2,3\n"),
+            "cal.csv:1: header: besides the joint columns expected one of "
             "x,y,z,qw,qx,qy,qz (pose), t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z (smr3), x,y,z "
-            "(point) or p1x,p1y,p1z,...,pkx,pky,pkz (points, k >= 3); got 'x,y'");
+            "(point) or p1x,p1y,p1z,...,pkx,pky,pkz (points, k >= 3); got ''");
 }
 
-TEST(MeasurementErrors, HeaderWithOnlyJointColumns) {
-  EXPECT_THAT(parse_error("q1,q2,q3\n1,2,3\n"),
-              AllOf(StartsWith("cal.csv:1: header: after the joint columns q1..q3 expected one of"),
-                    HasSubstr("got ''")));
-}
-
-TEST(MeasurementErrors, JointColumnsNotConsecutive) {
+TEST(MeasurementErrors, JointColumnsWithAGap) {
   EXPECT_EQ(parse_error("q1,q2,q4,x,y,z\n"),
-            "cal.csv:1: header: joint columns must be q1..qn in order: expected 'q3' after 'q2', "
-            "got 'q4'");
+            "cal.csv:1: column 'q3': header: joint column missing: the joint columns are q1..qn without gaps, and "
+            "q4 is there");
 }
 
-TEST(MeasurementErrors, JointColumnsNotStartingAtQ1) {
-  EXPECT_EQ(parse_error("q2,q1,x,y,z\n"), "cal.csv:1: header: expected the joint columns q1..qn first, got 'q2'");
+TEST(MeasurementHeader, JointColumnsInAnyOrder) {
+  const MeasurementSet set = parse("q2,q1,x,y,z\n0.5,0.25,1,2,3\n");
+  EXPECT_EQ(set.dof(), 2);
+  EXPECT_EQ(set.joints(0, 0), 0.25);
+  EXPECT_EQ(set.joints(1, 0), 0.5);
 }
 
 TEST(MeasurementErrors, NoJointColumns) {
-  EXPECT_EQ(parse_error("x,y,z\n1,2,3\n"), "cal.csv:1: header: expected the joint columns q1..qn first, got 'x'");
+  EXPECT_EQ(parse_error("x,y,z\n1,2,3\n"),
+            "cal.csv:1: header: no joint columns: expected q1..qn (in any order), got 'x,y,z'");
 }
 
 TEST(MeasurementErrors, SemicolonSeparatedFile) {
@@ -458,9 +461,7 @@ TEST(MeasurementErrors, OutOfRange) {
             "cal.csv:2: column 'q2': expected a number within the range of a double, got '1e999'");
 }
 
-TEST(MeasurementErrors, QuotedNumber) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n\"1\",2,3,4\n"), "cal.csv:2: column 'q1': expected a number, got '\"1\"'");
-}
+TEST(MeasurementRows, QuotedNumber) { EXPECT_EQ(parse("q1,x,y,z\n\"1.5\",2,3,4\n").joints(0, 0), 1.5); }
 
 TEST(MeasurementErrors, QuaternionFarFromUnitNorm) {
   EXPECT_EQ(parse_error("q1,x,y,z,qw,qx,qy,qz\n0,0,0,0,1.1,0,0,0\n"),

@@ -96,6 +96,16 @@ def make_data(poecal, work):
     lines[5] = ",".join(fields)
     write_text(os.path.join(work, "bad_smr3.csv"), "\n".join(lines) + "\n")
 
+    # As an instrument writes it: a time column, x and y in mm (--length-unit), z in m by its suffix (units.columns).
+    with open(os.path.join(work, "cal_pose.csv")) as f:
+        rows = [line.split(",") for line in f.read().splitlines()]
+    x, y, z = (rows[0].index(c) for c in "xyz")
+    rows[0][z] = "z[m]"
+    for row in rows[1:]:
+        row[x], row[y] = repr(float(row[x]) * 1000), repr(float(row[y]) * 1000)
+    write_text(os.path.join(work, "units_pose.csv"),
+               "".join(",".join([t] + row) + "\n" for t, row in zip(["time"] + [str(i) for i in range(len(rows))], rows)))
+
     parallel(lambda a: run(poecal, work, *a), [
         ["simulate", "--robot", "scara.urdf", "--kind", "pose", "--poses", "12", "--noise", "gauss:0.0001,0.001",
          "--out", "cal_scara.csv"],
@@ -131,6 +141,7 @@ def calibrations():
                                   "--register", "--method", "robust", *quiet]),
         ("urdf_scara", ["--robot", "scara.urdf", "--calibration", "cal_scara.csv", *quiet]),
         ("fixed_joint", ["--robot", "ur5_fixed6.json", "--calibration", "cal_fixed6.csv", *quiet]),
+        ("units_pose", ["--robot", "ur5", "--calibration", "units_pose.csv", "--length-unit", "mm", *quiet]),
     ]
     return out
 

@@ -239,13 +239,13 @@ std::pair<MeasurementKind, std::span<const std::string_view>> choose_kind(std::s
     throw_input_error(source, line, "", "header: the columns of both {} and {} data are there; a file holds one kind",
                       kind_name(found[0].kind), kind_name(found[1].kind));
   if (found.empty()) {
-    // The kind with the most of its columns there names what is missing.
+    // Of the kinds with some columns there, the one missing fewest names what is missing.
     const KindColumns* best = nullptr;
-    std::size_t best_count = 0;
+    std::size_t best_missing = 0;
     for (const KindColumns& k : kKinds) {
-      const auto count =
-          static_cast<std::size_t>(std::ranges::count_if(k.columns, [&](auto n) { return has(columns, n); }));
-      if (count > best_count) best = &k, best_count = count;
+      const auto missing =
+          static_cast<std::size_t>(std::ranges::count_if(k.columns, [&](auto n) { return !has(columns, n); }));
+      if (missing < k.columns.size() && (best == nullptr || missing < best_missing)) best = &k, best_missing = missing;
     }
     if (best == nullptr) {
       std::string rest;
@@ -290,7 +290,7 @@ Layout parse_header(std::span<const std::string_view> names, std::string_view so
   check_unique(columns, source, line);
 
   Layout layout;
-  layout.dof = joint_count(columns, source, line, mode != HeaderMode::measurements);
+  layout.dof = joint_count(columns, source, line, mode == HeaderMode::targets);
   if (mode != HeaderMode::joints) std::tie(layout.kind, layout.data_columns) = choose_kind(columns, source, line);
   layout.joint_field.resize(layout.dof);
   layout.joint_factor.resize(layout.dof);
