@@ -32,7 +32,7 @@ class Values {
 Values values;
 
 SetResult full_set(const std::string& file) {
-  SetResult s{file, "points", values.count(), values.stats(), values.stats(), {}, {}, {}, {}};
+  SetResult s{file, "points", values.count(), values.stats(), values.stats(), {}, {}, {}, {}, {}};
   s.per_pose_before = {values.list(3), values.list(3)};
   s.per_pose_after = {values.list(3), values.list(3)};
   s.rigidity =
@@ -40,6 +40,7 @@ SetResult full_set(const std::string& file) {
                {values.next(), values.next(), values.next(), values.next()},
                {{values.count(), values.count(), values.next()}, {values.count(), values.count(), values.next()}}};
   s.before_unregistered = values.stats();
+  s.units = SetUnits{"mm", "deg", {{"q3", "m"}, {"z", "in"}}};
   return s;
 }
 
@@ -119,6 +120,7 @@ ResultRecord minimal_result() {
                    {values.summary(), std::nullopt},
                    {values.list(2), {}},
                    {values.list(2), {}},
+                   std::nullopt,
                    std::nullopt,
                    std::nullopt};
   r.identifiability.rank = 2;

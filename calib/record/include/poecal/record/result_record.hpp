@@ -53,13 +53,13 @@ struct SetUnits {
 };
 
 struct SetResult {
-  std::string file, kind;         // "" when absent
-  std::optional<SetUnits> units;  // read from a file (not the demo's data); absent in older files
+  std::string file, kind;  // "" when absent
   int poses = 0;
   SetStatistics before, after;
   PoseErrors per_pose_before, per_pose_after;        // "per_pose": {"before", "after"}
   std::optional<Rigidity> rigidity;                  // smr3 and points data only
   std::optional<SetStatistics> before_unregistered;  // when the frames were registered
+  std::optional<SetUnits> units;                     // read from a file (not the demo's data); absent in older files
 
   bool has_orientation() const { return before.orientation_rad.has_value(); }
   /// Empty, 0 and empty without rigidity (pose and point data).
