@@ -96,15 +96,17 @@ TEST(PointsFile, FewerThanThreePointsIsAnError) {
   EXPECT_THAT(m, AllOf(StartsWith("body.csv:1: column 'p2z': "), HasSubstr("at least 3 points"), HasSubstr("got 2")));
 }
 
-TEST(PointsFile, ColumnsNotInThreesAreAnError) {
+TEST(PointsFile, APointWithoutAllThreeCoordinatesNamesTheMissingOne) {
   const std::string m = input_error_message("q1,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3y,p3z,p4x\n0,0,0,0,1,0,0,0,1,0,2\n");
-  EXPECT_THAT(m, AllOf(StartsWith("body.csv:1: column 'p4x': "), HasSubstr("three columns per point"),
-                       HasSubstr("10 columns, not a multiple of 3")));
+  EXPECT_THAT(m, AllOf(StartsWith("body.csv:1: column 'p4y': "), HasSubstr("three columns per point")));
 }
 
-TEST(PointsFile, ColumnsOutOfOrderNameTheColumn) {
-  const std::string m = input_error_message("q1,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3z,p3y\n0,0,0,0,1,0,0,0,1,0\n");
-  EXPECT_THAT(m, AllOf(StartsWith("body.csv:1: column 'p3z': "), HasSubstr("expected 'p3y' as column 9")));
+TEST(PointsFile, ColumnsInAnyOrder) {
+  // Columns are found by name (docs/measurement-files.md): p3z before p3y is the same file.
+  const MeasurementSet shuffled = parse("q1,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3z,p3y\n0,0,0,0,1,0,0,0,2,1\n");
+  const MeasurementSet ordered = parse("q1,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3y,p3z\n0,0,0,0,1,0,0,0,1,2\n");
+  EXPECT_EQ(shuffled.points, ordered.points);
+  EXPECT_EQ(shuffled.points[2], Vec3(0, 1, 2));
 }
 
 TEST(PointsFile, NonNumericCoordinateNamesItsColumn) {

@@ -165,7 +165,7 @@ TEST_F(Workflow, CompensationPlanningAndExport) {
   EXPECT_EQ(plan.selected.selected.size(), 12u);
   EXPECT_GE(plan.selected.observability.o1, plan.random.o1);
   std::ofstream(path("targets.csv")) << "x,y,z,qw,qx,qy,qz\n0.3,0.2,0.4,0,1,0,0\n";
-  CompensateOptions c{{"ur5", {}}, path("ur5_dh.json"), path("targets.csv"), "", path("commands.csv")};
+  CompensateOptions c{{"ur5", {}}, path("ur5_dh.json"), path("targets.csv"), "", path("commands.csv"), {}};
   const CompensationRun comp = run_compensation(c);
   EXPECT_EQ(comp.targets, 1u);
   EXPECT_EQ(comp.reached, 1u);

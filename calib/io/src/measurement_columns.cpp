@@ -275,6 +275,18 @@ std::string quoted_list(std::span<const std::string> names) {
   return out;
 }
 
+/// One warning naming every column that is not read, or with strict_columns an error.
+void note_ignored(std::span<const std::string> ignored, std::string_view kind, const ReadOptions& options,
+                  std::string_view source, std::size_t line, ReadNotes& notes) {
+  if (options.strict_columns)
+    throw_input_error(source, line, ignored.front(),
+                      "header: not a joint or {} column, and --strict-columns makes other columns an error "
+                      "(the header's others: {})",
+                      kind, quoted_list(ignored));
+  notes.warnings.push_back(fmt::format("{}:{}: ignored column{} {} (not a joint or {} column)", source, line,
+                                       ignored.size() == 1 ? "" : "s", quoted_list(ignored), kind));
+}
+
 }  // namespace
 
 Layout parse_header(std::span<const std::string_view> names, std::string_view source, std::size_t line, HeaderMode mode,
@@ -323,16 +335,8 @@ Layout parse_header(std::span<const std::string_view> names, std::string_view so
     }
   }
   // A joints file (a plan, a compensation's output) may carry columns of its own.
-  if (!ignored.empty() && mode != HeaderMode::joints) {
-    const std::string_view kind = kind_name(layout.kind);
-    if (options.strict_columns)
-      throw_input_error(source, line, ignored.front(),
-                        "header: not a joint or {} column, and --strict-columns makes other columns an error "
-                        "(the header's others: {})",
-                        kind, quoted_list(ignored));
-    notes.warnings.push_back(fmt::format("{}:{}: ignored column{} {} (not a joint or {} column)", source, line,
-                                         ignored.size() == 1 ? "" : "s", quoted_list(ignored), kind));
-  }
+  if (!ignored.empty() && mode != HeaderMode::joints)
+    note_ignored(ignored, kind_name(layout.kind), options, source, line, notes);
   notes.units = summarise_units(units, options);
   return layout;
 }
