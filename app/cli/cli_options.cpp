@@ -2,6 +2,8 @@
 
 #include "progress.hpp"
 
+#include "poecal/core/error.hpp"
+#include "poecal/io/numbers.hpp"
 #include "poecal/io/urdf_model.hpp"
 
 #include <fmt/format.h>
@@ -22,11 +24,44 @@ CLI::Option* add_robot_options(CLI::App& command, RobotArgs& a, const std::strin
   command.add_flag("--allow-any-path", a.allow_any_path,
                    "URDF robots: read meshes from anywhere; otherwise only from the package path, the URDF's folder "
                    "and ROS packages above it (a package.xml naming them)");
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--joint",
+          [&a](const std::vector<std::string>& specs) {
+            a.joint_values.clear();
+            for (const std::string& s : specs) {
+              try {
+                const auto [name, value] = parse_joint_value(s);
+                if (!a.joint_values.emplace(name, value).second)
+                  throw InputError(fmt::format("joint '{}' is given twice", name));
+              } catch (const InputError& e) {
+                throw CLI::ValidationError("--joint", e.what());
+              }
+            }
+          },
+          "URDF robots: NAME=VALUE, a movable joint off the chain (a head, a finger) at VALUE (rad, m for prismatic "
+          "joints) instead of 0; mimic joints follow their leader (repeatable)")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+  add_named_option(command, "--geometry", a.geometry,
+                   {{"visual", UrdfGeometry::visual}, {"collision", UrdfGeometry::collision}},
+                   "URDF robots: draw the links' <visual> elements or their <collision> shapes")
+      ->default_str("visual");
   return robot;
 }
 
+std::pair<std::string, double> parse_joint_value(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError(fmt::format("expected NAME=VALUE (a joint name and its value), got '{}'", text));
+  const std::string_view value = text.substr(eq + 1);
+  const ParsedNumber q = parse_number(value);
+  if (!q) throw InputError(fmt::format("joint '{}': {}", text.substr(0, eq), number_error_text(q.error, value)));
+  return {std::string(text.substr(0, eq)), q.value};
+}
+
 pipeline::RobotSource robot_source(const RobotArgs& a) {
-  pipeline::RobotSource s{a.robot, {a.base_link, a.tip_link, {}, a.allow_any_path}};
+  pipeline::RobotSource s{a.robot, {a.base_link, a.tip_link, {}, a.allow_any_path, a.joint_values, a.geometry}};
   // With a robot that is not a URDF, the loader names the options it cannot use.
   if (is_urdf_path(a.robot)) s.urdf.package_path = split_package_path(a.package_path);
   else if (!a.package_path.empty()) s.urdf.package_path = {a.package_path};

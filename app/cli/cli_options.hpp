@@ -4,6 +4,7 @@
 #pragma once
 
 #include "poecal/core/measurement.hpp"
+#include "poecal/io/urdf_model.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 
@@ -74,12 +75,17 @@ struct RobotArgs {
   std::string base_link, tip_link;
   std::string package_path;  // DIR[:DIR...]
   bool allow_any_path = false;
+  std::map<std::string, double> joint_values{};  // --joint NAME=VALUE, each given once
+  UrdfGeometry geometry = UrdfGeometry::visual;
 };
 
-/// --robot (or `robot_names`), --base-link, --tip-link, --package-path and
-/// --allow-any-path; returns the --robot option (to make it required).
+/// --robot (or `robot_names`), --base-link, --tip-link, --package-path,
+/// --allow-any-path, --joint and --geometry; returns the --robot option (to make it required).
 CLI::Option* add_robot_options(CLI::App& command, RobotArgs& args, const std::string& robot_help,
                                const std::string& robot_names = "--robot");
+
+/// "NAME=VALUE" of --joint; InputError when it is not.
+std::pair<std::string, double> parse_joint_value(std::string_view text);
 
 /// The robot to load; a --package-path entry that is no folder is an
 /// InputError (exit code 3), as the URDF options with a robot that is not a URDF are.

@@ -24,6 +24,7 @@ add_library(poecal_io
   src/urdf_joint_graph.cpp
   src/urdf_meshes.cpp
   src/urdf_model.cpp
+  src/urdf_visuals.cpp
 )
 poecal_library(poecal_io io)
 # urdfdom's CMake package has no version; its pkg-config file has.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 
 namespace poecal::render {
 
@@ -88,10 +89,24 @@ const GpuMesh& MeshCache::sphere() {
   return *sphere_;
 }
 
+const GpuMesh& MeshCache::primitive(VisualShape shape, const Vec3& size) {
+  auto& slot = primitives_[{shape, size.x(), size.y(), size.z()}];
+  if (slot) return *slot;
+  const Eigen::Vector3f s = size.cast<float>();
+  switch (shape) {
+    case VisualShape::box: slot = std::make_unique<GpuMesh>(box_mesh(s)); break;
+    case VisualShape::cylinder: slot = std::make_unique<GpuMesh>(cylinder_mesh(s.x(), s.y())); break;
+    case VisualShape::sphere: slot = std::make_unique<GpuMesh>(sphere_mesh(s.x())); break;
+    case VisualShape::mesh: throw std::logic_error("MeshCache::primitive: a mesh file is no primitive");
+  }
+  return *slot;
+}
+
 std::vector<std::string> mesh_files(const Scene& scene) {
   std::vector<std::string> files;
   for (const RobotInstance& robot : scene.robots)
     for (const LinkVisual& v : robot.visuals) {
+      if (v.shape != VisualShape::mesh) continue;
       std::string path = resolve_asset_path(v.mesh).string();
       if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(std::move(path));
     }
@@ -107,8 +122,10 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
       if (v.link < 0 || v.link > last_link)
         throw InputError(fmt::format("robot '{}': a visual of link {} (expected 0 to {})", robot.name, v.link,
                                      last_link));
-      const GpuMesh& mesh = meshes.file(resolve_asset_path(v.mesh).string());
-      DrawItem item{&mesh, scaled(robot.links[static_cast<std::size_t>(v.link)] * v.origin, v.scale), kDefaultMeshColor,
+      const bool file = v.shape == VisualShape::mesh;
+      const GpuMesh& mesh = file ? meshes.file(resolve_asset_path(v.mesh).string()) : meshes.primitive(v.shape, v.size);
+      const SE3 pose = robot.links[static_cast<std::size_t>(v.link)] * v.origin;
+      DrawItem item{&mesh, file ? scaled(pose, v.scale) : pose.matrix(), kDefaultMeshColor,
                     static_cast<float>(robot.opacity)};
       if (robot.color) item.tint = rgba(*robot.color);
       else if (v.color) item.tint = v.color->cast<float>();

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace poecal::render {
@@ -20,10 +21,13 @@ class MeshCache {
   void add(const std::string& path, const TriangleMesh& mesh);
   const GpuMesh& arrow();
   const GpuMesh& sphere();
+  /// A URDF primitive (box, cylinder, sphere), tessellated once per shape and size.
+  const GpuMesh& primitive(VisualShape shape, const Vec3& size);
 
  private:
   std::map<std::string, std::unique_ptr<GpuMesh>> files_;
   std::unique_ptr<GpuMesh> arrow_, sphere_;
+  std::map<std::tuple<VisualShape, double, double, double>, std::unique_ptr<GpuMesh>> primitives_;
 };
 
 struct DrawItem {
@@ -42,7 +46,8 @@ struct DrawList {
 
 DrawList build_draw_list(const Scene& scene, MeshCache& meshes);
 
-/// The resolved paths of the mesh files the scene's robots show, each once.
+/// The resolved paths of the mesh files the scene's robots show, each once
+/// (primitives have none).
 std::vector<std::string> mesh_files(const Scene& scene);
 
 }  // namespace poecal::render

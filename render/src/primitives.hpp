@@ -11,4 +11,14 @@ TriangleMesh arrow_mesh();
 /// The unit sphere.
 TriangleMesh sphere_mesh();
 
+// URDF's primitives (LinkVisual), centred on their origin, at their size:
+// the normals stay those of the shape, whatever its proportions.
+
+/// A box of edge lengths size, along x, y and z.
+TriangleMesh box_mesh(const Eigen::Vector3f& size);
+/// A closed cylinder along z from -length/2 to length/2.
+TriangleMesh cylinder_mesh(float radius, float length);
+/// A sphere of this radius, finer than the marker sphere.
+TriangleMesh sphere_mesh(float radius);
+
 }  // namespace poecal::render

@@ -137,9 +137,26 @@ TEST_F(CliUrdf, Defects) {
   expect({"simulate", "--robot", "arm.urdf", "--tip-link", "hand", "--out", "out"}, 3,
          "arm.urdf: --tip-link 'hand': no such link; the links are base, l1, l2, l3, l4, tool");
   expect({"simulate", "--robot", "ur5", "--base-link", "base", "--out", "out"}, 3,
-         "--base-link, --tip-link, --package-path and --allow-any-path apply to URDF robots, not to 'ur5'");
+         "--base-link, --tip-link, --package-path, --allow-any-path, --joint and --geometry apply to URDF robots, not "
+         "to 'ur5'");
+  expect({"render", "--robot", "ur5", "--geometry", "collision", "--out", "out"}, 3,
+         "apply to URDF robots, not to 'ur5'");
   expect({"render", "--robot", "arm.urdf", "--package-path", "nowhere", "--out", "out"}, 3,
          "--package-path: 'nowhere' is not a folder");
+  // --joint: the syntax is a usage error (2), a joint the URDF cannot move an input error (3)
+  expect({"render", "--robot", "arm.urdf", "--joint", "j1", "--out", "out"}, 2,
+         "--joint: expected NAME=VALUE (a joint name and its value), got 'j1'");
+  expect({"render", "--robot", "arm.urdf", "--joint", "j1=x", "--out", "out"}, 2,
+         "--joint: joint 'j1': expected a number");
+  expect({"render", "--robot", "arm.urdf", "--joint", "a=1", "--joint", "a=2", "--out", "out"}, 2,
+         "--joint: joint 'a' is given twice");
+  expect({"render", "--robot", "arm.urdf", "--joint", "nose=1", "--out", "out"}, 3,
+         "arm.urdf: --joint nose: no such joint");
+  expect({"render", "--robot", "arm.urdf", "--joint", "j2=1", "--out", "out"}, 3,
+         "arm.urdf: --joint j2: a joint of the chain; its values come from --joints or the data");
+  expect({"render", "--robot", "arm.urdf", "--joint", "tool_joint=1", "--out", "out"}, 3,
+         "arm.urdf: --joint tool_joint: a fixed joint cannot move");
+  expect({"render", "--robot", "arm.urdf", "--geometry", "both", "--out", "out"}, 2, "--geometry");
   std::ofstream(dir_ / "bad.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='revolute'>";
   expect({"render", "--robot", "bad.urdf", "--out", "out"}, 3, "bad.urdf: cannot read the URDF");
   // a SCARA's joints all turn about z: the rotation about z between the frames is not determined

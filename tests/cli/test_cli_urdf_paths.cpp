@@ -94,7 +94,7 @@ TEST_F(CliUrdfPaths, EveryRobotCommandTakesIt) {
   EXPECT_THAT(p.err, Not(HasSubstr("warning")));
   const ProcessResult refused = run_poecal(dir_, {"plan", "--robot", "ur5", "--allow-any-path", "--out", "plan.csv"});
   EXPECT_EQ(refused.exit_code, 3) << describe(refused);
-  EXPECT_THAT(refused.err, HasSubstr("--allow-any-path apply to URDF robots, not to 'ur5'"));
+  EXPECT_THAT(refused.err, HasSubstr("--allow-any-path, --joint and --geometry apply to URDF robots, not to 'ur5'"));
 }
 
 }  // namespace

@@ -111,6 +111,10 @@ void check_model(const poecal::UrdfModel& m, const poecal::UrdfOptions& options,
   for (const poecal::LinkVisual& v : model.visuals) {
     require(v.link >= 0 && v.link <= model.dof(), "visual on a link out of range");
     require(v.origin.R.allFinite() && v.origin.p.allFinite() && v.scale.allFinite(), "non-finite visual");
+    if (v.shape != poecal::VisualShape::mesh) {  // a box, cylinder or sphere: a positive size, no file
+      require(v.mesh.empty() && v.size.allFinite() && v.size.x() > 0, "primitive without a positive size");
+      continue;
+    }
     require(fs::is_regular_file(v.mesh), "visual names a file that does not exist");
     if (options.allow_any_path) continue;
     const bool in_package_path = !options.package_path.empty() && is_within(v.mesh, t.pkgs);

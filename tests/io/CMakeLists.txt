@@ -9,5 +9,6 @@ poecal_add_test(io_tests
     test_urdf_paths.cpp
     test_urdf_tree.cpp
     test_urdf_update.cpp
+    test_urdf_visuals.cpp
     test_ur_kinematics.cpp
   LIBS poecal::pipeline GTest::gmock nlohmann_json::nlohmann_json)

@@ -627,7 +627,8 @@ TEST(ModelFileVisuals, LinkBeyondTheLastJoint) {
 TEST(ModelFileVisuals, MisspelledKey) {
   EXPECT_THAT(
       parse_error_of(file_with_visuals(R"([{"link": 0, "mesh": "a.stl", "colour": [1, 0, 0, 1]}])")),
-      HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, origin, scale, color, uri)"));
+      HasSubstr("robot.json: visuals[0]: unknown key 'colour' (expected link, mesh, box, cylinder, sphere, origin, "
+                "scale, color, uri)"));
 }
 
 TEST(ModelFileVisuals, EmptyMeshPath) {
@@ -648,6 +649,76 @@ TEST(ModelFileVisuals, ColorOutOfRange) {
 TEST(ModelFileVisuals, NotAnArray) {
   EXPECT_THAT(parse_error_of(file_with_visuals(R"({"link": 0})")),
               HasSubstr("robot.json: visuals: expected an array of link visuals, found an object"));
+}
+
+// ---------------------------------------------------------------------------
+// Primitive visuals: box, cylinder, sphere
+
+TEST(ModelFileVisuals, EachPrimitiveReadsWritesAndReadsBackEqual) {
+  Model original = hand_made_poe_model();
+  const SE3 at = pose(Vec3(0.1, -0.2, 0.3), Vec3(0.01, 0.02, 0.03));
+  original.visuals = {primitive_visual(0, VisualShape::box, Vec3(0.1, 0.2, 0.3), at),
+                      primitive_visual(1, VisualShape::cylinder, Vec3(0.05, 0.4, 0), SE3::identity()),
+                      primitive_visual(1, VisualShape::sphere, Vec3(0.025, 0, 0), at)};
+  original.visuals[1].color = Vec4(0.2, 0.4, 0.6, 1);
+  const std::string text = model_to_json(original);
+  EXPECT_THAT(text, HasSubstr("\"box\": [\n        0.1,\n        0.2,\n        0.3\n      ]"));
+  EXPECT_THAT(text, HasSubstr("\"cylinder\": {\n        \"radius\": 0.05,\n        \"length\": 0.4\n      }"));
+  EXPECT_THAT(text, HasSubstr("\"sphere\": {\n        \"radius\": 0.025\n      }"));
+  EXPECT_THAT(text, Not(HasSubstr("\"scale\"")));  // meshes only
+  const Model read = parse_model_json(text, "written.json");
+  ASSERT_EQ(read.visuals.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const LinkVisual &a = original.visuals[i], &b = read.visuals[i];
+    EXPECT_EQ(b.shape, a.shape) << i;
+    EXPECT_EQ(b.size, a.size) << i;
+    EXPECT_EQ(b.link, a.link) << i;
+    EXPECT_LE(pose_difference(b.origin, a.origin), kTolerance) << i;
+    EXPECT_EQ(b.color, a.color) << i;
+    EXPECT_TRUE(b.mesh.empty()) << i;
+  }
+}
+
+TEST(ModelFileVisuals, HandWrittenPrimitives) {
+  const Model m = parse_model_json(file_with_visuals(R"([{"link": 0, "box": [0.1, 0.2, 0.3]},
+      {"link": 1, "cylinder": {"length": 0.4, "radius": 0.05}}, {"link": 1, "sphere": {"radius": 0.02}}])"),
+                                   "robot.json");
+  ASSERT_EQ(m.visuals.size(), 3u);
+  EXPECT_EQ(m.visuals[0].shape, VisualShape::box);
+  EXPECT_EQ(m.visuals[0].size, Vec3(0.1, 0.2, 0.3));
+  EXPECT_EQ(m.visuals[1].shape, VisualShape::cylinder);
+  EXPECT_EQ(m.visuals[1].size, Vec3(0.05, 0.4, 0));
+  EXPECT_EQ(m.visuals[2].shape, VisualShape::sphere);
+  EXPECT_EQ(m.visuals[2].size, Vec3(0.02, 0, 0));
+}
+
+TEST(ModelFileVisuals, BadPrimitivesAreNamedByTheirKeyPath) {
+  const auto error_of = [](const std::string& visual) { return parse_error_of(file_with_visuals("[" + visual + "]")); };
+  EXPECT_THAT(error_of(R"({"link": 0})"),
+              HasSubstr("robot.json: visuals[0]: expected exactly one of the keys mesh, box, cylinder, sphere, found "
+                        "none"));
+  EXPECT_THAT(error_of(R"({"link": 0, "mesh": "a.stl", "sphere": {"radius": 1}})"),
+              HasSubstr("robot.json: visuals[0]: expected exactly one of the keys mesh, box, cylinder, sphere, found "
+                        "mesh and sphere"));
+  EXPECT_THAT(error_of(R"({"link": 0, "box": [0.1, 0, 0.3]})"),
+              HasSubstr("robot.json: visuals[0].box: expected three positive lengths [x, y, z] in metres, found [0.1, "
+                        "0, 0.3]"));
+  EXPECT_THAT(error_of(R"({"link": 0, "box": 0.1})"),
+              HasSubstr("robot.json: visuals[0].box: expected an array of 3 numbers, found the number 0.1"));
+  EXPECT_THAT(error_of(R"({"link": 0, "cylinder": {"radius": -0.1, "length": 1}})"),
+              HasSubstr("robot.json: visuals[0].cylinder.radius: expected a positive length in metres, found -0.1"));
+  EXPECT_THAT(error_of(R"({"link": 0, "cylinder": {"radius": 0.1}})"),
+              HasSubstr("robot.json: visuals[0].cylinder: missing key 'length'"));
+  EXPECT_THAT(error_of(R"({"link": 0, "cylinder": {"radius": 0.1, "length": 1, "height": 2}})"),
+              HasSubstr("robot.json: visuals[0].cylinder: unknown key 'height' (expected radius, length)"));
+  EXPECT_THAT(error_of(R"({"link": 0, "sphere": 0.05})"),
+              HasSubstr("robot.json: visuals[0].sphere: expected an object, found the number 0.05"));
+  EXPECT_THAT(error_of(R"({"link": 0, "sphere": {"radius": 0}})"),
+              HasSubstr("robot.json: visuals[0].sphere.radius: expected a positive length in metres, found 0"));
+  EXPECT_THAT(error_of(R"({"link": 0, "sphere": {"radius": 1}, "scale": [1, 1, 1]})"),
+              HasSubstr("robot.json: visuals[0].scale: belongs to a mesh; a box, cylinder or sphere has its size"));
+  EXPECT_THAT(error_of(R"({"link": 0, "box": [1, 1, 1], "uri": "package://a/b.stl"})"),
+              HasSubstr("robot.json: visuals[0].uri: belongs to a mesh; a box, cylinder or sphere has its size"));
 }
 
 }  // namespace

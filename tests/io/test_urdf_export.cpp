@@ -94,14 +94,19 @@ TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
           .model;
   // tests/data/tiago has one of the meshes (arm_6's); the export names it as
   // the URDF did, package://tiago_description/..., found again in that folder.
-  ASSERT_EQ(tiago.visuals.size(), 1u);
+  // The four primitives (the torso column's box, the wrist's cylinders) come
+  // back as primitives; the export lists them by link, the reader by link name.
+  ASSERT_EQ(tiago.visuals.size(), 5u);
   const Model b = read_back(tiago, {tiago_dir.string()});
   expect_same_robot(tiago, b);
-  ASSERT_EQ(b.visuals.size(), 1u);
-  EXPECT_EQ(b.visuals[0].uri, tiago.visuals[0].uri);
-  EXPECT_EQ(b.visuals[0].mesh, tiago.visuals[0].mesh);
-  EXPECT_EQ(b.visuals[0].link, tiago.visuals[0].link);
-  EXPECT_LT(test::pose_distance(b.visuals[0].origin, tiago.visuals[0].origin), kUrdfRoundTrip);
+  ASSERT_EQ(b.visuals.size(), 5u);
+  for (const LinkVisual& v : tiago.visuals) {
+    const auto same = [&](const LinkVisual& w) {
+      return w.shape == v.shape && w.size == v.size && w.uri == v.uri && w.mesh == v.mesh && w.link == v.link &&
+             test::pose_distance(w.origin, v.origin) < kUrdfRoundTrip;
+    };
+    EXPECT_EQ(std::count_if(b.visuals.begin(), b.visuals.end(), same), 1) << v.mesh << " " << v.size.transpose();
+  }
 }
 
 /// A two-joint arm with fixed joints folded in, named links and a package mesh.

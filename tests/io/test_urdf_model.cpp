@@ -301,16 +301,24 @@ TEST(UrdfRealData, Ur5BaseToTool0IsTheBuiltinUr5) {
 
 TEST(UrdfRealData, TiagoArmChainAndItsMeshes) {
   const fs::path tiago = real_data() / "tiago";
-  const UrdfModel m =
-      load_urdf((tiago / "urdf/tiago_48_schunk.urdf").string(), {"", "wrist_ft_tool_link", {tiago.string()}});
+  UrdfModel m = load_urdf((tiago / "urdf/tiago_48_schunk.urdf").string(), {"", "wrist_ft_tool_link", {tiago.string()}});
   ASSERT_EQ(m.model.dof(), 8);
   EXPECT_EQ(m.model.joints[0].type, JointType::prismatic);
   EXPECT_EQ(m.model.joints[0].limits.lower, 0.0);
   EXPECT_DOUBLE_EQ(m.model.joints[0].limits.upper, 0.35);
   EXPECT_DOUBLE_EQ(m.model.joints[1].limits.upper, 2.74889357189);
   // 31 visual meshes: 18 of pmb2_description (the base), 10 of tiago_description
-  // of which only arm_6's is copied, 3 of the gripper's (a proprietary package).
-  ASSERT_EQ(m.model.visuals.size(), 1u);
+  // of which only arm_6's is copied, 3 of the gripper's (a proprietary package);
+  // and 4 primitives: the torso column's box, 3 small cylinders at the wrist.
+  ASSERT_EQ(m.model.visuals.size(), 5u);
+  EXPECT_EQ(std::count_if(m.model.visuals.begin(), m.model.visuals.end(),
+                          [](const LinkVisual& v) { return v.shape == VisualShape::box; }),
+            1);
+  EXPECT_EQ(std::count_if(m.model.visuals.begin(), m.model.visuals.end(),
+                          [](const LinkVisual& v) { return v.shape == VisualShape::cylinder; }),
+            3);
+  std::stable_partition(m.model.visuals.begin(), m.model.visuals.end(),
+                        [](const LinkVisual& v) { return v.shape == VisualShape::mesh; });
   EXPECT_TRUE(fs::equivalent(m.model.visuals[0].mesh, tiago / "tiago_description/meshes/arm/arm_6-wrist-2010.stl"));
   EXPECT_EQ(m.model.visuals[0].link, 7);  // arm_6_link moves with arm_6_joint, the chain's 7th
   // arm_6_link's visual has a zero origin: {T} less arm_7_joint at zero and the three fixed joints

@@ -5,6 +5,7 @@ poecal_add_test(render_tests
     test_builtin_meshes.cpp
     test_images.cpp
     test_composite.cpp
+    test_primitives.cpp
   LIBS poecal::render poecal::pipeline GTest::gmock)
 # the compositor is private to the library, tested without a GL context
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)

@@ -2,6 +2,7 @@
 // whole suite, and baseline comparison.
 #pragma once
 
+#include "poecal/render/camera.hpp"
 #include "poecal/render/renderer.hpp"
 #include "poecal/render/scene.hpp"
 
@@ -41,6 +42,13 @@ inline constexpr double kBaselineThreshold = 0.004;
 /// The unit-cube test meshes, one per format assimp is asked to read.
 inline const std::vector<std::string> kCubeMeshes{"cube_ascii.stl", "cube_binary.stl", "cube.obj",
                                                   "cube.dae",       "cube.gltf",       "cube.ply"};
+
+/// Projects with the same pinhole model as the renderer: pixel centres at
+/// half-integers, y down.
+Eigen::Vector2d project(const Camera& c, const Vec3& p, int width, int height);
+
+/// Area of the convex hull of points in the plane.
+double hull_area(std::vector<Eigen::Vector2d> pts);
 
 /// "cube.obj" -> "cube_obj": a test or baseline name.
 inline std::string mesh_test_name(std::string file) {

@@ -32,7 +32,7 @@ Model read_back(const std::string& text, ExportFormat format, const std::string&
 /// The built-in robots' meshes as files, so that the URDF names what a URDF reader can open.
 void resolve_asset_meshes(Model& model) {
   for (LinkVisual& v : model.visuals)
-    if (v.uri.empty()) v.mesh = render::resolve_asset_path(v.mesh).string();
+    if (v.shape == VisualShape::mesh && v.uri.empty()) v.mesh = render::resolve_asset_path(v.mesh).string();
 }
 
 void export_into_urdf(const Model& model, const ExportCommandOptions& o, ExportRun& run, const Log& log) {

@@ -12,12 +12,14 @@ Model load_robot(const RobotSource& source, const Log& log) {
   if (!is_urdf_path(source.robot)) {
     if (!source.urdf.empty())
       throw InputError(
-          fmt::format("--base-link, --tip-link, --package-path and --allow-any-path apply to URDF robots, not to '{}'",
+          fmt::format("--base-link, --tip-link, --package-path, --allow-any-path, --joint and --geometry apply to URDF "
+                      "robots, not to '{}'",
                       source.robot));
     return poecal::load_robot(source.robot);
   }
   const UrdfChain& c = source.urdf;
-  UrdfModel loaded = load_urdf(source.robot, {c.base_link, c.tip_link, c.package_path, c.allow_any_path});
+  UrdfModel loaded =
+      load_urdf(source.robot, {c.base_link, c.tip_link, c.package_path, c.allow_any_path, c.joint_values, c.geometry});
   for (const std::string& w : loaded.warnings) log.warn(w);
   return std::move(loaded.model);
 }

@@ -4,6 +4,7 @@
 #include "poecal/io/urdf_model.hpp"
 
 #include "json_document.hpp"
+#include "model_file_keys.hpp"
 
 #include "poecal/core/error.hpp"
 
@@ -36,6 +37,7 @@ using detail::read_number;
 using detail::read_numbers;
 using detail::read_string;
 using detail::read_vec3;
+namespace visual_key = detail::visual_key;
 
 constexpr double kMinAxisNorm = 1e-12;
 
@@ -113,29 +115,82 @@ int read_link_index(const Node& node, int dof) {
   return static_cast<int>(link);
 }
 
-LinkVisual read_visual(const Node& node, int dof, const std::string& source) {
-  node.expect_object();
-  node.expect_only_keys({"link", "mesh", "origin", "scale", "color", "uri"});
-  LinkVisual v;
-  v.link = read_link_index(node.at("link"), dof);
-  const Node mesh = node.at("mesh");
+double read_length(const Node& node) {
+  const double x = read_number(node);
+  if (!(x > 0)) node.fail("expected a positive length in metres, found {}", x);
+  return x;
+}
+
+/// The one shape key a visual has: mesh, box, cylinder or sphere.
+VisualShape read_shape_key(const Node& node) {
+  namespace key = visual_key;
+  std::vector<std::string_view> given;
+  for (std::string_view k : key::shapes)
+    if (node.find(k)) given.push_back(k);
+  if (given.size() != 1)
+    node.fail("expected exactly one of the keys {}, found {}", fmt::join(key::shapes, ", "),
+              given.empty() ? std::string("none") : fmt::format("{}", fmt::join(given, " and ")));
+  if (given[0] == key::box) return VisualShape::box;
+  if (given[0] == key::cylinder) return VisualShape::cylinder;
+  if (given[0] == key::sphere) return VisualShape::sphere;
+  return VisualShape::mesh;
+}
+
+void read_mesh(const Node& node, const std::string& source, LinkVisual& v) {
+  namespace key = visual_key;
+  const Node mesh = node.at(key::mesh);
   v.mesh = read_string(mesh);
   if (v.mesh.empty()) mesh.fail("expected a mesh file path, found an empty string");
   v.mesh = resolve_mesh_path(v.mesh, source);
-  v.origin = read_optional_pose(node, "origin");
-  if (const auto scale = node.find("scale")) {
+  if (const auto scale = node.find(key::scale)) {
     v.scale = read_vec3(*scale);
     if ((v.scale.array() <= 0).any())
       scale->fail("expected three positive scale factors, found [{}, {}, {}]", v.scale.x(), v.scale.y(), v.scale.z());
   }
-  if (const auto color = node.find("color")) {
+  if (const auto uri = node.find(key::uri)) v.uri = read_string(*uri);
+}
+
+void read_primitive(const Node& node, LinkVisual& v) {
+  namespace key = visual_key;
+  for (std::string_view mesh_only : {key::scale, key::uri})
+    if (const auto k = node.find(mesh_only)) k->fail("belongs to a mesh; a box, cylinder or sphere has its size");
+  if (v.shape == VisualShape::box) {
+    const Node box = node.at(key::box);
+    v.size = read_vec3(box);
+    if (!(v.size.array() > 0).all())
+      box.fail("expected three positive lengths [x, y, z] in metres, found [{}, {}, {}]", v.size.x(), v.size.y(),
+               v.size.z());
+    return;
+  }
+  const Node shape = node.at(v.shape == VisualShape::cylinder ? key::cylinder : key::sphere);
+  shape.expect_object();
+  if (v.shape == VisualShape::sphere) {
+    shape.expect_only_keys({key::radius});
+    v.size = Vec3(read_length(shape.at(key::radius)), 0, 0);
+    return;
+  }
+  shape.expect_only_keys({key::radius, key::length});
+  v.size = Vec3(read_length(shape.at(key::radius)), read_length(shape.at(key::length)), 0);
+}
+
+LinkVisual read_visual(const Node& node, int dof, const std::string& source) {
+  namespace key = visual_key;
+  node.expect_object();
+  node.expect_only_keys({key::link, key::mesh, key::box, key::cylinder, key::sphere, key::origin, key::scale,
+                         key::color, key::uri});
+  LinkVisual v;
+  v.link = read_link_index(node.at(key::link), dof);
+  v.shape = read_shape_key(node);
+  if (v.shape == VisualShape::mesh) read_mesh(node, source, v);
+  else read_primitive(node, v);
+  v.origin = read_optional_pose(node, key::origin);
+  if (const auto color = node.find(key::color)) {
     const auto c = read_numbers<4>(*color);
     const Vec4 rgba(c[0], c[1], c[2], c[3]);
     if ((rgba.array() < 0).any() || (rgba.array() > 1).any())
       color->fail("expected RGBA values in [0, 1], found [{}, {}, {}, {}]", c[0], c[1], c[2], c[3]);
     v.color = rgba;
   }
-  if (const auto uri = node.find("uri")) v.uri = read_string(*uri);
   return v;
 }
 

@@ -2,6 +2,8 @@
 // describes the model, else its POE form; visuals and URDF names after.
 #include "poecal/io/model_file.hpp"
 
+#include "model_file_keys.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -77,11 +79,22 @@ ordered_json poe_model_json(const Model& model) {
 
 ordered_json visuals_json(const std::vector<LinkVisual>& visuals) {
   ordered_json out = ordered_json::array();
+  namespace key = detail::visual_key;
+  const auto k = [](std::string_view name) { return std::string(name); };
   for (const LinkVisual& v : visuals) {
-    ordered_json item = {
-        {"link", v.link}, {"mesh", v.mesh}, {"origin", pose_json(v.origin)}, {"scale", vec_json(v.scale)}};
-    if (v.color) item["color"] = vec_json(*v.color);
-    if (!v.uri.empty()) item["uri"] = v.uri;
+    ordered_json item = {{k(key::link), v.link}};
+    switch (v.shape) {
+      case VisualShape::mesh: item[k(key::mesh)] = v.mesh; break;
+      case VisualShape::box: item[k(key::box)] = vec_json(v.size); break;
+      case VisualShape::cylinder:
+        item[k(key::cylinder)] = {{k(key::radius), v.size.x()}, {k(key::length), v.size.y()}};
+        break;
+      case VisualShape::sphere: item[k(key::sphere)] = {{k(key::radius), v.size.x()}}; break;
+    }
+    item[k(key::origin)] = pose_json(v.origin);
+    if (v.shape == VisualShape::mesh) item[k(key::scale)] = vec_json(v.scale);
+    if (v.color) item[k(key::color)] = vec_json(*v.color);
+    if (v.shape == VisualShape::mesh && !v.uri.empty()) item[k(key::uri)] = v.uri;
     out.push_back(std::move(item));
   }
   return out;

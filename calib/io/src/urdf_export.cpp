@@ -43,10 +43,23 @@ std::string joint_name(const Model& model, int joint) {
   return model.urdf->joints[static_cast<std::size_t>(joint - 1)].joint;
 }
 
+/// URDF's <geometry> element of the visual: the mesh or the primitive.
+std::string geometry_xml(const LinkVisual& v) {
+  switch (v.shape) {
+    case VisualShape::box:
+      return fmt::format("<box size=\"{:.17g} {:.17g} {:.17g}\"/>", v.size.x(), v.size.y(), v.size.z());
+    case VisualShape::cylinder:
+      return fmt::format("<cylinder radius=\"{:.17g}\" length=\"{:.17g}\"/>", v.size.x(), v.size.y());
+    case VisualShape::sphere: return fmt::format("<sphere radius=\"{:.17g}\"/>", v.size.x());
+    case VisualShape::mesh: break;
+  }
+  return fmt::format("<mesh filename=\"{}\" scale=\"{:.17g} {:.17g} {:.17g}\"/>", mesh_uri(v), v.scale.x(), v.scale.y(),
+                     v.scale.z());
+}
+
 std::string visual_xml(const LinkVisual& v, const SE3& link_frame, std::size_t index) {
-  std::string s = fmt::format(
-      "    <visual>\n      {}\n      <geometry><mesh filename=\"{}\" scale=\"{:.17g} {:.17g} {:.17g}\"/></geometry>\n",
-      origin(link_frame.inverse() * v.origin), mesh_uri(v), v.scale.x(), v.scale.y(), v.scale.z());
+  std::string s = fmt::format("    <visual>\n      {}\n      <geometry>{}</geometry>\n",
+                              origin(link_frame.inverse() * v.origin), geometry_xml(v));
   if (v.color)
     s += fmt::format("      <material name=\"poecal_visual_{}\"><color rgba=\"{} {} {} {}\"/></material>\n", index,
                      (*v.color)[0], (*v.color)[1], (*v.color)[2], (*v.color)[3]);

@@ -3,14 +3,18 @@
 #include "poecal/core/error.hpp"
 #include "urdf_joint_graph.hpp"
 #include "urdf_meshes.hpp"
+#include "urdf_visuals.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,6 +39,7 @@ class CapturedLog : public console_bridge::OutputHandler {
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) messages_.push_back(text);
   }
+  const std::vector<std::string>& messages() const { return messages_; }
   std::string text() const {
     return messages_.empty() ? "not a valid URDF" : fmt::format("{}", fmt::join(messages_, "; "));
   }
@@ -207,15 +212,75 @@ Joint poe_joint(const urdf::Joint& j, const SE3& frame, const std::string& sourc
 
 struct LinkPlacement {
   SE3 pose;             // in the root frame with every joint at zero
+  SE3 shown;            // in the root frame, the joints off the chain at their values
   int moving_with = 0;  // 1 + the last chain joint above the link (0: the base)
   std::string parent_link, parent_joint;
 };
 
+/// The value of each movable joint off the chain: given, its mimic leader's
+/// (multiplier * leader + offset, a leader in the chain counting as zero), or 0.
+class OffChainValues {
+ public:
+  OffChainValues(const urdf::ModelInterface& urdf, const std::set<std::string>& chain,
+                 const std::map<std::string, double>& given, const std::string& source)
+      : urdf_(urdf), chain_(chain), given_(given) {
+    for (const auto& [name, value] : given) {
+      const JointPtr j = urdf.getJoint(name);
+      if (!j) throw_input_error(source, 0, "", "--joint {}: no such joint", name);
+      if (!is_movable(*j))
+        throw_input_error(source, 0, "", "--joint {}: a {} joint cannot move", name, joint_type_name(*j));
+      if (chain.count(name))
+        throw_input_error(source, 0, "", "--joint {}: a joint of the chain; its values come from --joints or the data",
+                          name);
+      if (j->mimic)
+        throw_input_error(source, 0, "", "--joint {}: mimics joint '{}'; give that joint's value", name,
+                          j->mimic->joint_name);
+      if (!std::isfinite(value))
+        throw_input_error(source, 0, "", "--joint {}: the value {} is not finite", name, value);
+    }
+  }
+
+  double value(const urdf::Joint& j) const {
+    const urdf::Joint* at = &j;
+    double multiplier = 1, offset = 0;
+    // a mimic of a mimic follows the first; a loop of them (which urdfdom accepts) stops at zero
+    for (std::size_t step = 0; at->mimic && step <= urdf_.joints_.size(); ++step) {
+      offset += multiplier * at->mimic->offset;
+      multiplier *= at->mimic->multiplier;
+      const JointPtr leader = urdf_.getJoint(at->mimic->joint_name);
+      if (!leader || chain_.count(leader->name)) return offset;
+      at = leader.get();
+    }
+    if (at->mimic) return offset;
+    const auto it = given_.find(at->name);
+    return offset + multiplier * (it == given_.end() ? 0.0 : it->second);
+  }
+
+ private:
+  const urdf::ModelInterface& urdf_;
+  const std::set<std::string>& chain_;
+  const std::map<std::string, double>& given_;
+};
+
+/// The motion of a movable joint at `q` in its own frame (URDF: about or along its axis).
+SE3 joint_motion(const urdf::Joint& j, double q) {
+  if (q == 0) return SE3::identity();
+  const Vec3 axis = Vec3(j.axis.x, j.axis.y, j.axis.z).stableNormalized();
+  if (!axis.allFinite()) return SE3::identity();
+  if (j.type == urdf::Joint::PRISMATIC) return {Mat3::Identity(), q * axis};
+  return {Eigen::AngleAxisd(q, axis).toRotationMatrix(), Vec3::Zero()};
+}
+
 /// Every link's placement, in one walk down from the root.
-std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface& urdf, const Chain& chain) {
+std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface& urdf, const Chain& chain,
+                                                     const UrdfOptions& options, const std::string& source) {
   std::map<std::string, int> chain_joint_index;
-  for (const JointPtr& j : chain.down)
+  std::set<std::string> chain_joints;
+  for (const JointPtr& j : chain.down) {
+    chain_joints.insert(j->name);
     if (is_movable(*j)) chain_joint_index.emplace(j->name, static_cast<int>(chain_joint_index.size()));
+  }
+  const OffChainValues values(urdf, chain_joints, options.joint_values, source);
   std::map<std::string, LinkPlacement> placed{{urdf.getRoot()->name, {}}};
   std::vector<LinkPtr> todo{urdf.getRoot()};
   while (!todo.empty()) {
@@ -223,10 +288,13 @@ std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface&
     todo.pop_back();
     const LinkPlacement above = placed.at(link->name);
     for (const auto& child : link->child_links) {
-      const auto it = chain_joint_index.find(child->parent_joint->name);
-      placed[child->name] = {above.pose * to_se3(child->parent_joint->parent_to_joint_origin_transform),
-                             it == chain_joint_index.end() ? above.moving_with : it->second + 1, link->name,
-                             child->parent_joint->name};
+      const urdf::Joint& j = *child->parent_joint;
+      const auto it = chain_joint_index.find(j.name);
+      const SE3 origin = to_se3(j.parent_to_joint_origin_transform);
+      const bool off_chain = is_movable(j) && !chain_joints.count(j.name);
+      const SE3 motion = off_chain ? joint_motion(j, values.value(j)) : SE3::identity();
+      placed[child->name] = {above.pose * origin, above.shown * origin * motion,
+                             it == chain_joint_index.end() ? above.moving_with : it->second + 1, link->name, j.name};
       todo.push_back(child);
     }
   }
@@ -235,38 +303,22 @@ std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface&
 
 bool is_finite(const SE3& g) { return g.R.allFinite() && g.p.allFinite(); }
 
-void add_visuals(const urdf::ModelInterface& urdf, const std::map<std::string, LinkPlacement>& placed,
-                 const SE3& S_from_root, const MeshSearch& search, UrdfModel& out) {
-  for (const auto& [name, link] : urdf.links_) {
-    for (const urdf::VisualSharedPtr& visual : link->visual_array) {
-      if (!visual || !visual->geometry || visual->geometry->type != urdf::Geometry::MESH) continue;
-      const auto& mesh = static_cast<const urdf::Mesh&>(*visual->geometry);
-      std::string why;
-      const std::optional<std::string> file = search.resolve(mesh.filename, why);
-      if (!file) {
-        out.warnings.push_back(fmt::format("{}: link '{}': mesh '{}' {}; the link is drawn without it", search.source(),
-                                           name, mesh.filename, why));
-        continue;
-      }
-      LinkVisual v;
-      v.link = placed.at(name).moving_with;
-      v.mesh = *file;
-      v.uri = mesh.filename;
-      v.origin = S_from_root * placed.at(name).pose * to_se3(visual->origin);
-      v.scale = Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-      if (visual->material && visual->material->texture_filename.empty() && !visual->material_name.empty()) {
-        const urdf::Color& c = visual->material->color;
-        v.color = Vec4(c.r, c.g, c.b, c.a);
-      }
-      if (!is_finite(v.origin) || !v.scale.allFinite() || (v.color && !v.color->allFinite())) {
-        out.warnings.push_back(fmt::format("{}: link '{}': mesh '{}' has a non-finite pose, scale or colour; the link "
-                                           "is drawn without it",
-                                           search.source(), name, mesh.filename));
-        continue;
-      }
-      out.model.visuals.push_back(std::move(v));
-    }
+/// The URDF's link frames in {S} (every joint at zero), and what is drawn of each link.
+void add_links_and_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const UrdfOptions& options,
+                           const std::vector<std::string>& skipped, const std::string& source, UrdfModel& out) {
+  const std::map<std::string, LinkPlacement> placed = link_placements(urdf, chain, options, source);
+  const SE3 S_from_root = placed.at(chain.base->name).pose.inverse();
+  std::map<std::string, detail::PlacedLink> shown;
+  for (const auto& [name, p] : placed) {
+    out.links[name] = {S_from_root * p.pose, p.parent_link, p.parent_joint};
+    shown[name] = {p.shown, p.moving_with};
   }
+  // what urdfdom left out while reading (a size that is no number): that element is not drawn
+  if (!skipped.empty())
+    out.warnings.push_back(fmt::format("{}: {}; the element is not drawn", source, fmt::join(skipped, "; ")));
+  // a joint moved above the base moves the rest of the robot relative to it, not {S}
+  detail::add_link_visuals(urdf, shown, placed.at(chain.base->name).shown.inverse(), options.geometry,
+                           MeshSearch(source, options.package_path, options.allow_any_path), out);
 }
 
 }  // namespace
@@ -281,10 +333,12 @@ bool is_urdf_path(std::string_view path) {
 UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
   check_joint_graph(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
+  std::vector<std::string> skipped;
   {
     CapturedLog log;
     urdf = urdf::parseURDF(xml);
     if (!urdf) throw_input_error(source, 0, "", "cannot read the URDF: {}", log.text());
+    skipped = log.messages();
   }
   const ReleasedLinks released(*urdf);
   check_tree(*urdf, source);
@@ -320,10 +374,7 @@ UrdfModel parse_urdf(const std::string& xml, const std::string& source, const Ur
   for (const JointPtr& j : chain.down)
     out.chain.push_back({j->name, j->parent_link_name, j->child_link_name, is_movable(*j),
                          to_se3(j->parent_to_joint_origin_transform)});
-  const std::map<std::string, LinkPlacement> placed = link_placements(*urdf, chain);
-  const SE3 S_from_root = placed.at(chain.base->name).pose.inverse();
-  for (const auto& [name, p] : placed) out.links[name] = {S_from_root * p.pose, p.parent_link, p.parent_joint};
-  add_visuals(*urdf, placed, S_from_root, MeshSearch(source, options.package_path, options.allow_any_path), out);
+  add_links_and_visuals(*urdf, chain, options, skipped, source, out);
   return out;
 }
 

@@ -3,8 +3,10 @@
 #pragma once
 
 #include "poecal/core/model.hpp"
+#include "poecal/io/urdf_model.hpp"
 #include "poecal/pipeline/log.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,14 +14,20 @@ namespace poecal::pipeline {
 
 /// For URDF robots: the chain from `base_link` to `tip_link` (empty: the root,
 /// the end of the longest chain), the folders searched for package:// meshes,
-/// and whether meshes may be read from anywhere.
+/// whether meshes may be read from anywhere, the joints off the chain and what
+/// is drawn (UrdfOptions).
 struct UrdfChain {
   std::string base_link;
   std::string tip_link;
   std::vector<std::string> package_path;
   bool allow_any_path = false;
+  std::map<std::string, double> joint_values{};
+  UrdfGeometry geometry = UrdfGeometry::visual;
 
-  bool empty() const { return base_link.empty() && tip_link.empty() && package_path.empty() && !allow_any_path; }
+  bool empty() const {
+    return base_link.empty() && tip_link.empty() && package_path.empty() && !allow_any_path && joint_values.empty() &&
+           geometry == UrdfGeometry::visual;
+  }
 };
 
 struct RobotSource {

@@ -14,6 +14,9 @@ namespace poecal {
 /// The most movable joints a chain may have (the --joints parser's bound).
 inline constexpr int kMaxUrdfChainJoints = 64;
 
+/// Which elements of the links are drawn.
+enum class UrdfGeometry { visual, collision };
+
 struct UrdfOptions {
   std::string base_link;  // {S}; empty: the URDF's root link
   std::string tip_link;   // {T}; empty: the end of the longest chain below the base
@@ -24,6 +27,12 @@ struct UrdfOptions {
   /// Meshes may be read from anywhere; otherwise only from the package path,
   /// the URDF's folder and ROS packages above it (a package.xml naming them).
   bool allow_any_path = false;
+  /// Movable joints off the chain (a head, gripper fingers) at these values
+  /// (rad, or m for prismatic joints) instead of zero; mimic joints follow
+  /// their leader. Naming a joint that is unknown, fixed, a mimic or in the
+  /// chain is an InputError.
+  std::map<std::string, double> joint_values{};
+  UrdfGeometry geometry = UrdfGeometry::visual;
 };
 
 /// A joint of the chain from the base's branch down to the tip, fixed or
@@ -34,7 +43,8 @@ struct UrdfChainJoint {
   SE3 origin;
 };
 
-/// A link of the URDF: its frame in {S} with every joint at zero, and the
+/// A link of the URDF: its frame in {S} with every joint at zero (joint_values
+/// do not change it: this is the URDF's own geometry), and the
 /// joint it hangs from (empty for the root).
 struct UrdfLink {
   SE3 frame;
@@ -59,7 +69,10 @@ struct UrdfModel {
 /// through fixed joints. Mimic, floating and planar joints in the chain, and
 /// links off the chain, are InputErrors naming the file and the joint or link;
 /// so are joints that do not form one tree, non-finite transforms and more
-/// than kMaxUrdfChainJoints movable joints in the chain.
+/// than kMaxUrdfChainJoints movable joints in the chain. Every link's visuals
+/// (UrdfOptions::geometry) become the model's, those off the chain placed with
+/// UrdfOptions::joint_values; an entry there naming a joint that is unknown,
+/// fixed, a mimic or in the chain is an InputError too.
 UrdfModel load_urdf(const std::string& path, const UrdfOptions& options);
 UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options);
 
