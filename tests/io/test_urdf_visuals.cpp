@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace poecal {
@@ -149,6 +150,8 @@ TEST(UrdfPrimitives, BadJointValuesAreNamed) {
               load_tree({{"slide2", 1}});
             }),
             "tree.urdf: --joint slide2: mimics joint 'slide'; give that joint's value");
+  EXPECT_EQ(input_error_message([] { load_tree({{"neck", std::numeric_limits<double>::infinity()}}); }),
+            "tree.urdf: --joint neck: the value inf is not finite");
 }
 
 TEST(UrdfPrimitives, CollisionShapesInsteadOfVisuals) {
