@@ -150,7 +150,9 @@ TEST(UrdfPrimitives, BadJointValuesAreNamed) {
               load_tree({{"slide2", 1}});
             }),
             "tree.urdf: --joint slide2: mimics joint 'slide'; give that joint's value");
-  EXPECT_EQ(input_error_message([] { load_tree({{"neck", std::numeric_limits<double>::infinity()}}); }),
+  EXPECT_EQ(input_error_message([] {
+              load_tree({{"neck", std::numeric_limits<double>::infinity()}});
+            }),
             "tree.urdf: --joint neck: the value inf is not finite");
 }
 
