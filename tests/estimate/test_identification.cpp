@@ -103,8 +103,48 @@ TEST(Identification, PointOnLastAxisIsSolvedInIdentifiableSubspace) {
     for (const auto& [k, w] : u.terms)
       names_joint6 |= r.parameter_names[static_cast<std::size_t>(k)].starts_with("joint 6");
     EXPECT_TRUE(names_joint6);
+    EXPECT_THAT(u.hint, HasSubstr("the measured point lies on joint 6's axis"));
   }
   EXPECT_LT(r.verification->after_stats.position.max, kNoiseFreeError);
+}
+
+/// UR10 (Universal Robots' DH lengths on the ur5's table) whose measured point
+/// lies on joint 6's axis, 10 um off it: two directions of eta (where axis 6
+/// points) have singular values near 1 against thousands for the others.
+TEST(Identification, WeakDirectionsStopWithinNoise) {
+  Model ur10 = builtin("ur5");
+  DhTable table = *ur10.dh;
+  table.joints[0].d = 0.1273;
+  table.joints[1].a = 0.612;
+  table.joints[2].a = 0.5723;
+  table.joints[3].d = 0.163941;
+  table.joints[4].d = 0.1157;
+  table.joints[5].d = 0.0922;
+  ur10 = model_from_dh("ur10", table);
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    Model actual = perturbed_robot(ur10, seed);
+    const Vec3 w = actual.joints[5].twist.head<3>(), p = joint_axis_point(actual.joints[5]);
+    actual.home.p = p + (actual.home.p - p).dot(w) * w + 1e-5 * w.cross(Vec3::UnitX()).normalized();
+    Random rng(seed);
+    const MeasurementSet cal = simulate_measurements(actual, random_joints(ur10, 50, rng), MeasurementKind::point,
+                                                     {NoiseModel::Type::gauss, 1e-4, 0}, rng, "cal.csv");
+    const MeasurementSet ver =
+        simulate_measurements(actual, random_joints(ur10, 20, rng), MeasurementKind::point, {}, rng, "ver.csv");
+    const CalibrationResult r = calibrate(ur10, cal, &ver, {});
+    const Eigen::VectorXd& sv = r.identification.identifiability.singular_values;
+    EXPECT_LT(sv[sv.size() - 2], 2.0) << seed;
+    EXPECT_GT(sv[sv.size() - 3], 1000.0) << seed;
+    EXPECT_TRUE(r.identification.converged) << seed;
+    EXPECT_EQ(r.identification.stop_reason, StopReason::within_noise) << seed;
+    EXPECT_LE(r.identification.iterations.size(), 6u) << seed;
+    // Where the creeping would go (1000 updates, not converged) the tool is no better placed.
+    IdentificationOptions longer;
+    longer.max_iterations = 1000;
+    longer.noise_cost_tolerance = 1e-300;
+    const CalibrationResult l = calibrate(ur10, cal, &ver, longer);
+    EXPECT_FALSE(l.identification.converged) << seed;
+    EXPECT_LT(r.verification->after_stats.position.rms, 1.05 * l.verification->after_stats.position.rms) << seed;
+  }
 }
 
 /// The paper's Calibration I and II on kr500: 50 calibration poses with noise,

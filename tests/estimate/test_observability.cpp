@@ -147,11 +147,32 @@ TEST(IdentificationHint, NamesTheJointsToMove) {
   const MinimalModel model(builtin("ur5"));
   UnidentifiableCombination u;
   u.terms = {{model.parameter_count() - 3, 0.7}, {22, -0.7}};  // tool t_x and a joint 6 parameter
-  const std::string hint = unidentifiable_hint(model, u);
+  HintGeometry narrow;
+  narrow.joint_span.assign(6, {-0.3, 0.3});
+  const std::string hint = unidentifiable_hint(model, u, narrow);
   EXPECT_THAT(hint, HasSubstr("move joint 6 over a wider range"));
   EXPECT_THAT(hint, HasSubstr("tool orientation"));
   u.terms = {{0, 0.7}, {5, 0.7}};
-  EXPECT_THAT(unidentifiable_hint(model, u), HasSubstr("move joints 1, 2 over"));
+  EXPECT_THAT(unidentifiable_hint(model, u, narrow), HasSubstr("move joints 1, 2 over"));
+}
+
+TEST(IdentificationHint, IsCheckedAgainstTheGeometryItBlames) {
+  const MinimalModel model(builtin("ur5"));
+  UnidentifiableCombination u;
+  u.terms = {{model.parameter_count() - 3, 0.7}, {22, -0.7}};
+  HintGeometry wide;
+  wide.joint_span.assign(6, {-M_PI, M_PI});
+  // joint 6 already spans -pi..pi: more range is not the cure
+  EXPECT_THAT(unidentifiable_hint(model, u, wide), testing::Not(HasSubstr("wider range")));
+  EXPECT_THAT(unidentifiable_hint(model, u, wide), HasSubstr("joint 6 already spans a wide range"));
+  // the measured point on joint 6's axis is the cause, and a point off the axis the fix
+  wide.point_axis_distance = 1e-5;
+  const std::string on_axis = unidentifiable_hint(model, u, wide);
+  EXPECT_THAT(on_axis, HasSubstr("the measured point lies on joint 6's axis (0.01 mm from it)"));
+  EXPECT_THAT(on_axis, HasSubstr("measure a point off the axis"));
+  EXPECT_THAT(on_axis, testing::Not(HasSubstr("already spans")));
+  wide.point_axis_distance = 0.05;  // 50 mm off: not the cause
+  EXPECT_THAT(unidentifiable_hint(model, u, wide), testing::Not(HasSubstr("lies on")));
 }
 
 }  // namespace

@@ -22,6 +22,20 @@ double group_cost(const std::vector<Accumulator>& acc, const std::vector<std::si
   return cost;
 }
 
+/// How much a step lowered the cost in chi-square units (each group's sum of
+/// squares over its variance, estimated from its residuals before the step):
+/// a parameter moved by one standard deviation changes it by about 1.
+double chi_square_drop(const std::vector<Accumulator>& before, const std::vector<Accumulator>& after,
+                       const std::vector<std::size_t>& groups) {
+  double drop = 0;
+  for (const std::size_t g : groups) {
+    const StackedQr &b = before[g].qr(), &a = after[g].qr();
+    if (!(b.sum_of_squares() > 0)) return std::numeric_limits<double>::infinity();
+    drop += static_cast<double>(b.rows()) * (1 - a.sum_of_squares() / b.sum_of_squares());
+  }
+  return drop;
+}
+
 }  // namespace
 
 Rows Identifier::rows_of(Method method) const {
@@ -127,6 +141,7 @@ bool Identifier::descend_in(const std::vector<std::size_t>& groups, const std::v
     throw NotIdentifiableError(fmt::format("{}: the identification diverged (a joint direction left the unit disc)",
                                            data_.source));
   eta_ = eta;
+  last_chi_square_drop_ = std::max(last_chi_square_drop_, chi_square_drop(current_.acc, trial_.acc, groups));
   std::swap(current_, trial_);
   last_step_ = std::max(last_step_, step);
   return true;
@@ -138,6 +153,7 @@ bool Identifier::step(Method method) {
   const double tol = options_.rank_tolerance;
   const Rows rows = rows_of(method);
   last_step_ = 0;
+  last_chi_square_drop_ = 0;
   if (method == Method::robust) return robust_step();
   if (rows == Rows::split) {
     std::vector<double> sigma = sigma_;
@@ -157,6 +173,7 @@ bool Identifier::step(Method method) {
 /// Steps with `method` until the stopping rule holds or after
 /// options.max_iterations steps, recording each iterate.
 void Identifier::iterate(Method method, IdentificationResult& result) {
+  int quiet = 0;  // updates in a row within the noise
   for (int it = 1;; ++it) {
     result.converged = false;
     if (it > options_.max_iterations) {
@@ -178,6 +195,11 @@ void Identifier::iterate(Method method, IdentificationResult& result) {
     if (detail::rms_settled(result.iterations[result.iterations.size() - 2], result.iterations.back(),
                             options_.rms_tolerance)) {
       result.stop_reason = StopReason::rms_settled;
+      return;
+    }
+    quiet = last_chi_square_drop_ < options_.noise_cost_tolerance ? quiet + 1 : 0;
+    if (quiet == 2) {
+      result.stop_reason = StopReason::within_noise;
       return;
     }
   }

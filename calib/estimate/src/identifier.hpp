@@ -64,6 +64,7 @@ class Identifier {
   IterationRecord record(const Pass& pass, int index) const;
   void check_finite(const IterationRecord& r) const;
   Identifiability identifiability(std::vector<Accumulator>* at_solution);
+  HintGeometry hint_geometry() const;
   void add_observability(Identifiability& id, const Eigen::MatrixXd& R, const std::vector<int>& columns) const;
 
   const MinimalModel& model_;
@@ -75,6 +76,7 @@ class Identifier {
   std::vector<double> sigma_{1.0, 1.0};  // position, rotation: an unweighted first pass
   Pass current_, trial_;
   double last_step_ = 0;                  // |delta eta|_inf of the last accepted update
+  double last_chi_square_drop_ = 0;       // what it lowered the cost by, in chi-square units
   std::array<double, 3> last_damping_{};  // of groups {0}, {1} and {0, 1}
   detail::PerBlock weights_;              // robust: Huber's weight of each block; empty: all 1
   std::vector<double> scratch_;           // robust: for the medians

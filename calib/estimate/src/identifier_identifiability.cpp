@@ -24,6 +24,23 @@ void Identifier::add_observability(Identifiability& id, const Eigen::MatrixXd& R
   }
 }
 
+/// What the hints check: the joints' spans in the data, and for point data
+/// how far the measured point is from the last axis at the solution.
+HintGeometry Identifier::hint_geometry() const {
+  HintGeometry g;
+  for (Eigen::Index i = 0; i < data_.joints.rows(); ++i)
+    g.joint_span.emplace_back(data_.joints.row(i).minCoeff(), data_.joints.row(i).maxCoeff());
+  if (data_.kind == MeasurementKind::point) {
+    const Model actual = model_.actual_model(eta_, "solution");
+    const Joint& last = actual.joints.back();
+    if (last.type == JointType::revolute) {
+      const Vec3 w = last.twist.head<3>();
+      g.point_axis_distance = (actual.home.p - joint_axis_point(last)).cross(w).norm();
+    }
+  }
+  return g;
+}
+
 /// `at_solution`: ML's rows at the final eta when the last pass made them, or null.
 Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solution) {
   // The ML rows of the data at the solution, weighted by their estimated sigmas.
@@ -61,6 +78,7 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
   add_observability(id, R, acc[0].columns());
   // Parameters that carry at least this share of a null vector are named in it.
   constexpr double kNamedWeight = 0.1;
+  const HintGeometry geometry = id.rank < n ? hint_geometry() : HintGeometry{};
   for (int c = id.rank; c < n; ++c) {
     UnidentifiableCombination u;
     u.singular_value = id.singular_values[c];
@@ -68,7 +86,7 @@ Identifiability Identifier::identifiability(std::vector<Accumulator>* at_solutio
     for (int j = 0; j < n; ++j)
       if (std::abs(v[j]) >= kNamedWeight) u.terms.emplace_back(acc[0].columns()[static_cast<std::size_t>(j)], v[j]);
     std::sort(u.terms.begin(), u.terms.end(), [](auto& a, auto& b) { return std::abs(a.second) > std::abs(b.second); });
-    u.hint = unidentifiable_hint(model_, u);
+    u.hint = unidentifiable_hint(model_, u, geometry);
     id.unidentifiable.push_back(std::move(u));
   }
   return id;

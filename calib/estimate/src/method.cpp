@@ -38,6 +38,7 @@ std::string_view stop_reason_name(StopReason reason) {
     case StopReason::rms_settled: return "rms settled";
     case StopReason::max_iterations: return "maximum iterations";
     case StopReason::no_descent: return "no step lowers the cost";
+    case StopReason::within_noise: return "steps within the noise";
   }
   return "?";
 }

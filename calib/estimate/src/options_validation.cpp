@@ -32,6 +32,7 @@ void IdentificationOptions::validate() const {
   check_range("max_iterations", max_iterations, 1, kMaxIterations);
   check_positive("step_tolerance", step_tolerance);
   check_positive("rms_tolerance", rms_tolerance);
+  check_positive("noise_cost_tolerance", noise_cost_tolerance);
   check_positive("rank_tolerance", rank_tolerance);
   if (sigma) {
     check_positive("sigma.position", sigma->position);

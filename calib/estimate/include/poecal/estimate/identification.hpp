@@ -28,9 +28,15 @@ struct NoiseSigma {
 
 struct IdentificationOptions {
   Method method = Method::ml;
-  int max_iterations = 20;
+  /// Real data settle in a few to a few tens (docs/method.md, Stopping).
+  int max_iterations = 100;
   double step_tolerance = 1e-12;  // |delta eta|_inf
   double rms_tolerance = 1e-9;    // relative change of both RMS errors
+  /// Two updates in a row that each lower the cost by less than this in
+  /// chi-square units (a parameter moved by one standard deviation is worth
+  /// 1): what is left is noise, however far an update goes along a direction
+  /// the data barely determine.
+  double noise_cost_tolerance = 1e-2;
   /// Singular values below this fraction of the largest count as zero.
   double rank_tolerance = 1e-10;
   /// ML with these weights instead of weights estimated from the residuals.
@@ -93,10 +99,26 @@ struct ModelJacobian {
 
 inline constexpr double kStrongCorrelation = 0.95;
 
-/// "move joint 2 over a wider range": the joints whose parameters carry a
-/// combination, since joint i's columns scale with q_i; tool parameters ask
-/// for more varied tool orientations (joints 4 to n of a wrist).
-std::string unidentifiable_hint(const MinimalModel& model, const UnidentifiableCombination& combination);
+/// What a hint checks against the geometry it blames.
+struct HintGeometry {
+  /// Per joint, the lowest and highest value in the data.
+  std::vector<std::pair<double, double>> joint_span;
+  /// Point data: the measured point's distance from the last joint's axis (m).
+  std::optional<double> point_axis_distance;
+};
+
+/// A measured point nearer than this to the last axis counts as on it (m).
+inline constexpr double kPointOnAxis = 1e-3;
+/// A revolute joint that spans less than this in the data moves too little (rad).
+inline constexpr double kNarrowSpan = 1.5;
+
+/// What would determine a combination, checked against the geometry: a
+/// measured point on the last axis hides where that axis points (measure a
+/// point off it); a joint that spans little of its range is asked to move more
+/// (its columns scale with q_i), one that already spans widely to move with
+/// the others; tool parameters ask for more varied tool orientations.
+std::string unidentifiable_hint(const MinimalModel& model, const UnidentifiableCombination& combination,
+                                const HintGeometry& geometry);
 
 /// The robust method's Huber weights at the solution: a pose's weight is the
 /// smaller of its blocks' (position-unit rows; rotation rows of pose data).

@@ -18,7 +18,7 @@ std::string_view method_name(Method method);
 std::optional<Method> parse_method(std::string_view name);
 
 /// Why the iteration stopped: the stopping rule of identify().
-enum class StopReason { step_below_tolerance, rms_settled, max_iterations, no_descent };
+enum class StopReason { step_below_tolerance, rms_settled, max_iterations, no_descent, within_noise };
 std::string_view stop_reason_name(StopReason reason);
 
 }  // namespace poecal

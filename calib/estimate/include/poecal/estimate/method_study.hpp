@@ -31,7 +31,7 @@ struct StudySettings {
   std::vector<Method> methods;
   std::uint64_t seed = 1;
   int threads = 0;  // 0: one per core
-  int max_iterations = 20;
+  int max_iterations = IdentificationOptions{}.max_iterations;
 
   static constexpr int kMaxTrials = 100000;
   static constexpr int kMaxPoses = 100000;  // per set
