@@ -124,13 +124,13 @@ std::string canonical_text(MeasurementKind kind, unsigned seed = 7) {
   return text;
 }
 
-MeasurementSet parse(const std::string& text, const ReadOptions& options = {}, ReadNotes* notes = nullptr) {
+MeasurementSet parse_columns(const std::string& text, const ReadOptions& options = {}, ReadNotes* notes = nullptr) {
   std::istringstream in(text);
   return parse_measurements(in, "cal.csv", options, notes);
 }
 
-std::string parse_error(const std::string& text, const ReadOptions& options = {}) {
-  return input_error_message([&] { parse(text, options); });
+std::string parse_columns_error(const std::string& text, const ReadOptions& options = {}) {
+  return input_error_message([&] { parse_columns(text, options); });
 }
 
 void expect_identical(const MeasurementSet& expected, const MeasurementSet& actual) {
@@ -191,8 +191,8 @@ TEST(MeasurementColumns, ShuffledWithATimeColumnReadsAsTheCanonicalFile) {
     reverse(t);
     t.insert(0, "time", "17.");
     ReadNotes notes;
-    const MeasurementSet shuffled = parse(t.text(), {}, &notes);
-    expect_identical(parse(canonical), shuffled);
+    const MeasurementSet shuffled = parse_columns(t.text(), {}, &notes);
+    expect_identical(parse_columns(canonical), shuffled);
     EXPECT_THAT(notes.warnings, ElementsAre(fmt::format("cal.csv:1: ignored column 'time' (not a joint or {} column)",
                                                         kind_name(kind))));
   }
@@ -203,13 +203,13 @@ TEST(MeasurementColumns, OneWarningNamesEveryIgnoredColumn) {
   t.insert(0, "time", "");
   t.insert(3, "index", "");
   ReadNotes notes;
-  parse(t.text(), {}, &notes);
+  parse_columns(t.text(), {}, &notes);
   EXPECT_THAT(notes.warnings, ElementsAre("cal.csv:1: ignored columns 'time', 'index' (not a joint or pose column)"));
 }
 
 TEST(MeasurementColumns, CanonicalFileHasNoWarnings) {
   ReadNotes notes;
-  parse(canonical_text(MeasurementKind::smr3), {}, &notes);
+  parse_columns(canonical_text(MeasurementKind::smr3), {}, &notes);
   EXPECT_TRUE(notes.warnings.empty());
   EXPECT_EQ(notes.units.length, "m");
   EXPECT_EQ(notes.units.angle, "rad");
@@ -220,7 +220,7 @@ TEST(MeasurementColumns, PoseWinsOverPointAndNamesAreCaseInsensitive) {
   Table t = table(canonical_text(MeasurementKind::pose));
   t.move(3, 9);  // x after the quaternion
   t.header[t.column("qw")] = "QW";
-  expect_identical(parse(canonical_text(MeasurementKind::pose)), parse(t.text()));
+  expect_identical(parse_columns(canonical_text(MeasurementKind::pose)), parse_columns(t.text()));
 }
 
 TEST(MeasurementColumns, StrictColumnsRefusesOtherColumns) {
@@ -229,10 +229,10 @@ TEST(MeasurementColumns, StrictColumnsRefusesOtherColumns) {
   t.insert(1, "sample", "");
   ReadOptions strict;
   strict.strict_columns = true;
-  EXPECT_EQ(parse_error(t.text(), strict),
+  EXPECT_EQ(parse_columns_error(t.text(), strict),
             "cal.csv:1: column 'sample': header: not a joint or point column, and --strict-columns makes other "
             "columns an error (the header's others: 'sample', 'time')");
-  EXPECT_NO_THROW(parse(canonical_text(MeasurementKind::point), strict));
+  EXPECT_NO_THROW(parse_columns(canonical_text(MeasurementKind::point), strict));
 }
 
 TEST(MeasurementColumns, TargetsWithoutJointsInAnyOrder) {
@@ -264,28 +264,28 @@ TEST(MeasurementColumns, QuotedFields) {
                            "\"0.25\",\"1.5\",2,\" 3 \",\"a \"\"quoted\"\", comma-holding note\"\n"
                            "0.5,4,5,6,\"\"\n";
   ReadNotes notes;
-  const MeasurementSet set = parse(text, {}, &notes);
-  expect_identical(parse("q1,x,y,z\n0.25,1.5,2,3\n0.5,4,5,6\n"), set);
+  const MeasurementSet set = parse_columns(text, {}, &notes);
+  expect_identical(parse_columns("q1,x,y,z\n0.25,1.5,2,3\n0.5,4,5,6\n"), set);
   EXPECT_THAT(notes.warnings, ElementsAre("cal.csv:1: ignored column 'note' (not a joint or point column)"));
 }
 
 TEST(MeasurementColumns, QuotedHeaderNameWithACommaIsOneColumn) {
   ReadNotes notes;
-  parse("q1,x,y,z,\"time, s\"\n1,2,3,4,5\n", {}, &notes);
+  parse_columns("q1,x,y,z,\"time, s\"\n1,2,3,4,5\n", {}, &notes);
   EXPECT_THAT(notes.warnings, ElementsAre("cal.csv:1: ignored column 'time, s' (not a joint or point column)"));
 }
 
 TEST(MeasurementErrors, UnterminatedQuoteNamesLineAndColumn) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n# c\n1,2,\"3,4\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y,z\n# c\n1,2,\"3,4\n"),
             "cal.csv:3: column 3: unterminated quoted field: the closing '\"' is missing (a quoted field must end on "
             "its line)");
-  EXPECT_EQ(parse_error("q1,\"x,y,z\n"),
+  EXPECT_EQ(parse_columns_error("q1,\"x,y,z\n"),
             "cal.csv:1: column 2: unterminated quoted field: the closing '\"' is missing (a quoted field must end on "
             "its line)");
 }
 
 TEST(MeasurementErrors, TextAfterAClosingQuote) {
-  EXPECT_EQ(parse_error("q1,x,y,z\n1,\"2\"5,3,4\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y,z\n1,\"2\"5,3,4\n"),
             "cal.csv:2: column 2: text after the closing quote of a quoted field: '5'");
 }
 
@@ -311,8 +311,8 @@ TEST(MeasurementUnits, MillimetresAndDegreesByOption) {
   for (const MeasurementKind kind : kKinds) {
     SCOPED_TRACE(kind_name(kind));
     ReadNotes notes;
-    const MeasurementSet set = parse(scaled(kind, false).text(), o, &notes);
-    expect_close(parse(canonical_text(kind)), set);
+    const MeasurementSet set = parse_columns(scaled(kind, false).text(), o, &notes);
+    expect_close(parse_columns(canonical_text(kind)), set);
     EXPECT_EQ(notes.units.length, "mm");
     EXPECT_EQ(notes.units.angle, "deg");
     EXPECT_TRUE(notes.units.columns.empty());
@@ -325,8 +325,8 @@ TEST(MeasurementUnits, HeaderSuffixesOverrideTheOption) {
     ReadNotes notes;
     Table t = scaled(kind, true);
     reverse(t);
-    const MeasurementSet set = parse(t.text(), {}, &notes);  // options: m, rad
-    expect_close(parse(canonical_text(kind)), set);
+    const MeasurementSet set = parse_columns(t.text(), {}, &notes);  // options: m, rad
+    expect_close(parse_columns(canonical_text(kind)), set);
     EXPECT_EQ(notes.units.length, "mm");
     EXPECT_EQ(notes.units.angle, "deg");
   }
@@ -337,7 +337,7 @@ TEST(MeasurementUnits, ColumnsWithAnotherUnitThanTheFileAreListed) {
   o.length_unit = LengthUnit::mm;
   o.joint_types = {JointType::revolute, JointType::prismatic};
   ReadNotes notes;
-  const MeasurementSet set = parse("q2[mm],q1[deg],x,y,z[m]\n250,90,1000,2000,3\n", o, &notes);
+  const MeasurementSet set = parse_columns("q2[mm],q1[deg],x,y,z[m]\n250,90,1000,2000,3\n", o, &notes);
   EXPECT_NEAR(set.joints(0, 0), std::numbers::pi / 2, 1e-15);
   EXPECT_DOUBLE_EQ(set.joints(1, 0), 0.25);
   EXPECT_DOUBLE_EQ(set.poses[0].p.x(), 1);
@@ -354,7 +354,7 @@ TEST(MeasurementUnits, PrismaticJointTakesTheLengthUnit) {
   o.length_unit = LengthUnit::in;
   o.angle_unit = AngleUnit::deg;
   o.joint_types = {JointType::revolute, JointType::prismatic};
-  const MeasurementSet set = parse("q1,q2,x,y,z\n180,10,1,2,3\n", o);
+  const MeasurementSet set = parse_columns("q1,q2,x,y,z\n180,10,1,2,3\n", o);
   EXPECT_NEAR(set.joints(0, 0), std::numbers::pi, 1e-15);
   EXPECT_NEAR(set.joints(1, 0), 0.254, 1e-16);
   EXPECT_NEAR(set.poses[0].p.z(), 3 * 0.0254, 1e-16);
@@ -363,7 +363,7 @@ TEST(MeasurementUnits, PrismaticJointTakesTheLengthUnit) {
 TEST(MeasurementUnits, MicrometresAndItsSpellings) {
   for (const std::string unit : {"um", "UM", "\xC2\xB5m", "\xCE\xBCm"}) {
     SCOPED_TRACE(unit);
-    EXPECT_NEAR(parse("q1,x[" + unit + "],y,z\n0,5,0,0\n").poses[0].p.x(), 5e-6, 1e-21);
+    EXPECT_NEAR(parse_columns("q1,x[" + unit + "],y,z\n0,5,0,0\n").poses[0].p.x(), 5e-6, 1e-21);
   }
 }
 
@@ -372,83 +372,83 @@ TEST(MeasurementUnits, WrittenBackInSiWithPlainHeaders) {
   o.length_unit = LengthUnit::mm;
   o.angle_unit = AngleUnit::deg;
   std::ostringstream out;
-  write_measurements(out, parse(scaled(MeasurementKind::smr3, false).text(), o));
+  write_measurements(out, parse_columns(scaled(MeasurementKind::smr3, false).text(), o));
   const Table written = table(out.str());
   EXPECT_EQ(written.header, table(canonical_text(MeasurementKind::smr3)).header);
-  expect_close(parse(canonical_text(MeasurementKind::smr3)), parse(out.str()));
+  expect_close(parse_columns(canonical_text(MeasurementKind::smr3)), parse_columns(out.str()));
 }
 
 TEST(MeasurementErrors, UnknownUnitNamesTheColumn) {
-  EXPECT_EQ(parse_error("q1,x[furlong],y,z\n1,2,3,4\n"),
+  EXPECT_EQ(parse_columns_error("q1,x[furlong],y,z\n1,2,3,4\n"),
             "cal.csv:1: column 'x': header: unknown unit 'furlong': lengths are m, mm, um or in, angles rad or deg");
 }
 
 TEST(MeasurementErrors, UnitOfTheWrongKind) {
   ReadOptions o;
   o.joint_types = {JointType::revolute, JointType::prismatic};
-  EXPECT_EQ(parse_error("q1[mm],q2,x,y,z\n1,2,3,4,5\n", o),
+  EXPECT_EQ(parse_columns_error("q1[mm],q2,x,y,z\n1,2,3,4,5\n", o),
             "cal.csv:1: column 'q1': header: joint 1 is revolute, so its unit is an angle (rad or deg), not 'mm'");
-  EXPECT_EQ(parse_error("q1,q2[deg],x,y,z\n1,2,3,4,5\n", o),
+  EXPECT_EQ(parse_columns_error("q1,q2[deg],x,y,z\n1,2,3,4,5\n", o),
             "cal.csv:1: column 'q2': header: joint 2 is prismatic, so its unit is a length (m, mm, um or in), not "
             "'deg'");
-  EXPECT_EQ(parse_error("q1,x,y[deg],z\n1,2,3,4\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y[deg],z\n1,2,3,4\n"),
             "cal.csv:1: column 'y': header: a position, so its unit is a length (m, mm, um or in), not 'deg'");
-  EXPECT_EQ(parse_error("q1,x,y,z,qw[deg],qx,qy,qz\n1,2,3,4,1,0,0,0\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y,z,qw[deg],qx,qy,qz\n1,2,3,4,1,0,0,0\n"),
             "cal.csv:1: column 'qw': header: a quaternion component is unitless; remove the unit '[deg]'");
 }
 
 TEST(MeasurementErrors, MalformedUnitSuffix) {
-  EXPECT_EQ(parse_error("q1,x[mm,y,z\n1,2,3,4\n"),
+  EXPECT_EQ(parse_columns_error("q1,x[mm,y,z\n1,2,3,4\n"),
             "cal.csv:1: column 'x[mm': header: a unit is written as a suffix in brackets at the end of the name, as "
             "in 'x[mm]'");
 }
 
 TEST(MeasurementErrors, UnitsOfIgnoredColumnsAreTheirOwn) {
   ReadNotes notes;
-  EXPECT_NO_THROW(parse("time[s],q1,x,y,z\n0,1,2,3,4\n", {}, &notes));
+  EXPECT_NO_THROW(parse_columns("time[s],q1,x,y,z\n0,1,2,3,4\n", {}, &notes));
   EXPECT_THAT(notes.warnings, ElementsAre("cal.csv:1: ignored column 'time' (not a joint or point column)"));
 }
 
 // ---------------------------------------------------------------- header errors
 
 TEST(MeasurementErrors, DuplicateColumnNamesBoth) {
-  EXPECT_EQ(parse_error("q1,x,y,z,X[mm]\n1,2,3,4,5\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y,z,X[mm]\n1,2,3,4,5\n"),
             "cal.csv:1: column 'x': header: duplicate column: columns 2 and 5 have the same name");
-  EXPECT_EQ(parse_error("q1,q2,q1,x,y,z\n1,2,3,4,5,6\n"),
+  EXPECT_EQ(parse_columns_error("q1,q2,q1,x,y,z\n1,2,3,4,5,6\n"),
             "cal.csv:1: column 'q1': header: duplicate column: columns 1 and 3 have the same name");
-  EXPECT_EQ(parse_error("q1,time,x,y,z,Time\n1,2,3,4,5,6\n"),
+  EXPECT_EQ(parse_columns_error("q1,time,x,y,z,Time\n1,2,3,4,5,6\n"),
             "cal.csv:1: column 'Time': header: duplicate column: columns 2 and 6 have the same name");
 }
 
 TEST(MeasurementErrors, GapInTheJointColumnsNamesTheMissingOne) {
-  EXPECT_EQ(parse_error("x,y,z,q4,q1,q2\n"),
+  EXPECT_EQ(parse_columns_error("x,y,z,q4,q1,q2\n"),
             "cal.csv:1: column 'q3': header: joint column missing: the joint columns are q1..qn without gaps, and "
             "q4 is there");
 }
 
 TEST(MeasurementErrors, TwoUnrelatedCompleteKinds) {
-  EXPECT_EQ(parse_error("q1,x,y,z,t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y,z,t1x,t1y,t1z,t2x,t2y,t2z,t3x,t3y,t3z\n"),
             "cal.csv:1: header: the columns of both smr3 and point data are there; a file holds one kind");
 }
 
 TEST(MeasurementErrors, PartOfAPoseIsNotReadAsPointData) {
-  EXPECT_EQ(parse_error("q1,x,y,z,qw,qx,qy\n1,2,3,4,1,0,0\n"),
+  EXPECT_EQ(parse_columns_error("q1,x,y,z,qw,qx,qy\n1,2,3,4,1,0,0\n"),
             "cal.csv:1: column 'qw': header: not a column of point data (x,y,z), which the header has");
 }
 
 TEST(MeasurementErrors, PointsColumnMissing) {
-  EXPECT_EQ(parse_error("q1,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3z\n"),
+  EXPECT_EQ(parse_columns_error("q1,p1x,p1y,p1z,p2x,p2y,p2z,p3x,p3z\n"),
             "cal.csv:1: column 'p3y': header: points column missing: points data has p1x,p1y,p1z,...,p3x,p3y,p3z, "
             "three columns per point");
 }
 
 TEST(MeasurementErrors, RowFieldCountOfAShuffledFileShowsTheHeader) {
-  EXPECT_EQ(parse_error("time,x,y,z,q1\n1,2,3,4\n"),
+  EXPECT_EQ(parse_columns_error("time,x,y,z,q1\n1,2,3,4\n"),
             "cal.csv:2: expected 5 fields (as in the header: time,x,y,z,q1), got 4");
 }
 
 TEST(MeasurementErrors, BadNumberInAShuffledFileNamesItsColumn) {
-  EXPECT_EQ(parse_error("z[mm],time,x,y,q1\n1,2,3,abc,4\n"), "cal.csv:2: column 'y': expected a number, got 'abc'");
+  EXPECT_EQ(parse_columns_error("z[mm],time,x,y,q1\n1,2,3,abc,4\n"), "cal.csv:2: column 'y': expected a number, got 'abc'");
 }
 
 // ---------------------------------------------------------------- unit names
