@@ -448,7 +448,8 @@ TEST(MeasurementErrors, RowFieldCountOfAShuffledFileShowsTheHeader) {
 }
 
 TEST(MeasurementErrors, BadNumberInAShuffledFileNamesItsColumn) {
-  EXPECT_EQ(parse_columns_error("z[mm],time,x,y,q1\n1,2,3,abc,4\n"), "cal.csv:2: column 'y': expected a number, got 'abc'");
+  EXPECT_EQ(parse_columns_error("z[mm],time,x,y,q1\n1,2,3,abc,4\n"),
+            "cal.csv:2: column 'y': expected a number, got 'abc'");
 }
 
 // ---------------------------------------------------------------- unit names

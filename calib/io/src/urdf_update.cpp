@@ -18,7 +18,9 @@ namespace {
 
 using detail::XmlElement;
 
-/// Tolerances of the read-back: the chain to the model, kept joints to themselves.
+/// Tolerances of the read-back, for a robot within a metre of its base (they
+/// grow with the farthest link, as rounding does): the chain to the model, kept
+/// joints to themselves.
 constexpr double kChainTolerance = 1e-9;
 constexpr double kKeptTolerance = 1e-12;
 /// A tool frame this close to the last link's frame needs no link of its own.
@@ -215,6 +217,9 @@ UrdfUpdateCheck check_urdf_update(const Model& m, const std::string& original, c
   if (!update.tool_link.empty()) want.insert(update.tool_link + " <- " + after.links.at(update.tool_link).parent_joint);
   if (want != have) fail("does not have the original's links and joints");
 
+  double size = std::max(1.0, m.home.p.norm());
+  for (const UrdfModel* u : {&before, &after})
+    for (const auto& [name, link] : u->links) size = std::max(size, link.frame.p.norm());
   UrdfUpdateCheck check;
   const std::set<std::string> changed(update.changed_joints.begin(), update.changed_joints.end());
   for (const auto& [name, link] : before.links) {
@@ -225,9 +230,9 @@ UrdfUpdateCheck check_urdf_update(const Model& m, const std::string& original, c
                                              after.links.at(later.parent_link).frame.inverse() * later.frame));
     ++check.kept_joints;
   }
-  if (check.off_chain > kKeptTolerance) fail(fmt::format("moved a joint it kept by {:.3g}", check.off_chain));
+  if (check.off_chain > kKeptTolerance * size) fail(fmt::format("moved a joint it kept by {:.3g}", check.off_chain));
   check.chain = compare_models(m, after.model, configurations, 1);
-  if (check.chain.position > kChainTolerance || check.chain.orientation > kChainTolerance)
+  if (check.chain.position > kChainTolerance * size || check.chain.orientation > kChainTolerance)
     fail(fmt::format("differs from the calibrated model by {:.3g} m, {:.3g} rad", check.chain.position,
                      check.chain.orientation));
   return check;
