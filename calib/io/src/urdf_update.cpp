@@ -46,8 +46,11 @@ struct UrdfText {
     for (std::size_t i = robot + 1; i < elements.size(); ++i) {
       const XmlElement& e = elements[i];
       if (e.parent != static_cast<int>(robot) || (e.name != "link" && e.name != "joint")) continue;
-      if (const detail::XmlAttribute* name = e.attribute("name"))
-        (e.name == "link" ? links : joints)[detail::attribute_value(text, *name)] = i;
+      const detail::XmlAttribute* name = e.attribute("name");
+      if (!name) continue;
+      const std::string value = detail::attribute_value(text, *name);
+      if (!(e.name == "link" ? links : joints).emplace(value, i).second)
+        throw_input_error(source, 0, "", "two <{} name=\"{}\"> elements", e.name, value);
     }
   }
 

@@ -21,6 +21,7 @@ class Scanner {
   Scanner(std::string_view text, const std::string& source) : text_(text), source_(source) {}
 
   std::vector<XmlElement> run() {
+    check_utf8();
     std::vector<int> open;  // indices of the elements not yet closed
     while ((pos_ = text_.find('<', pos_)) != std::string_view::npos) {
       if (skip_markup()) continue;
@@ -39,6 +40,26 @@ class Scanner {
   }
 
  private:
+  /// tinyxml reads a UTF-8 lead byte with the bytes after it, whatever they are,
+  /// and stops at a NUL: a stray one before '<' hides the rest from urdfdom but
+  /// not from this scan.
+  void check_utf8() const {
+    for (std::size_t i = 0; i < text_.size();) {
+      const auto c = static_cast<unsigned char>(text_[i]);
+      const std::size_t length = c == 0             ? 0
+                                 : c < 0x80         ? 1
+                                 : (c >> 5) == 0x6  ? 2
+                                 : (c >> 4) == 0xE  ? 3
+                                 : (c >> 3) == 0x1E ? 4
+                                                    : 0;
+      if (length == 0 || i + length > text_.size()) fail(i, "byte {} is not UTF-8", static_cast<int>(c));
+      for (std::size_t k = 1; k < length; ++k)
+        if ((static_cast<unsigned char>(text_[i + k]) >> 6) != 0x2)
+          fail(i, "byte {} is not UTF-8", static_cast<int>(c));
+      i += length;
+    }
+  }
+
   /// Comments, <?...?>, <!DOCTYPE ...> and CDATA: true when one was skipped.
   bool skip_markup() {
     static constexpr std::array<std::pair<std::string_view, std::string_view>, 4> kMarkup{
