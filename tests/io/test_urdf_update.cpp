@@ -200,6 +200,11 @@ TEST(UrdfUpdate, ChainThatIsNotTheModelsIsRefusedNamingTheJoints) {
               testing::ThrowsMessage<InputError>(testing::HasSubstr("was not read from a URDF")));
   EXPECT_THAT([&] { update_urdf(perturbed_from_urdf(r), "<robot><link name='a'>", "bad.urdf"); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("bad.urdf:1: not well-formed XML")));
+  // tinyxml would read the stray lead byte with the '<' after it: refused, not edited
+  std::string stray = r.text;
+  stray.insert(stray.find("<origin"), "\xC4");
+  EXPECT_THAT([&] { update_urdf(perturbed_from_urdf(r), stray, "stray.urdf"); },
+              testing::ThrowsMessage<InputError>(testing::HasSubstr("is not UTF-8")));
 }
 
 }  // namespace
