@@ -206,11 +206,15 @@ double registration_cost(const Model& nominal, const MeasurementSet& data, const
   return cost;
 }
 
-Registration register_frames(const Model& nominal, const MeasurementSet& data) {
+Registration registration_start(const Model& nominal, const MeasurementSet& data) {
   check_joint_count(data, nominal);
+  return is_point(data) ? point_start(nominal, data) : frames_start(nominal, data);
+}
+
+Registration register_frames(const Model& nominal, const MeasurementSet& data) {
   const bool point = is_point(data);
   const int n = point ? 9 : 12;
-  Registration reg = point ? point_start(nominal, data) : frames_start(nominal, data);
+  Registration reg = registration_start(nominal, data);
   for (reg.iterations = 1; reg.iterations <= kMaxIterations; ++reg.iterations) {
     const Normal normal = accumulate(nominal, data, reg);
     const auto JtJ = normal.JtJ.topLeftCorner(n, n);

@@ -41,6 +41,10 @@ bool needs_registration(const SetStatistics& nominal_errors);
 /// (too few or too alike poses) or the iteration does not converge.
 Registration register_frames(const Model& nominal, const MeasurementSet& data);
 
+/// The closed-form start of `register_frames` alone: a few linear solves, for
+/// ranking many readings of the data (data_check.hpp).
+Registration registration_start(const Model& nominal, const MeasurementSet& data);
+
 /// The sum of squares `register_frames` minimises, for checks.
 double registration_cost(const Model& nominal, const MeasurementSet& data, const Registration& r);
 
