@@ -21,6 +21,7 @@ add_library(poecal_estimate
   src/method_study_report.cpp
   src/method_study_summary.cpp
   src/observability.cpp
+  src/outliers.cpp
   src/options_validation.cpp
   src/pose_plan.cpp
   src/registered_calibration.cpp

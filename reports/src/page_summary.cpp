@@ -197,6 +197,41 @@ double draw_comparison(Canvas& canvas, const ResultRecord& r, double y) {
   return y + 14;
 }
 
+/// "poses 5, 1 (lines 6, 2)" of a set's outliers or bad poses, the first few.
+std::string pose_list(const std::vector<record::Outlier>& poses) {
+  constexpr std::size_t kShown = 8;
+  std::string numbers, lines;
+  for (std::size_t k = 0; k < std::min(kShown, poses.size()); ++k) {
+    numbers += fmt::format("{}{}", k ? ", " : "", poses[k].pose);
+    lines += fmt::format("{}{}", k ? ", " : "", poses[k].line);
+  }
+  const std::string more = poses.size() > kShown ? fmt::format(" and {} more", poses.size() - kShown) : "";
+  return fmt::format("pose{} {}{} (line{} {})", poses.size() > 1 ? "s" : "", numbers, more, poses.size() > 1 ? "s" : "",
+                     lines);
+}
+
+/// The outliers of each set and residuals far above the noise, a line each
+/// (result.json's warnings hold them all); returns the y below them.
+double draw_warnings(Canvas& canvas, const ResultRecord& r, double y) {
+  std::vector<std::string> lines;
+  for (const auto& [name, set] : {std::pair{"calibration", &r.calibration},
+                                  std::pair{"verification", r.verification ? &*r.verification : nullptr}})
+    if (set && set->outliers)
+      lines.push_back(fmt::format("Outliers of the {} set (an error beyond {:.2f} robust sigmas, Huber weight below "
+                                  "{:.2f}): {}.",
+                                  name, set->outliers->scales, set->outliers->weight, pose_list(set->outliers->poses)));
+  if (r.floor && r.floor->excess && r.floor->excess->ratio > r.floor->excess->threshold)
+    lines.push_back(fmt::format("After calibration the {} residuals are {:.1f} times what the floor and the noise "
+                                "explain: the model misses something the data hold, or the data have errors.",
+                                r.floor->configurations, r.floor->excess->ratio));
+  if (lines.empty()) return y;
+  draw_section(canvas, y, "Warnings");
+  y += 18;
+  const TextStyle text{.size = theme::kCaptionFont, .color = theme::kText, .wrap_width = theme::kFigureWidth};
+  for (const std::string& line : lines) y += canvas.text({0, y}, line, text).h + 2;
+  return y + 12;
+}
+
 }  // namespace
 
 Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& renders) {
@@ -220,6 +255,7 @@ Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& r
     const Table table = error_table(r);
     y += draw_table(canvas, {0, y}, table) + 18;
     y = draw_comparison(canvas, r, y);
+    y = draw_warnings(canvas, r, y);
     draw_section(canvas, y, "Nominal, actual and calibrated robot");
     draw_overlay(canvas, renders, y + 18);
   };

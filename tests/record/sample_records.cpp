@@ -32,7 +32,7 @@ class Values {
 Values values;
 
 SetResult full_set(const std::string& file) {
-  SetResult s{file, "points", values.count(), values.stats(), values.stats(), {}, {}, {}, {}, {}};
+  SetResult s{file, "points", values.count(), values.stats(), values.stats(), {}, {}, {}, {}, {}, {}};
   s.per_pose_before = {values.list(3), values.list(3)};
   s.per_pose_after = {values.list(3), values.list(3)};
   s.rigidity =
@@ -41,6 +41,10 @@ SetResult full_set(const std::string& file) {
                {{values.count(), values.count(), values.next()}, {values.count(), values.count(), values.next()}}};
   s.before_unregistered = values.stats();
   s.units = SetUnits{"mm", "deg", {{"q3", "m"}, {"z", "in"}}};
+  s.outliers = Outliers{values.next(),
+                        values.next(),
+                        {{values.count(), values.count(), values.next(), values.next(), values.next(), values.next()},
+                         {values.count(), values.count(), values.next(), std::nullopt, values.next(), values.next()}}};
   return s;
 }
 
@@ -91,8 +95,12 @@ ResultRecord full_result() {
   r.robust =
       RobustInfo{values.next(),
                  {{values.count(), values.count(), values.next()}, {values.count(), values.count(), values.next()}}};
-  r.floor =
-      FloorInfo{"verification", values.count(), values.next(), values.next(), RmsPair{values.next(), values.next()}};
+  r.floor = FloorInfo{"verification",
+                      values.count(),
+                      values.next(),
+                      values.next(),
+                      RmsPair{values.next(), values.next()},
+                      FloorInfo::Excess{values.next(), values.next()}};
   r.parameters = {values.list(3), {"joint 1 a", "joint 1 b", "tool t_x"}, {true, false, true}};
   r.axes = full_axes();
   r.registration = full_registration();
@@ -103,6 +111,7 @@ ResultRecord full_result() {
                 values.next(),
                 {{"nominal", "#999999"}, {"actual", "#d55e00"}}},
                {"figures/b.png", "B", "", values.next(), {}}};
+  r.warnings = {"cal.csv:3: pose 2: outlier", "w\u00e4rning \"quoted\""};
   return r;
 }
 
@@ -122,7 +131,8 @@ ResultRecord minimal_result() {
                    {values.list(2), {}},
                    std::nullopt,
                    std::nullopt,
-                   std::nullopt};
+                   std::nullopt,
+                   {}};
   r.identifiability.rank = 2;
   r.identifiability.singular_values = values.list(2);
   r.noise = {false, std::nullopt, std::nullopt};

@@ -48,7 +48,7 @@ TEST(RoundTrip, NonFiniteNumbersOfNullableKeysAreWrittenAsNull) {
 TEST(RoundTrip, IntegersStayIntegersAndDoublesDoubles) {
   ResultRecord r = test::minimal_result();
   r.renders = {{"f.png", "t", "c", 5, {}}};
-  r.floor = FloorInfo{"calibration", 30, 1, std::nullopt, std::nullopt};
+  r.floor = FloorInfo{"calibration", 30, 1, std::nullopt, std::nullopt, std::nullopt};
   const std::string text = to_json(r);
   EXPECT_NE(text.find("\"magnification\": 5.0"), std::string::npos);
   EXPECT_NE(text.find("\"poses\": 30,"), std::string::npos);

@@ -105,7 +105,7 @@ TEST(Report, PointDataHasNoOrientation) {
 /// after RMS (0.0625 mm, 0.095 mrad) is 1.56 and 2.50 times that.
 std::string summary_with_floor(const char* configurations, int verification_poses) {
   record::ResultRecord r = test::fixture({.verification_poses = verification_poses});
-  r.floor = record::FloorInfo{configurations, 6, 4e-5, 3.8e-5, std::nullopt};
+  r.floor = record::FloorInfo{configurations, 6, 4e-5, 3.8e-5, std::nullopt, std::nullopt};
   r.method = "robust";
   r.robust = record::RobustInfo{1.345, {{7, 8, 0.0213}}};
   auto files = make_report(r, {}, kPdfOnly);

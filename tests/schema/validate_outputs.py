@@ -96,6 +96,14 @@ def make_data(poecal, work):
     lines[5] = ",".join(fields)
     write_text(os.path.join(work, "bad_smr3.csv"), "\n".join(lines) + "\n")
 
+    # One point moved 5 mm: an outlier of point data (calibration.outliers without orientation).
+    with open(os.path.join(work, "cal_point.csv")) as f:
+        lines = f.read().splitlines()
+    fields = lines[7].split(",")
+    fields[6] = repr(float(fields[6]) + 0.005)
+    lines[7] = ",".join(fields)
+    write_text(os.path.join(work, "outlier_point.csv"), "\n".join(lines) + "\n")
+
     # As an instrument writes it: a time column, x and y in mm (--length-unit), z in m by its suffix (units.columns).
     with open(os.path.join(work, "cal_pose.csv")) as f:
         rows = [line.split(",") for line in f.read().splitlines()]
@@ -142,6 +150,7 @@ def calibrations():
         ("urdf_scara", ["--robot", "scara.urdf", "--calibration", "cal_scara.csv", *quiet]),
         ("fixed_joint", ["--robot", "ur5_fixed6.json", "--calibration", "cal_fixed6.csv", *quiet]),
         ("units_pose", ["--robot", "ur5", "--calibration", "units_pose.csv", "--length-unit", "mm", *quiet]),
+        ("outlier_point", ["--robot", "ur5", "--calibration", "outlier_point.csv", *quiet]),
     ]
     return out
 

@@ -39,6 +39,11 @@ record::SetResult set_record(const SetReport& r) {
   s.per_pose_before = pose_errors_record(r.before);
   s.per_pose_after = pose_errors_record(r.after);
   if (!r.rigidity.empty()) s.rigidity = rigidity_record(r);
+  if (!r.outliers.empty()) s.outliers = record::Outliers{kOutlierScales, outlier_weight(), {}};
+  for (const Outlier& o : r.outliers)
+    s.outliers->poses.push_back({static_cast<int>(o.index) + 1, static_cast<int>(o.line), o.position,
+                                 r.kind == MeasurementKind::point ? std::nullopt : std::optional<double>(o.orientation),
+                                 o.scales, o.weight});
   return s;
 }
 
@@ -126,8 +131,12 @@ record::RobustInfo robust_record(const RobustWeights& r) {
 
 /// The predicted verification error, and what measurement noise adds to it.
 record::FloorInfo floor_record(const FloorReport& f) {
-  return {f.configurations, static_cast<int>(f.poses), f.floor.position_rms, f.floor.orientation_rms,
-          record::RmsPair{f.noise.position_rms, f.noise.orientation_rms}};
+  return {f.configurations,
+          static_cast<int>(f.poses),
+          f.floor.position_rms,
+          f.floor.orientation_rms,
+          record::RmsPair{f.noise.position_rms, f.noise.orientation_rms},
+          std::nullopt};
 }
 
 record::IterationRecord iteration_record(const IterationRecord& r) {
@@ -160,6 +169,7 @@ record::ResultRecord result_record(const CalibrationResult& r, const std::vector
   out.noise = {id.sigma_estimated, id.sigma_position, id.sigma_orientation};
   if (id.robust) out.robust = robust_record(*id.robust);
   if (r.floor) out.floor = floor_record(*r.floor);
+  if (const std::optional<double> e = r.excess(); e && out.floor) out.floor->excess = {{*e, kExcessRatio}};
   out.parameters.eta = values(id.eta);
   out.parameters.names = r.parameter_names;
   out.parameters.identified.assign(static_cast<std::size_t>(id.eta.size()), false);
@@ -169,6 +179,7 @@ record::ResultRecord result_record(const CalibrationResult& r, const std::vector
   add_registration(out, r);
   out.references = references;
   out.renders = renders;
+  out.warnings = r.warnings();
   return out;
 }
 

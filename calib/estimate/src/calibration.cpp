@@ -42,6 +42,7 @@ SetReport evaluate_set(const Model& nominal, const Model& calibrated, const Meas
   r.after_stats = summarize(r.after);
   r.rigidity = rigidity_residuals(data, body_layout(data));
   for (std::size_t k : bad_rigidity_poses(r.rigidity)) r.bad_poses.push_back({k, data.lines[k], r.rigidity[k]});
+  r.outliers = find_outliers(r.after, data.lines);
   return r;
 }
 

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iterator>
 
 namespace poecal {
@@ -58,7 +60,35 @@ void add_bad_poses(std::vector<std::string>& warnings, const SetReport& set) {
         set.file, b.line, b.index + 1, 1e3 * b.rigidity, kBadPoseMedianFactor, kBadPoseSigmas));
 }
 
+void add_outliers(std::vector<std::string>& warnings, const SetReport& set) {
+  for (const Outlier& o : set.outliers) {
+    std::string errors = fmt::format("{:.4f} mm", 1e3 * o.position);
+    if (set.kind != MeasurementKind::point) errors += fmt::format(" and {:.4f} mrad", 1e3 * o.orientation);
+    warnings.push_back(fmt::format("{}:{}: pose {}: outlier: {} after calibration, {:.1f} robust sigmas (Huber weight "
+                                   "{:.2f}); a bad measurement, or a pose the model cannot reach",
+                                   set.file, o.line, o.index + 1, errors, o.scales, o.weight));
+  }
+}
+
+/// An error over its expected value, when both are there.
+std::optional<double> ratio(double value, std::optional<double> floor, std::optional<double> noise) {
+  if (!floor || !noise || !(std::hypot(*floor, *noise) > 0)) return std::nullopt;
+  return value / std::hypot(*floor, *noise);
+}
+
 }  // namespace
+
+std::optional<double> CalibrationResult::excess() const {
+  if (!floor) return std::nullopt;
+  const bool held_out = floor->configurations == "verification" && verification;
+  if (!held_out && identification.sigma_estimated) return std::nullopt;  // judged by what it was estimated from
+  const SetStatistics& after = held_out ? verification->after_stats : calibration.after_stats;
+  std::optional<double> r = ratio(after.position.rms, floor->floor.position_rms, floor->noise.position_rms);
+  if (after.orientation)
+    if (const auto o = ratio(after.orientation->rms, floor->floor.orientation_rms, floor->noise.orientation_rms))
+      r = std::max(r.value_or(0.0), *o);
+  return r;
+}
 
 std::string CalibrationResult::brief_report() const {
   const IdentificationResult& id = identification;
@@ -96,6 +126,14 @@ std::vector<std::string> CalibrationResult::warnings() const {
   }
   add_bad_poses(w, calibration);
   if (verification) add_bad_poses(w, *verification);
+  add_outliers(w, calibration);
+  if (verification) add_outliers(w, *verification);
+  if (const std::optional<double> e = excess(); e && *e > kExcessRatio)
+    w.push_back(fmt::format(
+        "the {} residuals after calibration are {:.1f} times what the statistical floor and the measurement noise "
+        "explain: the model misses something the data hold (joint compliance, a payload, a wrong joint type, "
+        "thermal drift), or the data hold errors that the data check does not name",
+        floor->configurations, *e));
   return w;
 }
 

@@ -52,6 +52,29 @@ void describe(Io& io, SetUnits& u) {
 }
 
 template <class Io>
+void describe(Io& io, Outlier& o) {
+  io.field("pose", o.pose);
+  io.field("line", o.line);
+  io.field("position_m", o.position_m);
+  io.optional("orientation_rad", o.orientation_rad);
+  io.field("scales", o.scales);
+  io.field("weight", o.weight);
+}
+
+template <class Io>
+void describe(Io& io, Outliers& o) {
+  io.field("scales", o.scales);
+  io.field("weight", o.weight);
+  io.field("poses", o.poses);
+}
+
+template <class Io>
+void describe(Io& io, FloorInfo::Excess& e) {
+  io.field("ratio", e.ratio);
+  io.field("threshold", e.threshold);
+}
+
+template <class Io>
 void describe(Io& io, SetResult& s) {
   io.defaulted("file", s.file);
   io.defaulted("kind", s.kind);
@@ -64,6 +87,7 @@ void describe(Io& io, SetResult& s) {
     p.field("after", s.per_pose_after);
   });
   io.optional("rigidity", s.rigidity);
+  io.optional("outliers", s.outliers);
   // Last: the writer appends it once the registration is known.
   io.optional("before_unregistered", s.before_unregistered);
 }
@@ -137,6 +161,7 @@ void describe(Io& io, FloorInfo& f) {
   io.field("position_rms_m", f.position_rms_m);
   io.optional("orientation_rms_rad", f.orientation_rms_rad);
   io.optional("measurement_noise", f.measurement_noise);
+  io.optional("excess", f.excess);
 }
 
 template <class Io>
@@ -226,6 +251,7 @@ void describe(Io& io, ResultRecord& r) {
   io.optional("registration", r.registration);
   io.unless_empty("references", r.references);
   io.unless_empty("renders", r.renders);
+  io.unless_empty("warnings", r.warnings);
 }
 
 }  // namespace poecal::record

@@ -6,6 +6,7 @@
 #include "poecal/core/minimal_model.hpp"
 #include "poecal/core/model.hpp"
 #include "poecal/estimate/identification.hpp"
+#include "poecal/estimate/outliers.hpp"
 #include "poecal/estimate/registration.hpp"
 #include "poecal/estimate/statistical_floor.hpp"
 #include "poecal/estimate/statistics.hpp"
@@ -34,6 +35,7 @@ struct SetReport {
   /// and the bad poses among them; empty for pose and point data.
   std::vector<double> rigidity;
   std::vector<BadPose> bad_poses;
+  std::vector<Outlier> outliers;  // of the errors after calibration (find_outliers)
 };
 
 /// Registration of the measurement and tool frames, when it was applied: the
@@ -45,6 +47,9 @@ struct RegistrationReport {
   SetStatistics calibration_unregistered;
   std::optional<SetStatistics> verification_unregistered;
 };
+
+/// excess() above this gets a warning: the model or the data miss something.
+inline constexpr double kExcessRatio = 3;
 
 enum class RegistrationMode { automatic, always, never };
 
@@ -77,8 +82,15 @@ struct CalibrationResult {
   /// before/after table of both sets in mm and mrad (one line each, ending in
   /// a newline).
   std::string full_report() const;
+  /// Verification residuals (or, with the sigmas given, calibration ones)
+  /// after calibration over what the statistical floor and the noise explain,
+  /// position and orientation; empty when the sigmas were estimated from the
+  /// residuals judged, or there is no floor.
+  std::optional<double> excess() const;
+
   /// Not converged; each parameter combination the data does not determine;
-  /// each bad pose of smr3 and points data, with its file and line.
+  /// each bad pose of smr3 and points data and each outlier, with its file
+  /// and line; residuals far above the noise (excess() above kExcessRatio).
   std::vector<std::string> warnings() const;
 };
 

@@ -44,6 +44,24 @@ struct Rigidity {
   friend bool operator==(const Rigidity&, const Rigidity&) = default;
 };
 
+/// A pose whose error after calibration stands out from its set's (outliers.hpp).
+struct Outlier {
+  int pose = 0, line = 0;  // 1 = the file's first pose; 1-based in its file
+  double position_m = 0;
+  std::optional<double> orientation_rad;  // absent for point data
+  double scales = 0;                      // the larger error over its robust scale
+  double weight = 1;                      // Huber's weight there
+  friend bool operator==(const Outlier&, const Outlier&) = default;
+};
+
+/// "outliers": the rule (an error beyond `scales` robust sigmas, Huber's
+/// weight below `weight`) and the poses it finds, largest first.
+struct Outliers {
+  double scales = 0, weight = 0;
+  std::vector<Outlier> poses;
+  friend bool operator==(const Outliers&, const Outliers&) = default;
+};
+
 /// The units a measurement file was read in ("units"): of its length and
 /// angle columns, and the columns whose header gave them another unit.
 struct SetUnits {
@@ -60,6 +78,7 @@ struct SetResult {
   std::optional<Rigidity> rigidity;                  // smr3 and points data only
   std::optional<SetStatistics> before_unregistered;  // when the frames were registered
   std::optional<SetUnits> units;                     // read from a file (not the demo's data); absent in older files
+  std::optional<Outliers> outliers;                  // absent when there are none
 
   bool has_orientation() const { return before.orientation_rad.has_value(); }
   /// Empty, 0 and empty without rigidity (pose and point data).
@@ -182,6 +201,14 @@ struct FloorInfo {
   std::optional<double> orientation_rms_rad;  // absent for point data
   /// What measurement noise adds to measured errors there (absent in older files).
   std::optional<RmsPair> measurement_noise;
+  /// The larger of after/(+ noise) in position and orientation, where it
+  /// judges the model (CalibrationResult::excess), and the ratio above which
+  /// the run warns; absent otherwise.
+  struct Excess {
+    double ratio = 0, threshold = 0;
+    friend bool operator==(const Excess&, const Excess&) = default;
+  };
+  std::optional<Excess> excess;
 
   std::optional<double> noise_position_rms_m() const;
   std::optional<double> noise_orientation_rms_rad() const;
@@ -227,6 +254,7 @@ struct ResultRecord {
   std::optional<RegistrationInfo> registration;
   std::vector<Reference> references;  // the key is absent when empty
   std::vector<RenderRecord> renders;  // the key is absent when empty
+  std::vector<std::string> warnings;  // the calibration's warnings; the key is absent when empty
   friend bool operator==(const ResultRecord&, const ResultRecord&) = default;
 };
 
