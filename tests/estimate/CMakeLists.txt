@@ -8,6 +8,7 @@ poecal_add_test(estimate_tests
     test_inverse_kinematics.cpp
     test_method_study.cpp
     test_observability.cpp
+    test_outliers.cpp
     test_pose_plan.cpp
     test_registration.cpp
     test_rigid_body.cpp
