@@ -8,6 +8,7 @@ add_executable(poecal
   compensate_command.cpp
   demo_command.cpp
   export_command.cpp
+  fk_command.cpp
   plan_command.cpp
   progress.cpp
   render_command.cpp

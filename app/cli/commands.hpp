@@ -32,6 +32,7 @@ struct Command {
 Command add_calibrate_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
+Command add_fk_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);

@@ -45,8 +45,12 @@ Command add_compare_command(CLI::App& app) {
                  "its own actual robot and noise); write compare.json, compare.pdf and figures/*.png");
   add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF")
       ->capture_default_str();
-  add_named_option(*c, "--kind", s.kind, kind_values(false), "Calibration data: pose, smr3 or point")
+  add_named_option(*c, "--kind", s.kind, kind_values(true),
+                   "Calibration data: pose, smr3, point or points (a rigid body of --points markers)")
       ->default_str("pose");
+  c->add_option("--points", s.points, "k, the points of the rigid body of --kind points (as simulate's --points)")
+      ->check(CLI::Range(std::size_t{3}, StudySettings::kMaxPoints))
+      ->capture_default_str();
   add_noise_option(*c, s.noise, a.noise);
   c->add_option("--poses", s.calibration_poses, "Calibration poses per trial")
       ->check(CLI::Range(1, StudySettings::kMaxPoses))

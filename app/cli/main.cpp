@@ -21,9 +21,9 @@ constexpr int kInternal = 1;
 
 std::vector<poecal::cli::Command> add_commands(CLI::App& app) {
   using namespace poecal::cli;
-  return {add_calibrate_command(app), add_simulate_command(app), add_demo_command(app),
-          add_render_command(app),    add_report_command(app),   add_compensate_command(app),
-          add_plan_command(app),      add_export_command(app),   add_compare_command(app)};
+  return {add_calibrate_command(app), add_simulate_command(app), add_fk_command(app),         add_demo_command(app),
+          add_render_command(app),    add_report_command(app),   add_compensate_command(app), add_plan_command(app),
+          add_export_command(app),    add_compare_command(app)};
 }
 
 }  // namespace

@@ -56,8 +56,13 @@ Command add_plan_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--candidates-file", o.candidates_file, "Candidates from a CSV q1..qn instead");
   c->add_option("--select", o.select, "Configurations to select")->check(CLI::Range(1, 1000000))->capture_default_str();
-  add_named_option(*c, "--kind", o.plan.kind, kind_values(false), "Measurements planned: pose, smr3 or point", &a.kind)
+  add_named_option(*c, "--kind", o.plan.kind, kind_values(true),
+                   "Measurements planned: pose, smr3, point or points (a rigid body of --points markers)", &a.kind)
       ->default_str(a.kind);
+  c->add_option("--points", o.plan.points,
+                "k, the points of the rigid body of --kind points, laid out as simulate lays them out")
+      ->check(CLI::Range(3, 80))
+      ->capture_default_str();
   add_named_option(*c, "--criterion", o.plan.criterion, kCriteria,
                    "o1 (Borm and Menq), d (log det J^T J) or o5 (noise amplification)", &a.criterion)
       ->default_str(a.criterion);

@@ -1,5 +1,5 @@
 # poecal::pipeline: the workflow as a library. Each command's logic on typed
-# options (calibrate, demo, simulate, render, report, compare, compensate,
+# options (calibrate, demo, simulate, fk, render, report, compare, compensate,
 # plan, export), writing staged output folders, so that every command can be
 # called and tested from C++; the records of its results; the figures.
 
@@ -21,6 +21,7 @@ add_library(poecal_pipeline
   src/demo.cpp
   src/export_model.cpp
   src/figures.cpp
+  src/fk.cpp
   src/option_values.cpp
   src/plan.cpp
   src/read_options.cpp

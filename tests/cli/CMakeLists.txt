@@ -2,7 +2,8 @@
 # fresh temporary folder and checks exit code, messages and written files.
 # test_man_page.cpp checks docs/man/poecal.1 against the binary's --help.
 poecal_add_test(cli_tests
-  SOURCES test_cli.cpp test_cli_columns.cpp test_cli_inputs.cpp test_version.cpp test_man_page.cpp cli_support.cpp
+  SOURCES test_cli.cpp test_cli_columns.cpp test_cli_fk.cpp test_cli_inputs.cpp test_version.cpp test_man_page.cpp
+    cli_support.cpp
   LIBS poecal::io fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
 target_compile_definitions(cli_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
 add_dependencies(cli_tests poecal)

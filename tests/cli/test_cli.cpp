@@ -886,6 +886,15 @@ TEST_F(Cli, PlanWritesTheSelectionAndBeatsRandom) {
   EXPECT_EQ(read_text(path("plan.csv")), read_text(path("plan2.csv")));
 }
 
+TEST_F(Cli, PlanOfPointsDataWritesTheSelection) {
+  const ProcessResult r = poecal_ok({"plan", "--robot", "ur5", "--candidates", "200", "--select", "10", "--kind",
+                                     "points", "--points", "6", "--seed", "3", "--out", "plan.csv"});
+  EXPECT_NE(r.out.find("points data"), std::string::npos) << describe(r);
+  const Eigen::MatrixXd q = read_joints(path("plan.csv").string());
+  EXPECT_EQ(q.rows(), 6);
+  EXPECT_EQ(q.cols(), 10);
+}
+
 TEST_F(Cli, PlanLimitsFileIsChecked) {
   write_text(path("limits.csv"), "q1,q2,q3,q4,q5,q6\n-1,-1,-1,-1,-1,-1\n1,1,1,1,1,x\n");
   const ProcessResult r = poecal({"plan", "--robot", "ur5", "--candidates", "50", "--select", "8", "--limits",

@@ -147,6 +147,43 @@ TEST_F(Compare, SkipsMethodsThatCannotHandleTheKind) {
   EXPECT_FALSE(fs::exists(path("out/compare.pdf")));
 }
 
+TEST_F(Compare, PointsDataAgreesWithCalibrateAndSkipsRobustForFivePoints) {
+  const ProcessResult r = run({"compare", "--kind", "points", "--points", "5", "--trials", "2", "--methods", "tim,ml",
+                               "--poses", "20", "--verification", "8", "--seed", "11", "--no-report", "--out", "out"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const Json j = read_json(path("out/compare.json"));
+  EXPECT_EQ(j["settings"]["kind"], "points");
+  EXPECT_DOUBLE_EQ(j["settings"]["floor_sigma"]["position_m"].get<double>(), 5e-4);
+  ASSERT_EQ(j["trials"].size(), 2u);
+  // Trial 1 rebuilt from its seeds: five markers per pose, as simulate writes them.
+  const Json& trial = j["trials"][1];
+  const auto seed = [&](const char* name) { return fmt::format("{}", trial["seeds"][name].get<std::uint64_t>()); };
+  run_ok({"simulate", "--robot", "kr500", "--kind", "points", "--points", "5", "--poses", "20", "--noise",
+          "gauss:0.0005,0.005", "--seed", seed("calibration"), "--actual-seed", seed("actual"), "--out", "cal.csv"});
+  run_ok({"simulate", "--robot", "kr500", "--poses", "8", "--noise", "none", "--seed", seed("verification"),
+          "--actual-seed", seed("actual"), "--out", "ver.csv"});
+  EXPECT_THAT(read_text(path("cal.csv")), HasSubstr(",p5x,p5y,p5z\n"));
+  ASSERT_EQ(trial["runs"].size(), 2u);
+  for (const Json& run : trial["runs"]) {
+    const std::string method = run["method"].get<std::string>();
+    run_ok({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--verification", "ver.csv", "--method",
+            method, "--no-register", "--no-report", "--no-render", "--out", method});
+    const Json result = read_json(path(method + "/result.json"));
+    const double expected = result["verification"]["after"]["position_m"]["rms"].get<double>();
+    EXPECT_NEAR(run["verification"]["position_m"]["rms"].get<double>(), expected, kSameData * expected) << method;
+  }
+
+  // Every method by default: robust takes three points per pose only, and is left out saying so.
+  const ProcessResult all = run({"compare", "--kind", "points", "--points", "5", "--trials", "1", "--poses", "20",
+                                 "--verification", "5", "--no-report", "--out", "all"});
+  ASSERT_EQ(all.exit_code, 0) << describe(all);
+  EXPECT_THAT(all.out, HasSubstr("skipped robust: method robust cannot handle points data with 5 points per pose"));
+  const ProcessResult robust = run({"compare", "--kind", "points", "--points", "5", "--trials", "1", "--methods",
+                                    "robust", "--no-report", "--out", "robust"});
+  EXPECT_EQ(robust.exit_code, kUsage) << describe(robust);
+  EXPECT_THAT(robust.err, HasSubstr("--methods: robust cannot handle points data"));
+}
+
 struct BadInput {
   std::string name;
   std::vector<std::string> args;

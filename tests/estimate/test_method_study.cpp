@@ -73,6 +73,57 @@ TEST(SelectMethods, SkipsWhatCannotHandleTheKindUnlessListed) {
   EXPECT_EQ(select_methods({Method::ml, Method::ml}, kr500, MeasurementKind::pose).methods.size(), 1u);
 }
 
+TEST(SelectMethods, LeavesOutRobustForPointsDataOfOtherThanThreePoints) {
+  const Model kr500 = builtin("kr500");
+  EXPECT_TRUE(select_methods({}, kr500, MeasurementKind::points, 3).skipped.empty());
+  const MethodSelection five = select_methods({}, kr500, MeasurementKind::points, 5);
+  ASSERT_EQ(five.skipped.size(), 1u);
+  EXPECT_EQ(five.skipped[0].method, Method::robust);
+  // The reason is the one identify() gives when asked to do it.
+  Random rng(1);
+  const MeasurementSet data =
+      simulate_measurements(kr500, random_joints(kr500, 12, rng), MeasurementKind::points, {}, rng, "five.csv", 5);
+  IdentificationOptions o;
+  o.method = Method::robust;
+  try {
+    identify(MinimalModel(kr500), data, o);
+    FAIL() << "robust took points data of 5 points";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(e.what(), five.skipped[0].reason);
+  }
+  EXPECT_THROW(select_methods({Method::robust}, kr500, MeasurementKind::points, 5), UsageError);
+}
+
+TEST(MethodStudy, PointsDataHasTheSettingsMarkersAndRunsEqualCalibrate) {
+  const Model kr500 = builtin("kr500");
+  StudySettings s = small_study();
+  s.kind = MeasurementKind::points;
+  s.points = 6;
+  s.trials = 2;
+  s.methods = {Method::tim, Method::ml};
+  const MethodStudy study = run_method_study(kr500, s);
+  ASSERT_EQ(study.trials.size(), 2u);
+  for (const TrialResult& trial : study.trials) {
+    const TrialData d = simulate_trial(kr500, s, trial.seeds);
+    EXPECT_EQ(d.calibration.kind, MeasurementKind::points);
+    EXPECT_EQ(d.calibration.points_per_pose, 6u);
+    EXPECT_EQ(d.calibration.points.size(), 6u * 20u);
+    EXPECT_EQ(d.verification.kind, MeasurementKind::pose);
+    ASSERT_TRUE(trial.floor);
+    ASSERT_EQ(trial.runs.size(), 2u);
+    for (const MethodRun& run : trial.runs) {
+      IdentificationOptions o;
+      o.method = run.method;
+      const CalibrationResult r = calibrate(kr500, d.calibration, &d.verification, o);
+      EXPECT_EQ(run.verification.position.rms, r.verification->after_stats.position.rms) << method_name(run.method);
+      // Six noisy markers of a rigid body pin the robot down: calibration helps.
+      EXPECT_LT(run.verification.position.rms, trial.verification_before.position.rms) << method_name(run.method);
+    }
+  }
+  s.points = 2;
+  EXPECT_THROW(run_method_study(kr500, s), UsageError);
+}
+
 TEST(FloorSigma, IsTheNoiseStandardDeviation) {
   const auto uniform = floor_sigma({NoiseModel::Type::uniform, 3e-4, 3e-3}, MeasurementKind::pose);
   ASSERT_TRUE(uniform);

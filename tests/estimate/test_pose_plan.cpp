@@ -63,6 +63,66 @@ TEST(CandidateSet, ObservabilityOfASelectionIsOfItsStackedRows) {
   EXPECT_NEAR(o.o1, std::exp(s.array().log().mean()) / std::sqrt(7.0), 1e-12);
 }
 
+// Points data of k markers: 3k rows per pose, the derivatives of each marker
+// f(eta) c_i, found here by central differences of the model's kinematics (not
+// by its identification Jacobian), weighted by 1 / sigma_p and scaled by the
+// columns' RMS over the candidates as CandidateSet scales them.
+TEST(CandidateSet, PointsDataRowsAreTheMarkersDerivatives) {
+  const Model nominal = builtin("kr500");
+  const MinimalModel model(nominal);
+  Random rng(4);
+  const int count = 25;
+  const Eigen::MatrixXd q = random_joints(nominal, count, rng);
+  PlanOptions options;
+  options.kind = MeasurementKind::points;
+  options.points = 5;
+  options.sigma = {2e-4, 1e-3};
+  const CandidateSet set(model, q, options);
+  ASSERT_EQ(set.rows_per_pose(), 15);
+  const int n = model.parameter_count();
+  ASSERT_EQ(set.parameters(), n);  // markers off the tool axis see its orientation too
+
+  const std::vector<Vec3> markers = simulated_body_layout(5);
+  const double h = 1e-6;
+  Eigen::MatrixXd A(15 * count, n);
+  for (int k = 0; k < count; ++k)
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd plus = Eigen::VectorXd::Zero(n), minus = Eigen::VectorXd::Zero(n);
+      plus[j] = h;
+      minus[j] = -h;
+      const SE3 fp = model.forward_kinematics(q.col(k), plus), fm = model.forward_kinematics(q.col(k), minus);
+      for (std::size_t i = 0; i < markers.size(); ++i)
+        A.block<3, 1>(15 * k + 3 * static_cast<int>(i), j) = (fp * markers[i] - fm * markers[i]) / (2 * h * 2e-4);
+    }
+  for (Eigen::Index j = 0; j < n; ++j) A.col(j) /= std::sqrt(A.col(j).squaredNorm() / count);
+  const Eigen::MatrixXd Bt = set.transposed_rows().transpose();
+  EXPECT_LT((A - Bt).norm() / A.norm(), 1e-7);
+
+  // A selection's criterion is that of these rows.
+  const std::vector<int> pick{2, 9, 14, 0, 21, 7, 17, 4};
+  Eigen::MatrixXd S(15 * 8, n);
+  for (std::size_t i = 0; i < pick.size(); ++i)
+    S.middleRows(15 * static_cast<int>(i), 15) = A.middleRows(15 * pick[i], 15);
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(S).singularValues();
+  const Observability o = set.observability(pick);
+  EXPECT_NEAR(o.log_det, 2 * s.array().log().sum(), 1e-5);
+  EXPECT_NEAR(o.o1, std::exp(s.array().log().mean()) / std::sqrt(8.0), 1e-6 * o.o1);
+}
+
+// Three markers are smr3's three SMR points: the same rows, the same plan.
+TEST(CandidateSet, PointsDataOfThreeMarkersPlansAsSmr3) {
+  const Model nominal = builtin("ur5");
+  Random rng(5);
+  const Eigen::MatrixXd q = random_joints(nominal, 60, rng);
+  PlanOptions smr3, points;
+  smr3.kind = MeasurementKind::smr3;
+  points.kind = MeasurementKind::points;
+  points.points = 3;
+  const CandidateSet a(MinimalModel(nominal), q, smr3), b(MinimalModel(nominal), q, points);
+  EXPECT_EQ(a.transposed_rows(), b.transposed_rows());
+  EXPECT_EQ(select_poses(a, 12, smr3).selected, select_poses(b, 12, points).selected);
+}
+
 using PlanCase = std::tuple<std::string, PlanCriterion>;
 class GreedyPlan : public ::testing::TestWithParam<PlanCase> {};
 

@@ -27,7 +27,7 @@ void check_poses(const StudySettings& s, const Model& nominal) {
 CompareRun run_compare(const CompareOptions& o, const Log& log) {
   const Model nominal = load_robot(o.robot, log);
   check_poses(o.settings, nominal);
-  select_methods(o.settings.methods, nominal, o.settings.kind);  // a usage error before any work
+  select_methods(o.settings.methods, nominal, o.settings.kind, o.settings.points);  // a usage error before any work
   OutputDir dir(o.out, o.force);
   CompareRun run;
   const auto start = std::chrono::steady_clock::now();

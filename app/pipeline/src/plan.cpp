@@ -95,7 +95,7 @@ PlanRun run_plan(const PlanCommandOptions& o, const Log& log) {
   const auto floor_of = [&](const std::vector<int>& which) {
     Random none(0);
     const MeasurementSet set_of =
-        simulate_measurements(model, columns(candidates, which), o.plan.kind, {}, none, "plan");
+        simulate_measurements(model, columns(candidates, which), o.plan.kind, {}, none, "plan", o.plan.points);
     return statistical_floor(minimal, eta, set_of, o.plan.sigma, verification);
   };
   run.selected_floor = floor_of(run.selected.selected);

@@ -16,10 +16,16 @@
 
 namespace poecal {
 
-std::optional<std::string> unsupported_reason(Method method, const Model& nominal, MeasurementKind kind) {
+std::optional<std::string> unsupported_reason(Method method, const Model& nominal, MeasurementKind kind,
+                                              std::size_t points) {
   if (method == Method::mim && kind == MeasurementKind::point)
     return std::string("mim identifies the orientation parameters from the orientation errors first, and point "
                        "data has none (tim and ml handle point data)");
+  // As identify() refuses it: Huber's threshold and the robust scale are set for blocks of 1, 3 and 9 rows.
+  if (method == Method::robust && kind == MeasurementKind::points && points != 3)
+    return fmt::format("method robust cannot handle points data with {} points per pose, only 3 (as smr3); ml "
+                       "handles any number",
+                       points);
   if (method == Method::dh && !nominal.dh)
     return fmt::format("dh needs a robot with a DH table; {} is given by its joint twists only", nominal.name);
   return std::nullopt;
@@ -34,10 +40,11 @@ int minimum_calibration_poses(const Model& nominal, MeasurementKind kind) {
   return parameters / per_pose + 1;
 }
 
-MethodSelection select_methods(const std::vector<Method>& requested, const Model& nominal, MeasurementKind kind) {
+MethodSelection select_methods(const std::vector<Method>& requested, const Model& nominal, MeasurementKind kind,
+                               std::size_t points) {
   MethodSelection s;
   for (Method m : requested.empty() ? all_methods() : requested) {
-    const std::optional<std::string> reason = unsupported_reason(m, nominal, kind);
+    const std::optional<std::string> reason = unsupported_reason(m, nominal, kind, points);
     if (reason && !requested.empty())
       throw UsageError(fmt::format("--methods: {} cannot handle {} data: {}", method_name(m), kind_name(kind),
                                    *reason));
@@ -86,7 +93,8 @@ TrialData simulate_trial(const Model& nominal, const StudySettings& settings, co
   TrialData d{perturbed_robot(nominal, seeds.actual), {}, {}};
   Random cal_rng(seeds.calibration);
   const Eigen::MatrixXd cal_joints = random_joints(nominal, settings.calibration_poses, cal_rng);
-  d.calibration = simulate_measurements(d.actual, cal_joints, settings.kind, settings.noise, cal_rng, "calibration");
+  d.calibration = simulate_measurements(d.actual, cal_joints, settings.kind, settings.noise, cal_rng, "calibration",
+                                        settings.points);
   Random ver_rng(seeds.verification);
   const Eigen::MatrixXd ver_joints = random_joints(nominal, settings.verification_poses, ver_rng);
   const MeasurementKind ver_kind = settings.kind == MeasurementKind::point ? MeasurementKind::point
@@ -148,7 +156,7 @@ MethodStudy run_method_study(const Model& nominal, const StudySettings& settings
   MethodStudy study;
   study.robot = nominal.name;
   study.settings = settings;
-  MethodSelection selection = select_methods(settings.methods, nominal, settings.kind);
+  MethodSelection selection = select_methods(settings.methods, nominal, settings.kind, settings.points);
   study.methods = std::move(selection.methods);
   study.skipped = std::move(selection.skipped);
   study.sigma = floor_sigma(settings.noise, settings.kind);

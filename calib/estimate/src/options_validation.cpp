@@ -46,6 +46,8 @@ void StudySettings::validate() const {
   check_range("verification_poses", verification_poses, 1, kMaxPoses);
   check_range("threads", threads, 0, kMaxThreads);
   check_range("max_iterations", max_iterations, 1, IdentificationOptions::kMaxIterations);
+  if (kind == MeasurementKind::points)
+    check_range("points", static_cast<long>(points), 3, static_cast<long>(kMaxPoints));
 }
 
 }  // namespace poecal

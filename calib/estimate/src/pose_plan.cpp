@@ -24,16 +24,19 @@ constexpr double kRegularisation = 1e-6;
 constexpr double kExchangeGain = 1e-9;
 constexpr double kRankTolerance = 1e-10;
 
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 9>;
-
-int kind_rows(MeasurementKind kind) {
-  switch (kind) {
-    case MeasurementKind::pose: return 6;
-    case MeasurementKind::smr3:
-    case MeasurementKind::points: return 9;  // planned as its frame's points 1-3: the body is not known yet
-    case MeasurementKind::point: return 3;
+/// The points in {T} whose rows a pose adds: the SMR layout (smr3), the
+/// body's markers (points), the tool origin (point); none for pose data.
+std::vector<Vec3> measured_points(const PlanOptions& options) {
+  switch (options.kind) {
+    case MeasurementKind::pose: return {};
+    case MeasurementKind::smr3: {
+      const auto& smr = simulated_smr_layout();
+      return {smr.begin(), smr.end()};
+    }
+    case MeasurementKind::point: return {Vec3::Zero()};
+    case MeasurementKind::points: return simulated_body_layout(options.points);
   }
-  return 0;
+  return {};
 }
 
 /// The columns identify() uses: all of eta but phi for point data.
@@ -65,13 +68,13 @@ class Information {
     W_ = c_.transposed_rows();
     llt_.matrixL().solveInPlace(W_);
     gains_.resize(c_.size());
-    SmallMatrix G(r_, r_);
+    G_.resize(r_, r_);  // up to 3 x 80 rows of points data: the buffers are reused
     for (int k = 0; k < c_.size(); ++k) {
       const auto Wk = W_.middleCols(static_cast<Eigen::Index>(k) * r_, r_);
-      G.noalias() = Wk.transpose() * Wk;
-      G.diagonal().array() += 1;
-      const Eigen::LLT<SmallMatrix> g(G);
-      gains_[k] = 2 * g.matrixLLT().diagonal().array().log().sum();
+      G_.noalias() = Wk.transpose() * Wk;
+      G_.diagonal().array() += 1;
+      small_llt_.compute(G_);
+      gains_[k] = 2 * small_llt_.matrixLLT().diagonal().array().log().sum();
     }
     return gains_;
   }
@@ -88,8 +91,8 @@ class Information {
  private:
   const CandidateSet& c_;
   int n_, r_;
-  Eigen::MatrixXd M_, W_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd M_, W_, G_;
+  Eigen::LLT<Eigen::MatrixXd> llt_, small_llt_;
   Eigen::VectorXd gains_;
 };
 
@@ -167,14 +170,15 @@ double criterion_value(const Observability& o, PlanCriterion criterion) {
 }
 
 CandidateSet::CandidateSet(const MinimalModel& model, const Eigen::MatrixXd& candidates, const PlanOptions& options)
-    : joints_(candidates), rows_per_pose_(kind_rows(options.kind)) {
+    : joints_(candidates) {
+  const std::vector<Vec3> points = measured_points(options);
+  rows_per_pose_ = points.empty() ? 6 : 3 * static_cast<int>(points.size());
   const std::vector<int> active = active_columns(model, options.kind);
   const auto n = static_cast<Eigen::Index>(active.size());
   const int r = rows_per_pose_;
   rows_.resize(n, candidates.cols() * r);
   const Eigen::VectorXd eta = Eigen::VectorXd::Zero(model.parameter_count());
   PoseJacobian J(6, model.parameter_count()), Ja(6, n);
-  const std::array<Vec3, 3>& layout = simulated_smr_layout();
   for (Eigen::Index k = 0; k < candidates.cols(); ++k) {
     const SE3 f = model.identification_jacobian(candidates.col(k), eta, J);
     for (Eigen::Index j = 0; j < n; ++j) Ja.col(j) = J.col(active[static_cast<std::size_t>(j)]);
@@ -183,17 +187,11 @@ CandidateSet::CandidateSet(const MinimalModel& model, const Eigen::MatrixXd& can
     const auto point_rows = [&](int first, const Vec3& x) {
       block.middleCols(first, 3) = (Ja.bottomRows(3) - hat(x) * Ja.topRows(3)).transpose() / options.sigma.position;
     };
-    switch (options.kind) {
-      case MeasurementKind::pose:
-        point_rows(0, f.p);
-        block.middleCols(3, 3) = Ja.topRows(3).transpose() / options.sigma.orientation;
-        break;
-      case MeasurementKind::smr3:
-      case MeasurementKind::points:
-        for (int i = 0; i < 3; ++i) point_rows(3 * i, f * layout[static_cast<std::size_t>(i)]);
-        break;
-      case MeasurementKind::point: point_rows(0, f.p); break;
+    if (points.empty()) {
+      point_rows(0, f.p);
+      block.middleCols(3, 3) = Ja.topRows(3).transpose() / options.sigma.orientation;
     }
+    for (std::size_t i = 0; i < points.size(); ++i) point_rows(3 * static_cast<int>(i), f * points[i]);
   }
   const double poses = static_cast<double>(std::max<Eigen::Index>(candidates.cols(), 1));
   for (Eigen::Index j = 0; j < n; ++j) {

@@ -176,6 +176,7 @@ Layout read_header(LineReader& reader, std::vector<std::string_view>& fields, st
                       accepted_column_groups());
   }
   split_fields(line, fields, unquoted, source, reader.line_number());
+  notes.header_line = reader.line_number();
   return detail::parse_header(fields, source, reader.line_number(), mode, options, notes);
 }
 

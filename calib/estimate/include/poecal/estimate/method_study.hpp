@@ -12,6 +12,7 @@
 #include "poecal/estimate/statistical_floor.hpp"
 #include "poecal/estimate/statistics.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -22,6 +23,8 @@ namespace poecal {
 
 struct StudySettings {
   MeasurementKind kind = MeasurementKind::pose;
+  /// k of points data: the markers of simulated_body_layout(k), 3 to kMaxPoints.
+  std::size_t points = kSimulatedBodyPoints;
   NoiseModel noise{NoiseModel::Type::gauss, 5e-4, 5e-3};  // the paper's Calibration II
   int calibration_poses = 50;
   int verification_poses = 20;
@@ -36,14 +39,17 @@ struct StudySettings {
   static constexpr int kMaxTrials = 100000;
   static constexpr int kMaxPoses = 100000;  // per set
   static constexpr int kMaxThreads = 256;
+  static constexpr std::size_t kMaxPoints = 80;
   /// UsageError naming the member unless every count is in its range (trials
   /// 1..kMaxTrials, poses 1..kMaxPoses, threads 0..kMaxThreads, iterations as
-  /// IdentificationOptions); run_method_study() checks.
+  /// IdentificationOptions, points 3..kMaxPoints for points data); run_method_study() checks.
   void validate() const;
 };
 
-/// Why `method` cannot calibrate `kind` data of `nominal`, or nothing if it can.
-std::optional<std::string> unsupported_reason(Method method, const Model& nominal, MeasurementKind kind);
+/// Why `method` cannot calibrate `kind` data of `nominal` (points data: of
+/// `points` markers per pose), or nothing if it can.
+std::optional<std::string> unsupported_reason(Method method, const Model& nominal, MeasurementKind kind,
+                                              std::size_t points = kSimulatedBodyPoints);
 
 /// The fewest calibration poses of `kind` data that give more equations than
 /// `nominal` has identifiable parameters (as identify() requires).
@@ -62,7 +68,8 @@ struct MethodSelection {
 /// The methods a study runs. Throws UsageError when a method listed in
 /// `requested` cannot handle the data (saying why); with `requested` empty,
 /// such methods of all_methods() are skipped.
-MethodSelection select_methods(const std::vector<Method>& requested, const Model& nominal, MeasurementKind kind);
+MethodSelection select_methods(const std::vector<Method>& requested, const Model& nominal, MeasurementKind kind,
+                               std::size_t points = kSimulatedBodyPoints);
 
 /// The noise sigmas the statistical floor assumes: gauss as given, uniform
 /// +-A as A / sqrt(3); none when they are not per-coordinate and independent
@@ -80,7 +87,8 @@ struct TrialSeeds {
 TrialSeeds trial_seeds(std::uint64_t seed, int trial);
 
 /// The data of one trial: its actual robot, its calibration set, and its
-/// noise-free verification set (pose data, or points for point calibration data).
+/// noise-free verification set (pose data, or points for point calibration data);
+/// points data has settings.points markers per pose.
 struct TrialData {
   Model actual;
   MeasurementSet calibration, verification;

@@ -8,9 +8,11 @@
 #include "poecal/core/random.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/observability.hpp"
+#include "poecal/estimate/simulation.hpp"
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -26,6 +28,8 @@ double criterion_value(const Observability& o, PlanCriterion criterion);
 
 struct PlanOptions {
   MeasurementKind kind = MeasurementKind::pose;
+  /// k of points data: the markers of simulated_body_layout(k), as `simulate` lays them out.
+  std::size_t points = kSimulatedBodyPoints;
   PlanCriterion criterion = PlanCriterion::o1;
   /// Weights of the rows, as ML weights them (the paper's Calibration II noise).
   NoiseSigma sigma{5e-4, 5e-3};
@@ -36,7 +40,8 @@ struct PlanOptions {
 };
 
 /// The candidates' weighted identification rows at eta = 0 (6 per pose for
-/// pose data, 9 for smr3, 3 for point; the columns identify() uses), every
+/// pose data, 9 for smr3, 3 for point, 3k for points data of k markers; the
+/// columns and point rows identify() uses), every
 /// column scaled by the RMS over the candidates of its norm per pose. The
 /// scaling is fixed by the candidates, so every selection is measured alike.
 class CandidateSet {

@@ -4,6 +4,7 @@
 
 #include "poecal/core/model.hpp"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,6 +57,8 @@ struct ReadNotes {
   /// "cal.csv:1: ignored columns 'time', 'index' (not a joint or pose column)".
   std::vector<std::string> warnings;
   FileUnits units;
+  /// The line of the header row (1-based), for messages about its columns.
+  std::size_t header_line = 0;
 };
 
 }  // namespace poecal
