@@ -81,6 +81,8 @@ struct KindCase {
   std::size_t values;                // data columns per row
 };
 
+void PrintTo(const KindCase& c, std::ostream* os) { *os << c.kind; }
+
 class FkKinds : public Fk, public ::testing::WithParamInterface<KindCase> {};
 
 TEST_P(FkKinds, OfSimulatesActualRobotReproducesItsNoiseFreeFile) {

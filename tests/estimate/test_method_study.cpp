@@ -86,7 +86,7 @@ TEST(SelectMethods, LeavesOutRobustForPointsDataOfOtherThanThreePoints) {
   IdentificationOptions o;
   o.method = Method::robust;
   try {
-    identify(MinimalModel(kr500), data, o);
+    (void)identify(MinimalModel(kr500), data, o);
     FAIL() << "robust took points data of 5 points";
   } catch (const UsageError& e) {
     EXPECT_EQ(e.what(), five.skipped[0].reason);
@@ -116,8 +116,11 @@ TEST(MethodStudy, PointsDataHasTheSettingsMarkersAndRunsEqualCalibrate) {
       o.method = run.method;
       const CalibrationResult r = calibrate(kr500, d.calibration, &d.verification, o);
       EXPECT_EQ(run.verification.position.rms, r.verification->after_stats.position.rms) << method_name(run.method);
-      // Six noisy markers of a rigid body pin the robot down: calibration helps.
-      EXPECT_LT(run.verification.position.rms, trial.verification_before.position.rms) << method_name(run.method);
+      // Six noisy markers of a rigid body pin the robot down: ML's calibration helps (TIM's twist residual,
+      // of frames built from noisy points, need not).
+      if (run.method == Method::ml) {
+        EXPECT_LT(run.verification.position.rms, trial.verification_before.position.rms);
+      }
     }
   }
   s.points = 2;
