@@ -225,7 +225,8 @@ INSTANTIATE_TEST_SUITE_P(
                  {"--kind", "point", "--methods", "ml,mim"},
                  "--methods: mim cannot handle point data: mim identifies the orientation parameters from the "
                  "orientation errors first"},
-        BadInput{"UnknownKind", {"--kind", "points"}, "--kind: points not in {pose,smr3,point}"}),
+        BadInput{"UnknownKind", {"--kind", "euler"}, "--kind: euler not in {pose,smr3,point,points}"},
+        BadInput{"TwoPoints", {"--kind", "points", "--points", "2"}, "--points: Value 2 not in range 3 to 80"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 }  // namespace
