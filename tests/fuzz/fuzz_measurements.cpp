@@ -1,6 +1,8 @@
 // Fuzz target: measurement CSV files of every kind (pose, smr3, point, points), header
-// included. Bad input must be an InputError; accepted input a consistent set of
-// finite values.
+// included, as instruments write them (columns in any order, unit suffixes,
+// quotes, comments). The first byte picks the read options (units, strict
+// columns, a prismatic joint). Bad input must be an InputError; accepted input
+// a consistent set of finite values.
 #include "fuzz_support.hpp"
 
 #include "poecal/core/error.hpp"
@@ -29,12 +31,27 @@ void check_set(const poecal::MeasurementSet& set) {
   }
 }
 
+/// Bits 0-1 the length unit, 2 the angle unit, 3 strict columns, 4 joint 3
+/// prismatic (of six joints; with bit 4 clear the model is not known).
+poecal::ReadOptions read_options(std::uint8_t byte) {
+  poecal::ReadOptions o;
+  o.length_unit = static_cast<poecal::LengthUnit>(byte & 3u);
+  o.angle_unit = (byte & 4u) ? poecal::AngleUnit::deg : poecal::AngleUnit::rad;
+  o.strict_columns = (byte & 8u) != 0;
+  if (byte & 16u) {
+    o.joint_types.assign(6, poecal::JointType::revolute);
+    o.joint_types[2] = poecal::JointType::prismatic;
+  }
+  return o;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::istringstream in{std::string(poecal::fuzz::as_text(data, size))};
+  if (size == 0) return 0;
+  std::istringstream in{std::string(poecal::fuzz::as_text(data + 1, size - 1))};
   try {
-    check_set(poecal::parse_measurements(in, "fuzz.csv"));
+    check_set(poecal::parse_measurements(in, "fuzz.csv", read_options(data[0])));
   } catch (const poecal::InputError&) {
   }
   return 0;

@@ -13,7 +13,8 @@ for robot in ur5 kr500 scara; do
   for kind in pose smr3 point points; do
     "$poecal" simulate --robot $robot --kind $kind --poses 4 --noise gauss:1e-5,1e-5 --seed 3 --actual-seed 4 \
       --out "$tmp/$robot-$kind.csv" --write-actual "$tmp/$robot-actual.json" >/dev/null
-    cp "$tmp/$robot-$kind.csv" "$c/fuzz_measurements/sim-$robot-$kind.csv"
+    # fuzz_measurements.cpp: one option byte first, "@" the defaults (SI, the model unknown).
+    { printf '@'; cat "$tmp/$robot-$kind.csv"; } > "$c/fuzz_measurements/sim-$robot-$kind.csv"
   done
   cp "$tmp/$robot-actual.json" "$c/fuzz_model_json/sim-$robot-actual.json"
   # URDFs written by poecal (fuzz_urdf.cpp: 3 option bytes first, "002": the
