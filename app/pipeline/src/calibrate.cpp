@@ -69,12 +69,14 @@ void warn_joint_limits(const MeasurementSet& set, const Model& nominal, const Lo
 CalibrationRun calibrate_and_write(const CalibrationInput& in, const IdentificationOptions& identification,
                                    RegistrationMode registration, const OutputOptions& output,
                                    const std::filesystem::path& out, const Log& log) {
-  warn_joint_limits(in.calibration, in.nominal, log);
-  if (in.verification) warn_joint_limits(*in.verification, in.nominal, log);
   PreparedRenderer renderer;
   if (output.render) renderer = prepare_renderer(in.nominal);
   CalibrationRun run;
   run.result = calibrate_registered(in.nominal, in.calibration, in.verification, identification, registration);
+  // After the data check: joint values in degrees are named as such, not as
+  // a page of joint-limit warnings.
+  warn_joint_limits(in.calibration, in.nominal, log);
+  if (in.verification) warn_joint_limits(*in.verification, in.nominal, log);
   const CalibrationResult& result = run.result;
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;

@@ -15,8 +15,8 @@ namespace poecal {
 
 namespace {
 
-/// The quaternion of R with its four values taken as `order` says the file
-/// held them: scalar_last maps (w,x,y,z) as read to (x,y,z,w) as meant.
+/// The rotation the file meant: with `scalar_last` the values read as
+/// (w,x,y,z) were (x,y,z,w); without, those read as (x,y,z,w) were (w,x,y,z).
 Mat3 requaternion(const Mat3& R, bool scalar_last) {
   const Eigen::Quaterniond q(R);
   const Eigen::Quaterniond meant = scalar_last ? Eigen::Quaterniond(q.z(), q.w(), q.x(), q.y())
@@ -143,6 +143,7 @@ DataCheck check_data(const Model& nominal, const MeasurementSet& data) {
   // Newton, which a wrong reading can keep busy for all its iterations, refines
   // the file as given and the leading readings only.
   constexpr std::size_t kRefined = 3;
+  check_joint_count(data, nominal);
   DataCheck check;
   check.spread = position_spread(data);
   check.given = fit(nominal, data, true);

@@ -61,14 +61,15 @@ struct DataCheck {
 inline constexpr double kMisreadingRatio = 10;
 /// A reading this much better at registration is tried again after
 /// identification, where the kinematic errors no longer hide it. Clean data,
-/// real or simulated, rank every reading at least 5 times worse than the file
+/// real or simulated, rank every reading at least 4 times worse than the file
 /// (tests/estimate/test_data_check.cpp).
 inline constexpr double kSuspectRatio = 1.5;
 
 /// The readings that apply to the data's kind and the model's joints.
 std::vector<Reading> candidate_readings(const Model& nominal, const MeasurementSet& data);
 
-/// The data as `reading` says the file should have been read.
+/// The data as `reading` says the file should have been read; they have one
+/// joint column per joint of the model (check_joint_count).
 MeasurementSet reread(const Model& nominal, const MeasurementSet& data, const Reading& reading);
 
 /// The file as given and every candidate reading, registered and ranked.
