@@ -1,5 +1,6 @@
 #include "poecal/pipeline/calibrate.hpp"
 
+#include "poecal/core/error.hpp"
 #include "poecal/core/joint_limits.hpp"
 #include "poecal/estimate/registration.hpp"
 #include "poecal/io/measurement_csv.hpp"
@@ -72,11 +73,19 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   PreparedRenderer renderer;
   if (output.render) renderer = prepare_renderer(in.nominal);
   CalibrationRun run;
-  run.result = calibrate_registered(in.nominal, in.calibration, in.verification, identification, registration);
-  // After the data check: joint values in degrees are named as such, not as
-  // a page of joint-limit warnings.
-  warn_joint_limits(in.calibration, in.nominal, log);
-  if (in.verification) warn_joint_limits(*in.verification, in.nominal, log);
+  // After the data check, which names joint values in degrees as such, not as
+  // a page of joint-limit warnings; before any other failure, which they may explain.
+  const auto warn_limits = [&] {
+    warn_joint_limits(in.calibration, in.nominal, log);
+    if (in.verification) warn_joint_limits(*in.verification, in.nominal, log);
+  };
+  try {
+    run.result = calibrate_registered(in.nominal, in.calibration, in.verification, identification, registration);
+  } catch (const NotIdentifiableError&) {
+    warn_limits();
+    throw;
+  }
+  warn_limits();
   const CalibrationResult& result = run.result;
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
