@@ -11,6 +11,7 @@ add_library(poecal_reports
   src/compare_report.cpp
   src/compare_summary.cpp
   src/dependency_versions.cpp
+  src/error_field.cpp
   src/figures.cpp
   src/format.cpp
   src/page_convergence.cpp
@@ -31,4 +32,5 @@ poecal_library(poecal_reports reports)
 target_include_directories(poecal_reports PRIVATE src)
 target_link_libraries(poecal_reports
   PUBLIC poecal::record
-  PRIVATE poecal::image PkgConfig::POECAL_CAIRO fmt::fmt)
+  PUBLIC poecal::image
+  PRIVATE PkgConfig::POECAL_CAIRO fmt::fmt)

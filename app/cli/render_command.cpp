@@ -33,6 +33,10 @@ int run(RenderArgs& a) {
   o.robot = robot_source(a.robot);
   std::tie(o.render.width, o.render.height) = a.size;
   const pipeline::RenderRun run = pipeline::run_render(o, console_log());
+  if (o.error_field) {
+    fmt::print("wrote {} (error field of {}): {}\n", o.out, o.result, run.caption);
+    return 0;
+  }
   fmt::print("wrote {} ({}x{}, {} view): {}\n", o.out, o.render.width, o.render.height,
              render::view_name(o.render.view), run.caption);
   return 0;
@@ -47,8 +51,9 @@ Command add_render_command(CLI::App& app) {
   render::RenderOptions& r = o.render;
   CLI::App* c =
       app.add_subcommand("render", "Draw the nominal robot, and the actual and calibrated models given, into a PNG");
-  add_robot_options(*c, a.robot, "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF: the nominal robot")
-      ->required();
+  add_robot_options(*c, a.robot,
+                    "Built-in robot (ur5, kr500, scara), model file (JSON) or URDF: the nominal robot (required "
+                    "unless --error-field)");
   c->add_option("--actual", o.actual, "Model file of the actual robot (e.g. simulate --write-actual)");
   c->add_option("--calibrated", o.calibrated, "Model file of the calibrated robot (calibrate writes calibrated.json)");
   add_parsed_option(*c, "--joints", o.joints, parse_joint_list,
@@ -67,6 +72,12 @@ Command add_render_command(CLI::App& app) {
   add_named_option(*c, "--background", r.background, kBackgrounds, "white or transparent")->default_str("white");
   add_named_option(*c, "--layout", r.layout, kLayouts, "overlay (see-through robots in one view) or side-by-side")
       ->default_str("overlay");
+  c->add_flag("--error-field", o.error_field,
+              "Draw the error-field figure of --result instead: measured positions coloured by position error, "
+              "before and after calibration (what calibrate writes as figures/error_field.png)");
+  c->add_option("--result", o.result,
+                "With --error-field: the result.json of a calibration (calibrated.json beside it gives the robot)")
+      ->type_name("FILE");
   c->add_option("--out", o.out, "PNG file to write")->required();
   return {c, [args] { return run(*args); }};
 }

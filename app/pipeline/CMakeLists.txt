@@ -19,6 +19,8 @@ add_library(poecal_pipeline
   src/comparison.cpp
   src/compensate.cpp
   src/demo.cpp
+  src/error_field.cpp
+  src/error_field_data.cpp
   src/export_model.cpp
   src/figures.cpp
   src/fk.cpp

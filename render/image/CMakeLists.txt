@@ -3,6 +3,7 @@
 # renderer, the reports and the tests all use it.
 
 add_library(poecal_image
+  src/colormap.cpp
   src/image.cpp
   src/image_compare.cpp
   src/png_decode.cpp

@@ -106,4 +106,37 @@ Camera frame_points(std::span<const Vec3> points, View view, double aspect, doub
   return camera;
 }
 
+Eigen::Matrix4d view_matrix(const Camera& c) {
+  const Vec3 f = (c.target - c.eye).normalized();
+  const Vec3 r = f.cross(c.up).normalized();
+  const Vec3 u = r.cross(f);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = r.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -r.dot(c.eye);
+  m(1, 3) = -u.dot(c.eye);
+  m(2, 3) = f.dot(c.eye);
+  return m;
+}
+
+Eigen::Matrix4d projection_matrix(const Camera& c, double aspect) {
+  const double f = 1 / std::tan(0.5 * c.fov_y);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = f / aspect;
+  m(1, 1) = f;
+  m(2, 2) = (c.far + c.near) / (c.near - c.far);
+  m(2, 3) = 2 * c.far * c.near / (c.near - c.far);
+  m(3, 2) = -1;
+  return m;
+}
+
+std::optional<Eigen::Vector2d> project_to_image(const Camera& camera, const Vec3& p, int width, int height) {
+  const Eigen::Vector4d clip = projection_matrix(camera, static_cast<double>(width) / height) *
+                               view_matrix(camera) * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  if (clip.w() <= 0) return std::nullopt;
+  // normalised device coordinates: y up; the image's rows go down
+  return Eigen::Vector2d((clip.x() / clip.w() + 1) * 0.5 * width, (1 - clip.y() / clip.w()) * 0.5 * height);
+}
+
 }  // namespace poecal::render

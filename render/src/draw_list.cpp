@@ -144,8 +144,10 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
     if (robot.tool) add_triad(list, meshes, *robot.tool, triad, robot.color ? rgba(*robot.color) : kDefaultMeshColor);
   for (const Marker& m : scene.markers) {
     const Eigen::Matrix4d model = scaled(SE3{Mat3::Identity(), m.position}, Vec3::Constant(marker));
-    list.layers.back().push_back({&meshes.sphere(), model, rgba(m.color), 1.0f});
-    add_points(list.points, meshes.sphere(), model);
+    const GpuMesh& mesh = m.shape == MarkerShape::cube ? meshes.primitive(VisualShape::box, Vec3::Constant(2))
+                                                       : meshes.sphere();
+    list.layers.back().push_back({&mesh, model, rgba(m.color), 1.0f, m.true_color});
+    add_points(list.points, mesh, model);
     if (m.orientation) add_triad(list, meshes, SE3{*m.orientation, m.position}, 0.8 * triad, rgba(m.color));
     for (int a = 0; a < 3; ++a)
       for (const double s : {-kToolRegion, kToolRegion})

@@ -35,6 +35,7 @@ struct DrawItem {
   Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
   Eigen::Vector4f tint{-1, -1, -1, -1};  // alpha < 0: the mesh's own colours
   float opacity = 1;
+  bool true_color = false;  // Marker::true_color
 };
 
 struct DrawList {

@@ -37,31 +37,6 @@ int band_rows(int wanted) {
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
-Eigen::Matrix4d look_at(const Camera& c) {
-  const Vec3 f = (c.target - c.eye).normalized();
-  const Vec3 r = f.cross(c.up).normalized();
-  const Vec3 u = r.cross(f);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<1, 3>(0, 0) = r.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -r.dot(c.eye);
-  m(1, 3) = -u.dot(c.eye);
-  m(2, 3) = f.dot(c.eye);
-  return m;
-}
-
-Eigen::Matrix4d perspective(const Camera& c, double aspect) {
-  const double f = 1 / std::tan(0.5 * c.fov_y);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
-  m(0, 0) = f / aspect;
-  m(1, 1) = f;
-  m(2, 2) = (c.far + c.near) / (c.near - c.far);
-  m(2, 3) = 2 * c.far * c.near / (c.near - c.far);
-  m(3, 2) = -1;
-  return m;
-}
-
 /// The tiles a layer can touch: each mesh's bounding box projected, one
 /// pixel wider for the edge samples; the whole frame when a box reaches
 /// behind the camera (close-ups).
@@ -240,6 +215,7 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
   const GLint normal_location = mesh_program.uniform("normal_matrix");
   const GLint tint_location = mesh_program.uniform("tint");
   const GLint opacity_location = mesh_program.uniform("opacity");
+  const GLint true_color_location = mesh_program.uniform("true_color");
   // Front to back, so that the depth test rejects hidden fragments before
   // they are shaded; the order does not change the image.
   std::vector<std::pair<double, const DrawItem*>> order;
@@ -256,6 +232,7 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
     glUniformMatrix3fv(normal_location, 1, GL_FALSE, normal.data());
     glUniform4fv(tint_location, 1, item.tint.data());
     glUniform1f(opacity_location, item.opacity);
+    glUniform1i(true_color_location, item.true_color ? 1 : 0);
     item.mesh->draw();
   }
 }
@@ -280,8 +257,8 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   const int band = std::min(height, band_rows(options.band_rows));
   const Background background = options.background;
   targets.ensure(width, band, samples);
-  const Eigen::Matrix4d view = look_at(camera);
-  const Eigen::Matrix4d projection = perspective(camera, static_cast<double>(width) / height);
+  const Eigen::Matrix4d view = view_matrix(camera);
+  const Eigen::Matrix4d projection = projection_matrix(camera, static_cast<double>(width) / height);
   const DepthRange range{camera.near, camera.far};
 
   glEnable(GL_DEPTH_TEST);
@@ -391,6 +368,15 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
 }
 
 std::string Renderer::description() const { return impl().context.description(); }
+
+Camera Renderer::camera(const Scene& scene, const RenderOptions& options) {
+  Impl& impl = this->impl();
+  impl.context.make_current();
+  const DrawList all = build_draw_list(scene, impl.meshes);
+  const std::vector<Vec3>& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points
+                                                                                           : all.points;
+  return frame_points(framed, options.view, static_cast<double>(options.width) / options.height);
+}
 
 Image Renderer::render(const Scene& scene, const RenderOptions& options) {
   Impl& impl = this->impl();

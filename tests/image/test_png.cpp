@@ -110,5 +110,18 @@ TEST(Image, ColorDividesTheAlphaOut) {
   EXPECT_EQ(c.b, 32);
 }
 
+// tEXt chunks before the pixels: keyword, a zero byte, the text; the pixels
+// and the determinism stay
+TEST(Png, TextChunksCarryTheirKeywordAndText) {
+  const Image image = gradient(8, 4, true);
+  const std::string png = encode_png(image, {.text = {{"Title", "A figure"}, {"Description", "What it shows"}}});
+  EXPECT_NE(png.find(std::string("tEXtTitle\0A figure", 18)), std::string::npos);
+  EXPECT_NE(png.find(std::string("tEXtDescription\0What it shows", 29)), std::string::npos);
+  EXPECT_LT(png.find("tEXt"), png.find("IDAT"));
+  EXPECT_EQ(png, encode_png(image, {.text = {{"Title", "A figure"}, {"Description", "What it shows"}}}));
+  EXPECT_EQ(decode_png(png).pixels, image.pixels);
+  EXPECT_EQ(encode_png(image).find("tEXt"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace poecal::image

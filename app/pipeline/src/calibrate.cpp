@@ -6,6 +6,7 @@
 #include "poecal/io/model_file.hpp"
 #include "poecal/io/output_folder.hpp"
 #include "poecal/pipeline/comparison.hpp"
+#include "poecal/pipeline/error_field.hpp"
 #include "poecal/pipeline/figures.hpp"
 #include "poecal/pipeline/read_options.hpp"
 #include "poecal/pipeline/report.hpp"
@@ -50,6 +51,12 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, const Calibratio
       records.push_back({file, f.title, f.caption, f.magnification, legend});
       images.push_back(report_image(f, legend));
     }
+    ErrorFieldOptions field;
+    field.renderer = renderer.get();
+    RenderedFigure f = render_error_field(error_field_data(result, in.calibration, in.verification), field).figure;
+    dir.write("figures/error_field.png", f.png);
+    records.push_back({"figures/error_field.png", f.title, f.caption, 1, {}});
+    images.push_back(report_image(f, {}));
   } catch (const std::exception& e) {
     log.warn(fmt::format("no renders: {}", e.what()));
     records.clear();
@@ -81,6 +88,7 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   std::vector<record::RenderRecord> renders;
   if (output.render) images = write_renders(dir, result, in, renderer, renders, log);
   run.record = result_record(result, renders, output.references);
+  add_error_field_data(run.record, in.calibration, in.verification);
   if (in.calibration_units) run.record.calibration.units = units_record(*in.calibration_units);
   if (in.verification_units && run.record.verification)
     run.record.verification->units = units_record(*in.verification_units);

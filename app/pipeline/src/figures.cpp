@@ -81,12 +81,14 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
   return figures;
 }
 
-std::size_t representative_pose(const SetReport& set) {
-  std::vector<std::size_t> order(set.before.position.size());
+std::size_t representative_pose(const SetReport& set) { return median_error_pose(set.before.position); }
+
+std::size_t median_error_pose(const std::vector<double>& errors_before) {
+  std::vector<std::size_t> order(errors_before.size());
   std::iota(order.begin(), order.end(), 0);
   const auto middle = order.begin() + static_cast<std::ptrdiff_t>(order.size() / 2);
   std::nth_element(order.begin(), middle, order.end(),
-                   [&](std::size_t a, std::size_t b) { return set.before.position[a] < set.before.position[b]; });
+                   [&](std::size_t a, std::size_t b) { return errors_before[a] < errors_before[b]; });
   return order.empty() ? 0 : *middle;
 }
 

@@ -7,10 +7,15 @@
 #include "poecal/io/model_file.hpp"
 #include "poecal/io/output_folder.hpp"
 #include "poecal/pipeline/comparison.hpp"
+#include "poecal/pipeline/error_field.hpp"
+#include "poecal/record/result_json.hpp"
 
 #include <fmt/format.h>
 
 #include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace poecal::pipeline {
 
@@ -24,9 +29,31 @@ Eigen::VectorXd joint_values(const std::optional<std::vector<double>>& joints, c
   return Eigen::Map<const Eigen::VectorXd>(joints->data(), nominal.dof());
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(fmt::format("cannot read '{}'", path));
+  return text.str();
+}
+
+RenderRun run_error_field_render(const RenderCommandOptions& o) {
+  const std::string calibrated = (std::filesystem::path(o.result).parent_path() / "calibrated.json").string();
+  refuse_overwriting_inputs({"--out", o.out}, {{"--result", o.result}, {"calibrated.json", calibrated}});
+  const record::ResultRecord record = record::parse_result(read_text(o.result), o.result);
+  const ErrorFieldFigure figure = render_error_field(error_field_data(record, load_model_file(calibrated)));
+  write_file_atomically(o.out, figure.figure.png);
+  return {1, figure.figure.caption};
+}
+
 }  // namespace
 
 RenderRun run_render(const RenderCommandOptions& o, const Log& log) {
+  if (o.error_field != !o.result.empty())
+    throw UsageError(o.error_field ? "--error-field draws from a result: give --result DIR/result.json"
+                                   : "--result is for --error-field: give both");
+  if (o.error_field) return run_error_field_render(o);
+  if (o.robot.robot.empty()) throw UsageError("--robot is required (or --result with --error-field)");
   refuse_overwriting_inputs({"--out", o.out},
                             {{"--robot", o.robot.robot}, {"--actual", o.actual}, {"--calibrated", o.calibrated}});
   const Model nominal = load_robot(o.robot, log);

@@ -75,6 +75,12 @@ void describe(Io& io, FloorInfo::Excess& e) {
 }
 
 template <class Io>
+void describe(Io& io, RepresentativePose& r) {
+  io.field("pose", r.pose);
+  io.field("joints", r.joints);
+}
+
+template <class Io>
 void describe(Io& io, SetResult& s) {
   io.defaulted("file", s.file);
   io.defaulted("kind", s.kind);
@@ -85,7 +91,9 @@ void describe(Io& io, SetResult& s) {
   io.object("per_pose", [&s](auto& p) {
     p.field("before", s.per_pose_before);
     p.field("after", s.per_pose_after);
+    p.unless_empty(kMeasuredPositionKey, s.measured_position_m);
   });
+  io.optional(kRepresentativePoseKey, s.representative_pose);
   io.optional("rigidity", s.rigidity);
   io.optional("outliers", s.outliers);
   // Last: the writer appends it once the registration is known.

@@ -39,15 +39,16 @@ Rgba8 unpremultiplied(std::uint32_t p) {
 }
 
 /// libpng reports errors by longjmp: nothing with a destructor lives in here.
-bool write_png(png_structp png, png_infop info, const ImageView& image, bool rgba, int level, unsigned char* row,
-               std::string* out) {
+bool write_png(png_structp png, png_infop info, const ImageView& image, bool rgba, const PngOptions& options,
+               unsigned char* row, std::vector<png_text>& text, std::string* out) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, out, append_png, flush_png);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                rgba ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-  png_set_compression_level(png, level);
+  png_set_compression_level(png, options.compression_level);
+  if (!text.empty()) png_set_text(png, info, text.data(), static_cast<int>(text.size()));
   png_write_info(png, info);
   const int channels = rgba ? 4 : 3;
   for (int y = 0; y < image.height; ++y) {
@@ -69,9 +70,16 @@ std::string encode_png(const ImageView& image, const PngOptions& options) {
   const bool rgba = !opaque(image);
   std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * 4);
   std::string out;
+  std::vector<png_text> text(options.text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    text[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    text[i].key = const_cast<char*>(options.text[i].first.c_str());  // libpng only reads them
+    text[i].text = const_cast<char*>(options.text[i].second.c_str());
+    text[i].text_length = options.text[i].second.size();
+  }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
-  const bool ok = info && write_png(png, info, image, rgba, options.compression_level, row.data(), &out);
+  const bool ok = info && write_png(png, info, image, rgba, options, row.data(), text, &out);
   png_destroy_write_struct(&png, &info);
   if (!ok) throw ImageError("cannot encode the PNG");
   return out;

@@ -26,6 +26,16 @@ struct Camera {
   double near = 0, far = 0;
 };
 
+/// The view matrix (world to eye) and the OpenGL projection of `camera` for
+/// an image of width / height `aspect`.
+Eigen::Matrix4d view_matrix(const Camera& camera);
+Eigen::Matrix4d projection_matrix(const Camera& camera, double aspect);
+
+/// Where `p` falls in a width x height frame of `camera`: pixels from the top
+/// left corner (x right, y down; pixel (i, j) covers [i, i+1) x [j, j+1));
+/// none behind the camera.
+std::optional<Eigen::Vector2d> project_to_image(const Camera& camera, const Vec3& p, int width, int height);
+
 /// Unit vector from the target towards the eye.
 Vec3 view_direction(View view);
 

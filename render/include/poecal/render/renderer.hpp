@@ -45,6 +45,10 @@ class Renderer {
   /// or unreadable are an InputError naming the file.
   Image render(const Scene& scene, const RenderOptions& options);
 
+  /// The camera render() frames an overlay of `scene` with (all of it, or
+  /// the tool region in the tool view), to place points in its image (project_to_image()).
+  Camera camera(const Scene& scene, const RenderOptions& options);
+
   /// Gets ready for `frames` frames of `options` showing the meshes of
   /// `scene`, so that the first of them costs what the others do: reads the
   /// mesh files and allocates the frames' images on another thread while it

@@ -23,11 +23,19 @@ struct RobotInstance {
   double opacity = 1;               // below 1 the robot is see-through (overlays)
 };
 
+/// sphere: a ball of the marker radius; cube: a cube of half-edge the radius,
+/// axis-aligned (larger on screen than the sphere, and cornered).
+enum class MarkerShape { sphere, cube };
+
 /// A measured tool position (a small sphere), and its frame when measured.
 struct Marker {
   Vec3 position = Vec3::Zero();
   std::optional<Mat3> orientation;  // drawn as a triad when given
   Rgb color = kMeasuredColor;
+  MarkerShape shape = MarkerShape::sphere;
+  /// Lit so that a surface facing the viewer shows `color` itself, no
+  /// highlight: data colours then read against their colour bar.
+  bool true_color = false;
 };
 
 struct Scene {

@@ -57,6 +57,8 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
 /// The pose whose error before calibration is the median of its set: neither
 /// the best case nor the worst.
 std::size_t representative_pose(const SetReport& set);
+/// The same rule on a set's errors before calibration (0 when empty).
+std::size_t median_error_pose(const std::vector<double>& errors_before);
 
 /// The overlay (iso view) and the tool close-up at that pose of `shown`,
 /// deviations magnified automatically. Without `actual`, the measured tool

@@ -20,6 +20,10 @@ struct RenderCommandOptions {
   double magnify = 0;                         // > 0: the factor; 0: suggested_magnification
   render::RenderOptions render;
   std::string out;  // PNG file
+  /// --result with --error-field: the error-field figure of that result.json,
+  /// with calibrated.json beside it for the robot; no --robot then.
+  std::string result;
+  bool error_field = false;
 };
 
 struct RenderRun {
@@ -27,7 +31,9 @@ struct RenderRun {
   std::string caption;
 };
 
-/// Refuses (UsageError) an --out that is one of the files it reads.
+/// Refuses (UsageError) an --out that is one of the files it reads, and
+/// --error-field without --result (or the other way round). A result.json
+/// older than the error field's keys is an InputError naming the key.
 RenderRun run_render(const RenderCommandOptions& options, const Log& log = {});
 
 }  // namespace poecal::pipeline

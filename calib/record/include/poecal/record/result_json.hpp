@@ -16,6 +16,11 @@ namespace poecal::record {
 
 inline constexpr std::string_view kResultSchema = "poecal.result/1";
 
+/// The keys of the error-field figure's data in a set (newer than the rest),
+/// also for messages about files that lack them.
+inline constexpr std::string_view kMeasuredPositionKey = "measured_position_m";  // in "per_pose"
+inline constexpr std::string_view kRepresentativePoseKey = "representative_pose";
+
 std::string to_json(const ResultRecord& result);
 
 /// Throws RecordFormatError; `source` names the file in messages.

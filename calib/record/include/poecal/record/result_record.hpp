@@ -70,11 +70,23 @@ struct SetUnits {
   friend bool operator==(const SetUnits&, const SetUnits&) = default;
 };
 
+/// "representative_pose": the pose the renders show (median error before
+/// calibration, pipeline/figures.hpp) and its joint values.
+struct RepresentativePose {
+  int pose = 0;                // 1 = the file's first pose
+  std::vector<double> joints;  // rad, m for prismatic joints
+  friend bool operator==(const RepresentativePose&, const RepresentativePose&) = default;
+};
+
 struct SetResult {
   std::string file, kind;  // "" when absent
   int poses = 0;
   SetStatistics before, after;
   PoseErrors per_pose_before, per_pose_after;        // "per_pose": {"before", "after"}
+  /// "per_pose": {"measured_position_m"}: each pose's measured tool position
+  /// (the measurement frame); empty when absent (older files).
+  std::vector<std::array<double, 3>> measured_position_m;
+  std::optional<RepresentativePose> representative_pose;  // absent in older files
   std::optional<Rigidity> rigidity;                  // smr3 and points data only
   std::optional<SetStatistics> before_unregistered;  // when the frames were registered
   std::optional<SetUnits> units;                     // read from a file (not the demo's data); absent in older files

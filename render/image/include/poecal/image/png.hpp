@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace poecal::image {
 
@@ -14,6 +16,9 @@ struct PngOptions {
   /// zlib's level: 1 for renders (large, smooth), 3 for flat-coloured plots,
   /// which compress much better for little more time.
   int compression_level = 1;
+  /// tEXt chunks (keyword, Latin-1 text), e.g. {"Title", ...}, {"Description",
+  /// caption}: what a figure shows travels with the file.
+  std::vector<std::pair<std::string, std::string>> text;
 };
 
 /// 8-bit RGB when every pixel is opaque (always for rgb24 views), else RGBA

@@ -1,0 +1,139 @@
+// The error field's frame: titles above the panels, below them the colour
+// bar (sampled per pixel column from the map the markers were coloured with)
+// and a legend whose grey shapes stand for the marker shapes.
+#include "poecal/reports/error_field.hpp"
+
+#include "canvas.hpp"
+#include "poecal/image/colormap.hpp"
+#include "scale.hpp"
+#include "theme.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace poecal::reports {
+
+namespace {
+
+constexpr int kMargin = 16;
+constexpr int kGap = 16;
+constexpr int kTitleRoom = 34;       // the figure's title
+constexpr int kPanelTitleRoom = 26;  // each panel's
+constexpr int kFooterRoom = 78;      // colour bar, its ticks and note, the legend
+constexpr double kTitleSize = 17, kPanelTitleSize = 14, kLabelSize = 12;
+constexpr double kBarWidthFraction = 0.45, kBarHeight = 16;
+constexpr Color kShape{0.55, 0.55, 0.55};
+
+Color to_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
+
+/// A copy of `image` as a cairo surface (cairo wants writable data).
+cairo_surface_t* surface_of(const image::Image& image) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
+  cairo_surface_flush(s);
+  unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride,
+                image.pixels.data() + static_cast<std::ptrdiff_t>(y) * image.width,
+                static_cast<std::size_t>(image.width) * 4);
+  cairo_surface_mark_dirty(s);
+  return s;
+}
+
+void paint(cairo_t* cr, const image::Image& image, double x, double y) {
+  cairo_surface_t* s = surface_of(image);
+  cairo_set_source_surface(cr, s, x, y);
+  cairo_paint(cr);
+  cairo_surface_destroy(s);
+}
+
+void draw_color_bar(Canvas& canvas, const Rect& bar, const ErrorFieldPanels& p) {
+  canvas.text({bar.x - 8, bar.y + bar.h / 2}, "Position error (mm)",
+              {.size = kLabelSize, .color = theme::kText, .h = Align::end, .v = Align::center});
+  const int columns = static_cast<int>(bar.w);
+  for (int i = 0; i < columns; ++i)
+    canvas.fill_rect({bar.x + i, bar.y, 1, bar.h}, to_color(image::viridis((i + 0.5) / columns)));
+  canvas.stroke_rect(bar, {theme::kAxis, 1});
+  const double top = p.scale_max_mm > 0 ? p.scale_max_mm : 1;
+  for (const Tick& t : Scale::nice_linear(0, top).ticks()) {
+    if (t.value > top * (1 + 1e-9) || t.label.empty()) continue;
+    const double x = bar.x + bar.w * t.value / top;
+    canvas.line({x, bar.bottom()}, {x, bar.bottom() + 4}, {theme::kAxis, 1});
+    canvas.text({x, bar.bottom() + 5}, t.label, {.size = kLabelSize, .color = theme::kText, .h = Align::center,
+                                                 .markup = true});
+  }
+  canvas.text({bar.x, bar.bottom() + 24}, p.scale_note, {.size = kLabelSize, .color = theme::kMuted});
+}
+
+void draw_legend(Canvas& canvas, Point at, bool verification) {
+  const TextStyle text{.size = kLabelSize, .color = theme::kText, .v = Align::center};
+  canvas.marker({at.x + 6, at.y}, Marker::circle, 12, kShape);
+  double x = at.x + 18 + canvas.text({at.x + 18, at.y}, "calibration (spheres)", text).w + 24;
+  if (!verification) return;
+  canvas.marker({x + 6, at.y}, Marker::square, 12, kShape);
+  canvas.text({x + 18, at.y}, "verification (cubes)", text);
+}
+
+void draw(Canvas& canvas, const ErrorFieldPanels& p, const ErrorFieldLayout& l) {
+  const TextStyle title{.size = kTitleSize, .bold = true, .color = theme::kText};
+  const TextStyle panel{.size = kPanelTitleSize, .bold = true, .color = theme::kText};
+  canvas.text({kMargin, 8}, p.title, title);
+  canvas.text({static_cast<double>(l.before_x), l.panel_y - kPanelTitleRoom + 4.0}, p.before_title, panel);
+  canvas.text({static_cast<double>(l.after_x), l.panel_y - kPanelTitleRoom + 4.0}, p.after_title, panel);
+  paint(canvas.cr(), p.before, l.before_x, l.panel_y);
+  paint(canvas.cr(), p.after, l.after_x, l.panel_y);
+  const double footer = l.panel_y + p.before.height + 10.0;
+  const double bar_width = std::round(kBarWidthFraction * l.width);
+  const Rect bar{std::round((l.width - bar_width) / 2), footer, bar_width, kBarHeight};
+  draw_color_bar(canvas, bar, p);
+  draw_legend(canvas, {bar.right() + 40, bar.y + bar.h / 2}, p.verification);
+}
+
+}  // namespace
+
+ErrorFieldLayout error_field_layout(int panel_width, int panel_height) {
+  ErrorFieldLayout l;
+  l.width = 2 * kMargin + 2 * panel_width + kGap;
+  l.height = kTitleRoom + kPanelTitleRoom + panel_height + kFooterRoom;
+  l.before_x = kMargin;
+  l.after_x = kMargin + panel_width + kGap;
+  l.panel_y = kTitleRoom + kPanelTitleRoom;
+  return l;
+}
+
+image::Image compose_error_field(const ErrorFieldPanels& p) {
+  if (p.before.width != p.after.width || p.before.height != p.after.height)
+    throw std::invalid_argument("compose_error_field: the panels differ in size");
+  const ErrorFieldLayout l = error_field_layout(p.before.width, p.before.height);
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  try {
+    Canvas canvas(cr);
+    draw(canvas, p, l);
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  image::Image out(l.width, l.height);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < l.height; ++y)
+    std::memcpy(out.pixels.data() + static_cast<std::ptrdiff_t>(y) * l.width,
+                data + static_cast<std::ptrdiff_t>(y) * stride, static_cast<std::size_t>(l.width) * 4);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(fmt::format("error field: drawing failed: {}", cairo_status_to_string(status)));
+  return out;
+}
+
+}  // namespace poecal::reports

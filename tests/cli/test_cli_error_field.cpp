@@ -1,0 +1,82 @@
+// figures/error_field.png end to end: demo writes it, result.json lists it
+// and holds its data, the report's renders page shows it, and `render
+// --result --error-field` redraws the same bytes from the folder alone; a
+// result.json from before the figure is an input error (exit 3) naming the key.
+#include "cli_support.hpp"
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace poecal::test {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class CliErrorField : public CliFolder {};
+
+std::string pdf_text(const fs::path& pdf) {
+  std::string text;
+  if (std::FILE* p = ::popen(fmt::format("'{}' -q '{}' -", POECAL_PDFTOTEXT, pdf.string()).c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) text.append(buffer, n);
+    ::pclose(p);
+  }
+  return text;
+}
+
+TEST_F(CliErrorField, DemoWritesListsAndReportsTheFigureAndRenderRedrawsIt) {
+  const ProcessResult demo = run_poecal(dir_, {"demo", "--out", "D"});
+  ASSERT_EQ(demo.exit_code, 0) << describe(demo);
+  ASSERT_TRUE(fs::is_regular_file(path("D/figures/error_field.png")));
+  const std::string written = read_text(path("D/figures/error_field.png"));
+  EXPECT_NE(written.find("tEXtDescription"), std::string::npos);
+
+  const nlohmann::json j = read_json(path("D/result.json"));
+  bool listed = false;
+  for (const auto& r : j["renders"])
+    if (r["file"] == "figures/error_field.png") listed = r["title"] == "Error field";
+  EXPECT_TRUE(listed) << j["renders"].dump();
+  for (const auto& [set, poses] : {std::pair{"calibration", 30u}, std::pair{"verification", 20u}}) {
+    const auto& positions = j[set]["per_pose"]["measured_position_m"];
+    ASSERT_EQ(positions.size(), poses) << set;
+    EXPECT_EQ(positions[0].size(), 3u);
+    EXPECT_EQ(j[set]["representative_pose"]["joints"].size(), 6u);
+  }
+  // the renders page (the last) shows the figure's title
+  const std::string text = pdf_text(path("D/report.pdf"));
+  EXPECT_THAT(text.substr(text.rfind("Renders")), HasSubstr("Error field"));
+
+  const ProcessResult r =
+      run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--out", "again.png"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_TRUE(read_text(path("again.png")) == written) << "render --result draws other bytes than calibrate";
+}
+
+TEST_F(CliErrorField, AnOlderResultNamesTheMissingKey) {
+  const ProcessResult demo = run_poecal(dir_, {"demo", "--out", "D", "--no-report", "--no-render"});
+  ASSERT_EQ(demo.exit_code, 0) << describe(demo);
+  nlohmann::json j = read_json(path("D/result.json"));
+  j["calibration"]["per_pose"].erase("measured_position_m");
+  j["verification"]["per_pose"].erase("measured_position_m");
+  write_text(path("D/result.json"), j.dump(2));
+  const ProcessResult r = run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--out", "E.png"});
+  EXPECT_EQ(r.exit_code, 3) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("measured_position_m"));
+  EXPECT_FALSE(fs::exists(path("E.png")));
+}
+
+TEST_F(CliErrorField, ErrorFieldAndResultGoTogether) {
+  const ProcessResult r = run_poecal(dir_, {"render", "--error-field", "--out", "E.png"});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("--result"));
+}
+
+}  // namespace
+}  // namespace poecal::test
