@@ -40,7 +40,12 @@ std::string read_text(const std::string& path) {
 RenderRun run_error_field_render(const RenderCommandOptions& o) {
   const std::string calibrated = (std::filesystem::path(o.result).parent_path() / "calibrated.json").string();
   refuse_overwriting_inputs({"--out", o.out}, {{"--result", o.result}, {"calibrated.json", calibrated}});
-  const record::ResultRecord record = record::parse_result(read_text(o.result), o.result);
+  record::ResultRecord record;
+  try {
+    record = record::parse_result(read_text(o.result), o.result);
+  } catch (const record::RecordFormatError& e) {
+    throw InputError(e.what());  // a bad result.json is bad input (exit code 3)
+  }
   const ErrorFieldFigure figure = render_error_field(error_field_data(record, load_model_file(calibrated)));
   write_file_atomically(o.out, figure.figure.png);
   return {1, figure.figure.caption};
