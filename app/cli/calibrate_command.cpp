@@ -82,7 +82,8 @@ Command add_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--actual", o.actual, "The true robot as a model file (simulated data), drawn in the renders");
   c->add_flag("--no-report", a.no_report, "Do not write report.pdf and figures/*.png");
-  c->add_flag("--no-render", a.no_render, "Do not render the robots and the error field (figures/robot_*.png, figures/error_field.png)");
+  c->add_flag("--no-render", a.no_render,
+              "Do not render the robots and the error field (figures/robot_*.png, figures/error_field.png)");
   c->add_option("--out", o.out, "Output folder")->capture_default_str();
   c->add_flag("--force", o.output.force, std::string(kForceHelp));
   c->add_flag("--register", a.register_frames,

@@ -39,7 +39,8 @@ Command add_demo_command(CLI::App& app) {
   c->add_option("--out", a.options.out, "Output folder")->capture_default_str();
   c->add_flag("--force", a.options.output.force, std::string(kForceHelp));
   c->add_flag("--no-report", a.no_report, "Do not write report.pdf and figures/*.png");
-  c->add_flag("--no-render", a.no_render, "Do not render the robots and the error field (figures/robot_*.png, figures/error_field.png)");
+  c->add_flag("--no-render", a.no_render,
+              "Do not render the robots and the error field (figures/robot_*.png, figures/error_field.png)");
   return {c, [args] { return run(*args); }};
 }
 

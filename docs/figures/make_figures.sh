@@ -35,6 +35,7 @@ copy() {
   echo "wrote $here/$2"
 }
 copy "$work/demo/demo/figures/robot_overlay_iso.png" robot_overlay_iso.png
+copy "$work/demo/demo/figures/error_field.png" demo_error_field.png
 copy "$work/demo/page1.png" demo_report_summary.png
 copy "$work/workflow/result/figures/per_pose_verification.png" workflow_per_pose_verification.png
 copy "$work/workflow/result/figures/robot_overlay_tool.png" workflow_overlay_tool.png

@@ -132,8 +132,8 @@ Eigen::Matrix4d projection_matrix(const Camera& c, double aspect) {
 }
 
 std::optional<Eigen::Vector2d> project_to_image(const Camera& camera, const Vec3& p, int width, int height) {
-  const Eigen::Vector4d clip = projection_matrix(camera, static_cast<double>(width) / height) *
-                               view_matrix(camera) * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  const Eigen::Vector4d clip = projection_matrix(camera, static_cast<double>(width) / height) * view_matrix(camera) *
+                               Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
   if (clip.w() <= 0) return std::nullopt;
   // normalised device coordinates: y up; the image's rows go down
   return Eigen::Vector2d((clip.x() / clip.w() + 1) * 0.5 * width, (1 - clip.y() / clip.w()) * 0.5 * height);

@@ -19,19 +19,19 @@ namespace poecal::reports {
 
 namespace {
 
-constexpr int kMargin = 16;
-constexpr int kGap = 16;
-constexpr int kTitleRoom = 34;       // the figure's title
-constexpr int kPanelTitleRoom = 26;  // each panel's
-constexpr int kFooterRoom = 78;      // colour bar, its ticks and note, the legend
-constexpr double kTitleSize = 17, kPanelTitleSize = 14, kLabelSize = 12;
-constexpr double kBarWidthFraction = 0.45, kBarHeight = 16;
-constexpr Color kShape{0.55, 0.55, 0.55};
+constexpr int kFieldMargin = 16;
+constexpr int kFieldGap = 16;
+constexpr int kFieldTitleRoom = 34;       // the figure's title
+constexpr int kFieldPanelTitleRoom = 26;  // each panel's
+constexpr int kFieldFooterRoom = 78;      // colour bar, its ticks and note, the legend
+constexpr double kFieldTitleSize = 17, kFieldPanelTitleSize = 14, kFieldLabelSize = 12;
+constexpr double kFieldBarWidthFraction = 0.45, kFieldBarHeight = 16;
+constexpr Color kFieldShape{0.55, 0.55, 0.55};
 
-Color to_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
+Color field_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
 
 /// A copy of `image` as a cairo surface (cairo wants writable data).
-cairo_surface_t* surface_of(const image::Image& image) {
+cairo_surface_t* panel_surface(const image::Image& image) {
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
   cairo_surface_flush(s);
   unsigned char* data = cairo_image_surface_get_data(s);
@@ -44,64 +44,64 @@ cairo_surface_t* surface_of(const image::Image& image) {
   return s;
 }
 
-void paint(cairo_t* cr, const image::Image& image, double x, double y) {
-  cairo_surface_t* s = surface_of(image);
+void paint_panel(cairo_t* cr, const image::Image& image, double x, double y) {
+  cairo_surface_t* s = panel_surface(image);
   cairo_set_source_surface(cr, s, x, y);
-  cairo_paint(cr);
+  cairo_paint_panel(cr);
   cairo_surface_destroy(s);
 }
 
-void draw_color_bar(Canvas& canvas, const Rect& bar, const ErrorFieldPanels& p) {
+void draw_field_bar(Canvas& canvas, const Rect& bar, const ErrorFieldPanels& p) {
   canvas.text({bar.x - 8, bar.y + bar.h / 2}, "Position error (mm)",
-              {.size = kLabelSize, .color = theme::kText, .h = Align::end, .v = Align::center});
+              {.size = kFieldLabelSize, .color = theme::kText, .h = Align::end, .v = Align::center});
   const int columns = static_cast<int>(bar.w);
   for (int i = 0; i < columns; ++i)
-    canvas.fill_rect({bar.x + i, bar.y, 1, bar.h}, to_color(image::viridis((i + 0.5) / columns)));
+    canvas.fill_rect({bar.x + i, bar.y, 1, bar.h}, field_color(image::viridis((i + 0.5) / columns)));
   canvas.stroke_rect(bar, {theme::kAxis, 1});
   const double top = p.scale_max_mm > 0 ? p.scale_max_mm : 1;
   for (const Tick& t : Scale::nice_linear(0, top).ticks()) {
     if (t.value > top * (1 + 1e-9) || t.label.empty()) continue;
     const double x = bar.x + bar.w * t.value / top;
     canvas.line({x, bar.bottom()}, {x, bar.bottom() + 4}, {theme::kAxis, 1});
-    canvas.text({x, bar.bottom() + 5}, t.label, {.size = kLabelSize, .color = theme::kText, .h = Align::center,
-                                                 .markup = true});
+    canvas.text({x, bar.bottom() + 5}, t.label,
+                {.size = kFieldLabelSize, .color = theme::kText, .h = Align::center, .markup = true});
   }
-  canvas.text({bar.x, bar.bottom() + 24}, p.scale_note, {.size = kLabelSize, .color = theme::kMuted});
+  canvas.text({bar.x, bar.bottom() + 24}, p.scale_note, {.size = kFieldLabelSize, .color = theme::kMuted});
 }
 
-void draw_legend(Canvas& canvas, Point at, bool verification) {
-  const TextStyle text{.size = kLabelSize, .color = theme::kText, .v = Align::center};
-  canvas.marker({at.x + 6, at.y}, Marker::circle, 12, kShape);
+void draw_field_legend(Canvas& canvas, Point at, bool verification) {
+  const TextStyle text{.size = kFieldLabelSize, .color = theme::kText, .v = Align::center};
+  canvas.marker({at.x + 6, at.y}, Marker::circle, 12, kFieldShape);
   double x = at.x + 18 + canvas.text({at.x + 18, at.y}, "calibration (spheres)", text).w + 24;
   if (!verification) return;
-  canvas.marker({x + 6, at.y}, Marker::square, 12, kShape);
+  canvas.marker({x + 6, at.y}, Marker::square, 12, kFieldShape);
   canvas.text({x + 18, at.y}, "verification (cubes)", text);
 }
 
-void draw(Canvas& canvas, const ErrorFieldPanels& p, const ErrorFieldLayout& l) {
-  const TextStyle title{.size = kTitleSize, .bold = true, .color = theme::kText};
-  const TextStyle panel{.size = kPanelTitleSize, .bold = true, .color = theme::kText};
-  canvas.text({kMargin, 8}, p.title, title);
-  canvas.text({static_cast<double>(l.before_x), l.panel_y - kPanelTitleRoom + 4.0}, p.before_title, panel);
-  canvas.text({static_cast<double>(l.after_x), l.panel_y - kPanelTitleRoom + 4.0}, p.after_title, panel);
-  paint(canvas.cr(), p.before, l.before_x, l.panel_y);
-  paint(canvas.cr(), p.after, l.after_x, l.panel_y);
+void draw_field(Canvas& canvas, const ErrorFieldPanels& p, const ErrorFieldLayout& l) {
+  const TextStyle title{.size = kFieldTitleSize, .bold = true, .color = theme::kText};
+  const TextStyle panel{.size = kFieldPanelTitleSize, .bold = true, .color = theme::kText};
+  canvas.text({kFieldMargin, 8}, p.title, title);
+  canvas.text({static_cast<double>(l.before_x), l.panel_y - kFieldPanelTitleRoom + 4.0}, p.before_title, panel);
+  canvas.text({static_cast<double>(l.after_x), l.panel_y - kFieldPanelTitleRoom + 4.0}, p.after_title, panel);
+  paint_panel(canvas.cr(), p.before, l.before_x, l.panel_y);
+  paint_panel(canvas.cr(), p.after, l.after_x, l.panel_y);
   const double footer = l.panel_y + p.before.height + 10.0;
-  const double bar_width = std::round(kBarWidthFraction * l.width);
-  const Rect bar{std::round((l.width - bar_width) / 2), footer, bar_width, kBarHeight};
-  draw_color_bar(canvas, bar, p);
-  draw_legend(canvas, {bar.right() + 40, bar.y + bar.h / 2}, p.verification);
+  const double bar_width = std::round(kFieldBarWidthFraction * l.width);
+  const Rect bar{std::round((l.width - bar_width) / 2), footer, bar_width, kFieldBarHeight};
+  draw_field_bar(canvas, bar, p);
+  draw_field_legend(canvas, {bar.right() + 40, bar.y + bar.h / 2}, p.verification);
 }
 
 }  // namespace
 
 ErrorFieldLayout error_field_layout(int panel_width, int panel_height) {
   ErrorFieldLayout l;
-  l.width = 2 * kMargin + 2 * panel_width + kGap;
-  l.height = kTitleRoom + kPanelTitleRoom + panel_height + kFooterRoom;
-  l.before_x = kMargin;
-  l.after_x = kMargin + panel_width + kGap;
-  l.panel_y = kTitleRoom + kPanelTitleRoom;
+  l.width = 2 * kFieldMargin + 2 * panel_width + kFieldGap;
+  l.height = kFieldTitleRoom + kFieldPanelTitleRoom + panel_height + kFieldFooterRoom;
+  l.before_x = kFieldMargin;
+  l.after_x = kFieldMargin + panel_width + kFieldGap;
+  l.panel_y = kFieldTitleRoom + kFieldPanelTitleRoom;
   return l;
 }
 
@@ -112,10 +112,10 @@ image::Image compose_error_field(const ErrorFieldPanels& p) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height);
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  cairo_paint_panel(cr);
   try {
     Canvas canvas(cr);
-    draw(canvas, p, l);
+    draw_field(canvas, p, l);
   } catch (...) {
     cairo_destroy(cr);
     cairo_surface_destroy(surface);

@@ -7,7 +7,7 @@ find_package(benchmark REQUIRED)
 # run: turn them off for a callgrind build.
 option(POECAL_BENCH_COUNT_HEAP "Count heap use in poecal_bench (replaces malloc; off for valgrind)" ON)
 
-add_executable(poecal_bench bench_calib.cpp bench_workflow.cpp)
+add_executable(poecal_bench bench_calib.cpp bench_workflow.cpp bench_error_field.cpp)
 target_link_libraries(poecal_bench PRIVATE poecal::pipeline benchmark::benchmark poecal_warnings)
 target_compile_definitions(poecal_bench PRIVATE POECAL_BENCH_COUNT_HEAP=$<BOOL:${POECAL_BENCH_COUNT_HEAP}>)
 

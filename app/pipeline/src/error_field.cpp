@@ -17,18 +17,18 @@ namespace poecal::pipeline {
 
 namespace {
 
-constexpr render::Rgb kFaintRobot{0.78, 0.78, 0.78};
-constexpr double kRobotOpacity = 0.35;
-constexpr double kMarkerFraction = 0.016;  // of the diagonal of the robot's joints and the markers
+constexpr render::Rgb kFieldRobotColor{0.78, 0.78, 0.78};
+constexpr double kFieldRobotOpacity = 0.35;
+constexpr double kFieldMarkerFraction = 0.016;  // of the diagonal of the robot's joints and the markers
 
-double largest(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+double largest_value(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
 
-render::Rgb map_color(double error, double top) {
+render::Rgb field_color(double error, double top) {
   const image::Rgba8 c = image::viridis(error / top);
   return {c.r / 255.0, c.g / 255.0, c.b / 255.0};
 }
 
-double marker_radius(const ErrorFieldData& d, const std::vector<SE3>& links) {
+double field_marker_radius(const ErrorFieldData& d, const std::vector<SE3>& links) {
   Vec3 lo = links.front().p, hi = lo;
   auto grow = [&](const Vec3& p) {
     lo = lo.cwiseMin(p);
@@ -38,10 +38,10 @@ double marker_radius(const ErrorFieldData& d, const std::vector<SE3>& links) {
   for (const Vec3& p : d.calibration.positions) grow(p);
   if (d.verification)
     for (const Vec3& p : d.verification->positions) grow(p);
-  return kMarkerFraction * std::max((hi - lo).norm(), 1e-3);
+  return kFieldMarkerFraction * std::max((hi - lo).norm(), 1e-3);
 }
 
-render::Scene panel_scene(const ErrorFieldData& d, bool after, double top) {
+render::Scene field_scene(const ErrorFieldData& d, bool after, double top) {
   if (d.robot.visuals.empty())
     throw InputError(fmt::format("robot '{}' has no link meshes to draw: give them as \"visuals\" in its model file",
                                  d.robot.name));
@@ -50,30 +50,30 @@ render::Scene panel_scene(const ErrorFieldData& d, bool after, double top) {
   robot.name = d.robot.name;
   robot.links = link_placements(d.robot, d.q);
   robot.visuals = d.robot.visuals;
-  robot.color = kFaintRobot;
-  robot.opacity = kRobotOpacity;
+  robot.color = kFieldRobotColor;
+  robot.opacity = kFieldRobotOpacity;
   auto add = [&](const ErrorFieldData::Set& set, render::MarkerShape shape) {
     for (std::size_t i = 0; i < set.positions.size(); ++i) {
       render::Marker& m = scene.markers.emplace_back();
       m.position = set.positions[i];
-      m.color = map_color(after ? set.after[i] : set.before[i], top);
+      m.color = field_color(after ? set.after[i] : set.before[i], top);
       m.shape = shape;
       m.true_color = true;
     }
   };
   add(d.calibration, render::MarkerShape::sphere);
   if (d.verification) add(*d.verification, render::MarkerShape::cube);
-  scene.marker_radius = marker_radius(d, robot.links);
+  scene.marker_radius = field_marker_radius(d, robot.links);
   return scene;
 }
 
-double largest_of(const ErrorFieldData& d, bool after) {
-  double m = largest(after ? d.calibration.after : d.calibration.before);
-  if (d.verification) m = std::max(m, largest(after ? d.verification->after : d.verification->before));
+double field_largest(const ErrorFieldData& d, bool after) {
+  double m = largest_value(after ? d.calibration.after : d.calibration.before);
+  if (d.verification) m = std::max(m, largest_value(after ? d.verification->after : d.verification->before));
   return m;
 }
 
-std::string caption(const ErrorFieldData& d, double top) {
+std::string field_caption(const ErrorFieldData& d, double top) {
   return fmt::format(
       "Measured tool positions of the calibration set (spheres){}, coloured by position error on one scale "
       "(viridis, 0 to {:.3f} mm: the largest error before calibration); left the nominal model's errors, right "
@@ -85,7 +85,7 @@ std::string caption(const ErrorFieldData& d, double top) {
 }  // namespace
 
 double error_field_scale(const ErrorFieldData& data) {
-  const double top = largest_of(data, false);
+  const double top = field_largest(data, false);
   return top > 0 ? top : 1e-6;  // all exact: a micrometre keeps the map defined
 }
 
@@ -96,12 +96,12 @@ ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOpt
   render::RenderOptions ro;
   ro.width = o.panel_width;
   ro.height = o.panel_height;
-  const render::Scene before = panel_scene(d, false, top), after = panel_scene(d, true, top);
+  const render::Scene before = field_scene(d, false, top), after = field_scene(d, true, top);
 
   reports::ErrorFieldPanels panels;
   panels.title = "Error field: position error over the workspace";
-  panels.before_title = fmt::format("Before calibration (largest {:.3f} mm)", largest_of(d, false) * 1e3);
-  panels.after_title = fmt::format("After calibration (largest {:.3f} mm)", largest_of(d, true) * 1e3);
+  panels.before_title = fmt::format("Before calibration (largest {:.3f} mm)", field_largest(d, false) * 1e3);
+  panels.after_title = fmt::format("After calibration (largest {:.3f} mm)", field_largest(d, true) * 1e3);
   panels.before = renderer.render(before, ro);
   panels.after = renderer.render(after, ro);
   panels.scale_max_mm = top * 1e3;
@@ -121,11 +121,12 @@ ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOpt
   RenderedFigure& f = out.figure;
   f.name = "error_field";
   f.title = "Error field";
-  f.caption = caption(d, top);
+  f.caption = field_caption(d, top);
   f.image = reports::compose_error_field(panels);
   f.width = f.image.width;
   f.height = f.image.height;
-  f.png = image::encode_png(f.image, {.compression_level = 1, .text = {{"Title", panels.title}, {"Description", f.caption}}});
+  f.png = image::encode_png(f.image,
+                            {.compression_level = 1, .text = {{"Title", panels.title}, {"Description", f.caption}}});
   return out;
 }
 

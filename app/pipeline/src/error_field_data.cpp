@@ -13,7 +13,7 @@ namespace poecal::pipeline {
 
 namespace {
 
-ErrorFieldData::Set set_data(const record::SetResult& s, std::string_view name) {
+ErrorFieldData::Set field_set_data(const record::SetResult& s, std::string_view name) {
   const std::size_t n = s.per_pose_before.position_m.size();
   if (s.measured_position_m.empty() && n > 0)
     throw InputError(fmt::format("result.json has no '{}.per_pose.{}' (written since the error-field figure): "
@@ -31,32 +31,32 @@ ErrorFieldData::Set set_data(const record::SetResult& s, std::string_view name) 
   return out;
 }
 
-std::optional<record::RepresentativePose> representative(const MeasurementSet& set,
-                                                         const std::vector<double>& errors_before) {
+std::optional<record::RepresentativePose> field_representative(const MeasurementSet& set,
+                                                               const std::vector<double>& errors_before) {
   if (set.size() == 0) return std::nullopt;
   const std::size_t k = median_error_pose(errors_before);
   const Eigen::VectorXd q = set.joints.col(static_cast<Eigen::Index>(k));
   return record::RepresentativePose{static_cast<int>(k) + 1, {q.begin(), q.end()}};
 }
 
-void add_set(record::SetResult& s, const MeasurementSet& set) {
+void add_field_set(record::SetResult& s, const MeasurementSet& set) {
   s.measured_position_m.clear();
   for (const SE3& pose : set.poses) s.measured_position_m.push_back({pose.p.x(), pose.p.y(), pose.p.z()});
-  s.representative_pose = representative(set, s.per_pose_before.position_m);
+  s.representative_pose = field_representative(set, s.per_pose_before.position_m);
 }
 
 }  // namespace
 
 void add_error_field_data(record::ResultRecord& record, const MeasurementSet& calibration,
                           const MeasurementSet* verification) {
-  add_set(record.calibration, calibration);
-  if (record.verification && verification) add_set(*record.verification, *verification);
+  add_field_set(record.calibration, calibration);
+  if (record.verification && verification) add_field_set(*record.verification, *verification);
 }
 
 ErrorFieldData error_field_data(const record::ResultRecord& record, Model calibrated) {
   ErrorFieldData data;
-  data.calibration = set_data(record.calibration, "calibration");
-  if (record.verification) data.verification = set_data(*record.verification, "verification");
+  data.calibration = field_set_data(record.calibration, "calibration");
+  if (record.verification) data.verification = field_set_data(*record.verification, "verification");
   const record::SetResult& shown = record.verification ? *record.verification : record.calibration;
   const std::string_view name = record.verification ? "verification" : "calibration";
   if (!shown.representative_pose)

@@ -29,7 +29,7 @@ Eigen::VectorXd joint_values(const std::optional<std::vector<double>>& joints, c
   return Eigen::Map<const Eigen::VectorXd>(joints->data(), nominal.dof());
 }
 
-std::string read_text(const std::string& path) {
+std::string read_result_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -42,7 +42,7 @@ RenderRun run_error_field_render(const RenderCommandOptions& o) {
   refuse_overwriting_inputs({"--out", o.out}, {{"--result", o.result}, {"calibrated.json", calibrated}});
   record::ResultRecord record;
   try {
-    record = record::parse_result(read_text(o.result), o.result);
+    record = record::parse_result(read_result_text(o.result), o.result);
   } catch (const record::RecordFormatError& e) {
     throw InputError(e.what());  // a bad result.json is bad input (exit code 3)
   }

@@ -26,7 +26,7 @@ namespace poecal::pipeline {
 /// What the figure shows, in metres and the measurement frame.
 struct ErrorFieldData {
   struct Set {
-    std::vector<Vec3> positions;       // measured tool positions
+    std::vector<Vec3> positions;        // measured tool positions
     std::vector<double> before, after;  // position errors, one per position
   };
   Model robot;  // the calibrated model, drawn with its own visuals
