@@ -21,11 +21,11 @@ namespace {
 
 constexpr int kFieldMargin = 16;
 constexpr int kFieldGap = 16;
-constexpr int kFieldTitleRoom = 34;       // the figure's title
-constexpr int kFieldPanelTitleRoom = 26;  // each panel's
-constexpr int kFieldFooterRoom = 78;      // colour bar, its ticks and note, the legend
-constexpr double kFieldTitleSize = 17, kFieldPanelTitleSize = 14, kFieldLabelSize = 12;
-constexpr double kFieldBarWidthFraction = 0.45, kFieldBarHeight = 16;
+constexpr int kFieldTitleRoom = 44;       // the figure's title
+constexpr int kFieldPanelTitleRoom = 34;  // each panel's
+constexpr int kFieldFooterRoom = 104;      // colour bar, its ticks and note, the legend
+constexpr double kFieldTitleSize = 24, kFieldPanelTitleSize = 20, kFieldLabelSize = 17;
+constexpr double kFieldBarWidthFraction = 0.4, kFieldBarHeight = 20;
 constexpr Color kFieldShape{0.55, 0.55, 0.55};
 
 Color field_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
@@ -47,7 +47,7 @@ cairo_surface_t* panel_surface(const image::Image& image) {
 void paint_panel(cairo_t* cr, const image::Image& image, double x, double y) {
   cairo_surface_t* s = panel_surface(image);
   cairo_set_source_surface(cr, s, x, y);
-  cairo_paint_panel(cr);
+  cairo_paint(cr);
   cairo_surface_destroy(s);
 }
 
@@ -62,33 +62,33 @@ void draw_field_bar(Canvas& canvas, const Rect& bar, const ErrorFieldPanels& p) 
   for (const Tick& t : Scale::nice_linear(0, top).ticks()) {
     if (t.value > top * (1 + 1e-9) || t.label.empty()) continue;
     const double x = bar.x + bar.w * t.value / top;
-    canvas.line({x, bar.bottom()}, {x, bar.bottom() + 4}, {theme::kAxis, 1});
-    canvas.text({x, bar.bottom() + 5}, t.label,
+    canvas.line({x, bar.bottom()}, {x, bar.bottom() + 5}, {theme::kAxis, 1});
+    canvas.text({x, bar.bottom() + 6}, t.label,
                 {.size = kFieldLabelSize, .color = theme::kText, .h = Align::center, .markup = true});
   }
-  canvas.text({bar.x, bar.bottom() + 24}, p.scale_note, {.size = kFieldLabelSize, .color = theme::kMuted});
+  canvas.text({bar.x, bar.bottom() + 32}, p.scale_note, {.size = kFieldLabelSize, .color = theme::kMuted});
 }
 
 void draw_field_legend(Canvas& canvas, Point at, bool verification) {
   const TextStyle text{.size = kFieldLabelSize, .color = theme::kText, .v = Align::center};
-  canvas.marker({at.x + 6, at.y}, Marker::circle, 12, kFieldShape);
-  double x = at.x + 18 + canvas.text({at.x + 18, at.y}, "calibration (spheres)", text).w + 24;
+  canvas.marker({at.x + 8, at.y}, Marker::circle, 16, kFieldShape);
+  double x = at.x + 24 + canvas.text({at.x + 24, at.y}, "calibration (spheres)", text).w + 32;
   if (!verification) return;
-  canvas.marker({x + 6, at.y}, Marker::square, 12, kFieldShape);
-  canvas.text({x + 18, at.y}, "verification (cubes)", text);
+  canvas.marker({x + 8, at.y}, Marker::square, 16, kFieldShape);
+  canvas.text({x + 24, at.y}, "verification (cubes)", text);
 }
 
 void draw_field(Canvas& canvas, const ErrorFieldPanels& p, const ErrorFieldLayout& l) {
   const TextStyle title{.size = kFieldTitleSize, .bold = true, .color = theme::kText};
   const TextStyle panel{.size = kFieldPanelTitleSize, .bold = true, .color = theme::kText};
-  canvas.text({kFieldMargin, 8}, p.title, title);
+  canvas.text({kFieldMargin, 10}, p.title, title);
   canvas.text({static_cast<double>(l.before_x), l.panel_y - kFieldPanelTitleRoom + 4.0}, p.before_title, panel);
   canvas.text({static_cast<double>(l.after_x), l.panel_y - kFieldPanelTitleRoom + 4.0}, p.after_title, panel);
   paint_panel(canvas.cr(), p.before, l.before_x, l.panel_y);
   paint_panel(canvas.cr(), p.after, l.after_x, l.panel_y);
   const double footer = l.panel_y + p.before.height + 10.0;
   const double bar_width = std::round(kFieldBarWidthFraction * l.width);
-  const Rect bar{std::round((l.width - bar_width) / 2), footer, bar_width, kFieldBarHeight};
+  const Rect bar{kFieldMargin + 200.0, footer, bar_width, kFieldBarHeight};
   draw_field_bar(canvas, bar, p);
   draw_field_legend(canvas, {bar.right() + 40, bar.y + bar.h / 2}, p.verification);
 }
@@ -112,7 +112,7 @@ image::Image compose_error_field(const ErrorFieldPanels& p) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height);
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint_panel(cr);
+  cairo_paint(cr);
   try {
     Canvas canvas(cr);
     draw_field(canvas, p, l);

@@ -1,7 +1,9 @@
 // Page 8: the views the render step wrote, each with its title, a legend of
 // its colours and its caption (which states the magnification). The first
 // view (the overlay) spans the column; each other one takes half of it, its
-// legend and caption beside it.
+// legend and caption beside it. A wide figure (the error field's two panels)
+// spans the column at the bottom, its caption below; with one, the overlay
+// takes half the column too, so that the page still holds them all.
 #include "figures.hpp"
 #include "plots.hpp"
 #include "theme.hpp"
@@ -34,27 +36,89 @@ void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, co
               {.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = cell.right() - text.x});
 }
 
+constexpr double kWideAspect = 0.6;  // height over width below which a figure is wide
+
+double aspect_of(const ReportPicture& render) {
+  cairo_surface_t* s = render.pixels.surface();
+  const int w = cairo_image_surface_get_width(s);
+  return w > 0 ? static_cast<double>(cairo_image_surface_get_height(s)) / w : kAspect;
+}
+
+double panorama_height(double aspect) { return kTitleRoom + theme::kFigureWidth * aspect + 3 + kCaptionRoom; }
+
+/// The wide figure spanning the column from `top`, its caption below.
+void draw_panorama(Canvas& canvas, double top, double aspect, const ReportPicture& render) {
+  const ReportImage& image = *render.image;
+  canvas.text({0, top}, image.title, {.size = theme::kPanelTitleFont, .bold = true});
+  const Rect used =
+      canvas.image({0, top + kTitleRoom, theme::kFigureWidth, theme::kFigureWidth * aspect}, render.pixels);
+  canvas.text({0, used.bottom() + 3}, image.caption,
+              {.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = theme::kFigureWidth});
+}
+
+struct Rows {
+  std::vector<const ReportPicture*> views, wide;  // in their order
+  std::vector<double> wide_aspects;
+};
+
+Rows rows_of(const std::vector<ReportPicture>& images) {
+  Rows r;
+  for (const ReportPicture& p : images) {
+    const double aspect = aspect_of(p);
+    if (aspect < kWideAspect) {
+      r.wide.push_back(&p);
+      r.wide_aspects.push_back(aspect);
+    } else {
+      r.views.push_back(&p);
+    }
+  }
+  return r;
+}
+
+double rows_height(const Rows& r) {
+  double h = 0;
+  for (std::size_t i = 0; i < r.views.size(); ++i)
+    h += (i == 0 && r.wide.empty() ? wide_height() : half_height()) + (i > 0 ? kGap : 0);
+  for (const double a : r.wide_aspects) h += (h > 0 ? kGap : 0) + panorama_height(a);
+  return h;
+}
+
+void draw_rows(Canvas& canvas, const Rows& r) {
+  double top = 0;
+  for (std::size_t i = 0; i < r.views.size(); ++i) {
+    if (i > 0) top += kGap;
+    if (i == 0 && r.wide.empty()) {
+      draw_render(canvas, {0, 0, theme::kFigureWidth, wide_height()}, theme::kFigureWidth, false, *r.views[i]);
+      top += wide_height();
+    } else {
+      draw_render(canvas, {0, top, theme::kFigureWidth, half_height()}, half_width(), true, *r.views[i]);
+      top += half_height();
+    }
+  }
+  for (std::size_t i = 0; i < r.wide.size(); ++i) {
+    if (top > 0) top += kGap;
+    draw_panorama(canvas, top, r.wide_aspects[i], *r.wide[i]);
+    top += panorama_height(r.wide_aspects[i]);
+  }
+}
+
 }  // namespace
 
 Figure renders_figure(const std::vector<ReportPicture>& images) {
   constexpr double kNoteHeight = 200;
-  const double others = images.size() > 1 ? static_cast<double>(images.size() - 1) : 0;
-  const double height = images.empty() ? kNoteHeight : wide_height() + others * (kGap + half_height());
+  const double height = images.empty() ? kNoteHeight : rows_height(rows_of(images));
   // write_file false: the render step writes these images itself.
   Figure f{"renders", "Renders", "", height, {}, false};
   f.caption = "Offscreen renders of the nominal, actual and calibrated robot at the same joint values. "
-              "Deviations from the nominal robot are magnified by the factor given with each view.";
+              "Deviations from the nominal robot are magnified by the factor given with each view. The error field "
+              "colours each measured tool position by its position error, before and after calibration.";
   f.draw = [&images](Canvas& canvas) {
     if (images.empty()) {
       draw_note(canvas, {0, 0, theme::kFigureWidth, kNoteHeight},
                 "No renders: they appear here when the render step supplies them.");
       return;
     }
-    draw_render(canvas, {0, 0, theme::kFigureWidth, wide_height()}, theme::kFigureWidth, false, images.front());
-    for (std::size_t i = 1; i < images.size(); ++i) {
-      const double top = wide_height() + kGap + static_cast<double>(i - 1) * (half_height() + kGap);
-      draw_render(canvas, {0, top, theme::kFigureWidth, half_height()}, half_width(), true, images[i]);
-    }
+    draw_rows(canvas, rows_of(images));
   };
   return f;
 }

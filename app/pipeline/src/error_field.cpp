@@ -19,7 +19,7 @@ namespace {
 
 constexpr render::Rgb kFieldRobotColor{0.78, 0.78, 0.78};
 constexpr double kFieldRobotOpacity = 0.35;
-constexpr double kFieldMarkerFraction = 0.016;  // of the diagonal of the robot's joints and the markers
+constexpr double kFieldMarkerFraction = 0.013;  // of the diagonal of the robot's joints and the markers
 
 double largest_value(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
 

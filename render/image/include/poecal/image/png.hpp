@@ -18,7 +18,7 @@ struct PngOptions {
   int compression_level = 1;
   /// tEXt chunks (keyword, Latin-1 text), e.g. {"Title", ...}, {"Description",
   /// caption}: what a figure shows travels with the file.
-  std::vector<std::pair<std::string, std::string>> text;
+  std::vector<std::pair<std::string, std::string>> text = {};
 };
 
 /// 8-bit RGB when every pixel is opaque (always for rgb24 views), else RGBA
