@@ -16,6 +16,10 @@ namespace {
 
 constexpr double kTriadFraction = 0.10;  // of the robots' bounding-box diagonal
 constexpr double kMarkerFraction = 0.012;
+// A cube marker's half-edge over the radius: a sphere and a cube at one point
+// (a pose in both sets) both show, the sphere through the faces, the cube's
+// corners through the sphere.
+constexpr double kCubeHalfEdge = 0.75;
 constexpr double kTriadOriginRadius = 0.07;  // of the triad length
 constexpr double kToolRegion = 1.25;         // tool close-up: this many triad lengths around each tool
 const Eigen::Vector4f kDefaultMeshColor(0.70f, 0.70f, 0.70f, 1.0f);
@@ -144,8 +148,9 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
     if (robot.tool) add_triad(list, meshes, *robot.tool, triad, robot.color ? rgba(*robot.color) : kDefaultMeshColor);
   for (const Marker& m : scene.markers) {
     const Eigen::Matrix4d model = scaled(SE3{Mat3::Identity(), m.position}, Vec3::Constant(marker));
-    const GpuMesh& mesh = m.shape == MarkerShape::cube ? meshes.primitive(VisualShape::box, Vec3::Constant(2))
-                                                       : meshes.sphere();
+    const GpuMesh& mesh = m.shape == MarkerShape::cube
+                              ? meshes.primitive(VisualShape::box, Vec3::Constant(2 * kCubeHalfEdge))
+                              : meshes.sphere();
     list.layers.back().push_back({&mesh, model, rgba(m.color), 1.0f, m.true_color});
     add_points(list.points, mesh, model);
     if (m.orientation) add_triad(list, meshes, SE3{*m.orientation, m.position}, 0.8 * triad, rgba(m.color));

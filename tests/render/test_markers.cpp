@@ -1,5 +1,5 @@
-// The error field's markers: a cube covers more pixels than a sphere of the
-// same radius (4 r^2 against pi r^2 seen face on), a true-colour marker shows
+// The error field's markers: a cube of half-edge 0.75 r covers fewer pixels
+// than a sphere of radius r (2.25 r^2 against pi r^2 seen face on), a true-colour marker shows
 // its colour where it faces the viewer, and Renderer::camera is the camera the
 // frame was drawn with (checked with the tests' own pinhole projection).
 #include "poecal/render/camera.hpp"
@@ -43,7 +43,7 @@ int covered(const Image& image, const Eigen::Vector2d& centre, int half) {
   return n;
 }
 
-TEST(Markers, ACubeCoversMoreThanASphereOfTheSameRadius) {
+TEST(Markers, ACubeAndASphereOfOneRadiusDifferInArea) {
   RenderOptions o = test::test_options(View::front);
   const Scene scene = two_markers(true);
   const Image image = shared_renderer().render(scene, o);
@@ -53,8 +53,8 @@ TEST(Markers, ACubeCoversMoreThanASphereOfTheSameRadius) {
   const int half = static_cast<int>(std::abs(cube.x() - sphere.x()) / 2) - 1;
   const double a_sphere = covered(image, sphere, half), a_cube = covered(image, cube, half);
   ASSERT_GT(a_sphere, 50);
-  // face on, 4 / pi = 1.27; antialiased edges blur it a little
-  EXPECT_NEAR(a_cube / a_sphere, 4 / M_PI, 0.12) << a_cube << " against " << a_sphere;
+  // face on, (2 * 0.75)^2 / pi = 0.716; antialiased edges blur it a little
+  EXPECT_NEAR(a_cube / a_sphere, 2.25 / M_PI, 0.08) << a_cube << " against " << a_sphere;
 }
 
 TEST(Markers, TrueColourShowsTheColourFacingTheViewer) {

@@ -37,6 +37,21 @@ std::string read_result_text(const std::string& path) {
   return text.str();
 }
 
+/// calibrated.json read as calibrate drew it: its mesh paths as written
+/// (calibrate wrote them relative to the folder it ran in); one that is not
+/// found from here but beside the file is taken from there. The paths do not
+/// change the pixels.
+Model calibrated_model(const std::string& path) {
+  Model m = parse_model_json(read_result_text(path), path);
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (LinkVisual& v : m.visuals) {
+    const std::filesystem::path mesh(v.mesh);
+    if (v.mesh.empty() || mesh.is_absolute() || v.mesh.find("://") != std::string::npos) continue;
+    if (!std::filesystem::exists(mesh) && std::filesystem::exists(folder / mesh)) v.mesh = (folder / mesh).string();
+  }
+  return m;
+}
+
 RenderRun run_error_field_render(const RenderCommandOptions& o) {
   const std::string calibrated = (std::filesystem::path(o.result).parent_path() / "calibrated.json").string();
   refuse_overwriting_inputs({"--out", o.out}, {{"--result", o.result}, {"calibrated.json", calibrated}});
@@ -46,7 +61,7 @@ RenderRun run_error_field_render(const RenderCommandOptions& o) {
   } catch (const record::RecordFormatError& e) {
     throw InputError(e.what());  // a bad result.json is bad input (exit code 3)
   }
-  const ErrorFieldFigure figure = render_error_field(error_field_data(record, load_model_file(calibrated)));
+  const ErrorFieldFigure figure = render_error_field(error_field_data(record, calibrated_model(calibrated)));
   write_file_atomically(o.out, figure.figure.png);
   return {1, figure.figure.caption};
 }

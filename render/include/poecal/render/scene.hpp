@@ -23,8 +23,9 @@ struct RobotInstance {
   double opacity = 1;               // below 1 the robot is see-through (overlays)
 };
 
-/// sphere: a ball of the marker radius; cube: a cube of half-edge the radius,
-/// axis-aligned (larger on screen than the sphere, and cornered).
+/// sphere: a ball of the marker radius; cube: an axis-aligned cube of
+/// half-edge 0.75 radius, so that at one point both show (the sphere through
+/// the faces, the corners through the sphere).
 enum class MarkerShape { sphere, cube };
 
 /// A measured tool position (a small sphere), and its frame when measured.
