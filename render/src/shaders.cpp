@@ -43,7 +43,6 @@ uniform bool true_color;  // a surface facing the viewer shows the albedo, no hi
 out vec4 out_color;
 const vec3 kKey = vec3(-0.4319, 0.5939, 0.6788);   // normalize(-0.40, 0.55, 0.73)
 const vec3 kFill = vec3(0.7497, -0.0500, 0.6597);  // normalize(0.75, -0.05, 0.66)
-const float kFacing = 0.20 + 0.75 * kKey.z + 0.28 * kFill.z;  // ambient + diffuse at n = (0, 0, 1)
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
@@ -51,7 +50,9 @@ void main() {
   float ambient = 0.20 + 0.08 * n.y;
   float diffuse = 0.75 * max(dot(n, kKey), 0.0) + 0.28 * max(dot(n, kFill), 0.0);
   float specular = true_color ? 0.0 : 0.18 * pow(max(dot(n, normalize(kKey + v)), 0.0), 48.0);
-  float light = true_color ? (ambient + diffuse) / kFacing : ambient + diffuse;
+  // true colour: over the light a surface turned to the eye here would get
+  float facing = 0.20 + 0.08 * v.y + 0.75 * max(dot(v, kKey), 0.0) + 0.28 * max(dot(v, kFill), 0.0);
+  float light = true_color ? (ambient + diffuse) / facing : ambient + diffuse;
   vec3 c = sqrt(clamp(v_albedo.rgb * light + vec3(specular), 0.0, 1.0));  // to sRGB
   float a = opacity * v_albedo.a;
   out_color = vec4(a * c, a);  // premultiplied, so that resolving keeps edge coverage

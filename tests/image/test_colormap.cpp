@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace poecal::image {
@@ -42,12 +43,19 @@ TEST(Colormap, OutOfRangeClampsToTheEnds) {
 }
 
 TEST(Colormap, LightnessRisesMonotonically) {
-  constexpr int kSteps = 512;
+  // 64 steps: neighbours differ by about 1.2 L*, far above the 8-bit rounding
   double previous = lightness(viridis(0));
-  for (int i = 1; i <= kSteps; ++i) {
-    const double l = lightness(viridis(static_cast<double>(i) / kSteps));
-    EXPECT_GT(l, previous - 1e-9) << "at t = " << static_cast<double>(i) / kSteps;
+  for (int i = 1; i <= 64; ++i) {
+    const double l = lightness(viridis(i / 64.0));
+    EXPECT_GT(l, previous) << "at t = " << i / 64.0;
     previous = l;
+  }
+  // 1024 steps: never falls by more than what rounding each channel to 8 bits moves L* (< 0.25)
+  previous = lightness(viridis(0));
+  for (int i = 1; i <= 1024; ++i) {
+    const double l = lightness(viridis(i / 1024.0));
+    EXPECT_GT(l, previous - 0.25) << "at t = " << i / 1024.0;
+    previous = std::max(previous, l);
   }
   // from dark violet to light yellow: L* from about 16 to about 92
   EXPECT_LT(lightness(viridis(0)), 20);

@@ -83,10 +83,11 @@ TEST(ErrorField, MarkersShowTheColourMapAtTheirErrors) {
   // before: the large error at the map's top, a small one near its bottom
   EXPECT_TRUE(near(marker_pixel(f, d.calibration.positions[0], false), kViridisHigh, 6));
   EXPECT_TRUE(near(marker_pixel(f, d.calibration.positions[3], false), image::viridis(kSmall / kLarge), 6));
-  EXPECT_TRUE(near(marker_pixel(f, d.verification->positions[0], false), image::viridis(kSmall / kLarge), 8));
+  // a cube's faces are turned away from the eye, lit less (within a fifth here)
+  EXPECT_TRUE(near(marker_pixel(f, d.verification->positions[0], false), image::viridis(kSmall / kLarge), 20));
   // after: all at the low end
-  for (const Vec3& p : d.calibration.positions) EXPECT_TRUE(near(marker_pixel(f, p, true), kViridisLow, 8));
-  for (const Vec3& p : d.verification->positions) EXPECT_TRUE(near(marker_pixel(f, p, true), kViridisLow, 10));
+  for (const Vec3& p : d.calibration.positions) EXPECT_TRUE(near(marker_pixel(f, p, true), kViridisLow, 6));
+  for (const Vec3& p : d.verification->positions) EXPECT_TRUE(near(marker_pixel(f, p, true), kViridisLow, 20));
 }
 
 TEST(ErrorField, IsAPngWithItsCaptionInATextChunk) {

@@ -42,7 +42,8 @@ std::string read_result_text(const std::string& path) {
 /// found from here but beside the file is taken from there. The paths do not
 /// change the pixels.
 Model calibrated_model(const std::string& path) {
-  Model m = parse_model_json(read_result_text(path), path);
+  // as calibrate parses it (error_field_data): paths relative to the working folder
+  Model m = parse_model_json(read_result_text(path), "calibrated.json");
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   for (LinkVisual& v : m.visuals) {
     const std::filesystem::path mesh(v.mesh);
