@@ -82,15 +82,16 @@ struct SetResult {
   std::string file, kind;  // "" when absent
   int poses = 0;
   SetStatistics before, after;
-  PoseErrors per_pose_before, per_pose_after;  // "per_pose": {"before", "after"}
+  PoseErrors per_pose_before, per_pose_after;        // "per_pose": {"before", "after"}
+  std::optional<Rigidity> rigidity;                  // smr3 and points data only
+  std::optional<SetStatistics> before_unregistered;  // when the frames were registered
+  std::optional<SetUnits> units;                     // read from a file (not the demo's data); absent in older files
+  std::optional<Outliers> outliers;                  // absent when there are none
+  // Newer than the rest, last so that older aggregate initialisations still fit.
   /// "per_pose": {"measured_position_m"}: each pose's measured tool position
   /// (the measurement frame); empty when absent (older files).
-  std::vector<std::array<double, 3>> measured_position_m;
-  std::optional<RepresentativePose> representative_pose;  // absent in older files
-  std::optional<Rigidity> rigidity;                       // smr3 and points data only
-  std::optional<SetStatistics> before_unregistered;       // when the frames were registered
-  std::optional<SetUnits> units;     // read from a file (not the demo's data); absent in older files
-  std::optional<Outliers> outliers;  // absent when there are none
+  std::vector<std::array<double, 3>> measured_position_m = {};
+  std::optional<RepresentativePose> representative_pose = {};  // absent in older files
 
   bool has_orientation() const { return before.orientation_rad.has_value(); }
   /// Empty, 0 and empty without rigidity (pose and point data).
