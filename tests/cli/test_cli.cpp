@@ -256,15 +256,16 @@ TEST_F(Cli, DemoIsDeterministic) {
   const Snapshot a = snapshot(path("D1")), b = snapshot(path("nested/deeper/D2"));
   EXPECT_EQ(a, b);
   for (const char* file : {"result.json", "calibrated.json", "report.pdf", "figures/robot_overlay_iso.png",
-                           "figures/robot_overlay_tool.png", "figures/convergence.png"})
+                           "figures/robot_overlay_tool.png", "figures/error_field.png", "figures/convergence.png"})
     EXPECT_TRUE(a.contains(file)) << file;
   EXPECT_TRUE(staging_leftovers(dir_).empty());
   EXPECT_TRUE(staging_leftovers(path("nested/deeper")).empty());
   // The renders are listed in result.json, and a report re-drawn from it
   // elsewhere brings them along.
   const Json j = read_json(path("D1/result.json"));
-  ASSERT_EQ(j["renders"].size(), 2u);
+  ASSERT_EQ(j["renders"].size(), 3u);  // the overlay, the tool close-up, the error field
   EXPECT_EQ(j["renders"][0]["file"], "figures/robot_overlay_iso.png");
+  EXPECT_EQ(j["renders"][2]["file"], "figures/error_field.png");
   EXPECT_GT(j["renders"][0]["magnification"].get<double>(), 1.0);
   const Json legend = j["renders"][0]["legend"];
   ASSERT_EQ(legend.size(), 3u);
