@@ -35,6 +35,22 @@ reports::ReportImage report_image(RenderedFigure& f, const std::vector<record::C
   return image;
 }
 
+/// The error field, after the robots' renders; if it fails, they stay.
+void write_error_field(OutputDir& dir, const CalibrationResult& result, const CalibrationInput& in,
+                       render::Renderer& renderer, std::vector<record::RenderRecord>& records,
+                       std::vector<reports::ReportImage>& images, const Log& log) {
+  try {
+    ErrorFieldOptions field;
+    field.renderer = &renderer;
+    RenderedFigure f = render_error_field(error_field_data(result, in.calibration, in.verification), field).figure;
+    dir.write("figures/error_field.png", f.png);
+    records.push_back({"figures/error_field.png", f.title, f.caption, 1, {}});
+    images.push_back(report_image(f, {}));
+  } catch (const std::exception& e) {
+    log.warn(fmt::format("no error field: {}", e.what()));
+  }
+}
+
 /// Renders into `dir` and into `records`; returns them for the report.
 std::vector<reports::ReportImage> write_renders(OutputDir& dir, const CalibrationResult& result,
                                                 const CalibrationInput& in, PreparedRenderer& prepared,
@@ -51,12 +67,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, const Calibratio
       records.push_back({file, f.title, f.caption, f.magnification, legend});
       images.push_back(report_image(f, legend));
     }
-    ErrorFieldOptions field;
-    field.renderer = renderer.get();
-    RenderedFigure f = render_error_field(error_field_data(result, in.calibration, in.verification), field).figure;
-    dir.write("figures/error_field.png", f.png);
-    records.push_back({"figures/error_field.png", f.title, f.caption, 1, {}});
-    images.push_back(report_image(f, {}));
+    write_error_field(dir, result, in, *renderer, records, images, log);
   } catch (const std::exception& e) {
     log.warn(fmt::format("no renders: {}", e.what()));
     records.clear();
