@@ -2,8 +2,9 @@
 // its colours and its caption (which states the magnification). The first
 // view (the overlay) spans the column; each other one takes half of it, its
 // legend and caption beside it. A wide figure (the error field's two panels)
-// spans the column at the bottom, its caption below; with one, the overlay
-// takes half the column too, so that the page still holds them all.
+// spans the column at the bottom, its caption below; with one, every view
+// takes 42% of the column, its legend and caption beside it, so that the
+// page still holds them all.
 #include "figures.hpp"
 #include "plots.hpp"
 #include "theme.hpp"
@@ -19,6 +20,10 @@ constexpr double kTitleRoom = 15;
 constexpr double kLegendRoom = 14;
 constexpr double kCaptionRoom = 34;
 constexpr double kAspect = 0.75;  // the renders' 1280 x 960
+
+/// Beside a wide figure the views are smaller, so that the page holds them all.
+double compact_width() { return 0.42 * theme::kFigureWidth; }
+double compact_height() { return kTitleRoom + compact_width() * kAspect; }
 
 double wide_height() { return kTitleRoom + theme::kFigureWidth * kAspect + kLegendRoom + kCaptionRoom; }
 double half_width() { return (theme::kFigureWidth - kGap) / 2; }
@@ -78,7 +83,10 @@ Rows rows_of(const std::vector<ReportPicture>& images) {
 double rows_height(const Rows& r) {
   double h = 0;
   for (std::size_t i = 0; i < r.views.size(); ++i)
-    h += (i == 0 && r.wide.empty() ? wide_height() : half_height()) + (i > 0 ? kGap : 0);
+    h += (i == 0 && r.wide.empty() ? wide_height()
+          : r.wide.empty()         ? half_height()
+                                   : compact_height()) +
+         (i > 0 ? kGap : 0);
   for (const double a : r.wide_aspects) h += (h > 0 ? kGap : 0) + panorama_height(a);
   return h;
 }
@@ -90,9 +98,12 @@ void draw_rows(Canvas& canvas, const Rows& r) {
     if (i == 0 && r.wide.empty()) {
       draw_render(canvas, {0, 0, theme::kFigureWidth, wide_height()}, theme::kFigureWidth, false, *r.views[i]);
       top += wide_height();
-    } else {
+    } else if (r.wide.empty()) {
       draw_render(canvas, {0, top, theme::kFigureWidth, half_height()}, half_width(), true, *r.views[i]);
       top += half_height();
+    } else {
+      draw_render(canvas, {0, top, theme::kFigureWidth, compact_height()}, compact_width(), true, *r.views[i]);
+      top += compact_height();
     }
   }
   for (std::size_t i = 0; i < r.wide.size(); ++i) {
