@@ -57,12 +57,12 @@ void draw_field_bar(Canvas& canvas, const Rect& bar, const ErrorFieldPanels& p) 
   const int columns = static_cast<int>(bar.w);
   for (int i = 0; i < columns; ++i)
     canvas.fill_rect({bar.x + i, bar.y, 1, bar.h}, field_color(image::viridis((i + 0.5) / columns)));
-  canvas.stroke_rect(bar, {theme::kAxis, 1});
+  canvas.stroke_rect(bar, {theme::kAxis, 1, {}});
   const double top = p.scale_max_mm > 0 ? p.scale_max_mm : 1;
   for (const Tick& t : Scale::nice_linear(0, top).ticks()) {
     if (t.value > top * (1 + 1e-9) || t.label.empty()) continue;
     const double x = bar.x + bar.w * t.value / top;
-    canvas.line({x, bar.bottom()}, {x, bar.bottom() + 5}, {theme::kAxis, 1});
+    canvas.line({x, bar.bottom()}, {x, bar.bottom() + 5}, {theme::kAxis, 1, {}});
     canvas.text({x, bar.bottom() + 6}, t.label,
                 {.size = kFieldLabelSize, .color = theme::kText, .h = Align::center, .markup = true});
   }
