@@ -23,7 +23,7 @@ constexpr int kFieldMargin = 16;
 constexpr int kFieldGap = 16;
 constexpr int kFieldTitleRoom = 44;       // the figure's title
 constexpr int kFieldPanelTitleRoom = 34;  // each panel's
-constexpr int kFieldFooterRoom = 104;      // colour bar, its ticks and note, the legend
+constexpr int kFieldFooterRoom = 104;     // colour bar, its ticks and note, the legend
 constexpr double kFieldTitleSize = 24, kFieldPanelTitleSize = 20, kFieldLabelSize = 17;
 constexpr double kFieldBarWidthFraction = 0.4, kFieldBarHeight = 20;
 constexpr Color kFieldShape{0.55, 0.55, 0.55};
