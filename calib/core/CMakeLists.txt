@@ -5,6 +5,7 @@
 add_library(poecal_core
   src/auxiliary_frames.cpp
   src/builtin_robots.cpp
+  src/compliance.cpp
   src/dependency_versions.cpp
   src/jacobian_check.cpp
   src/joint_limits.cpp
@@ -12,6 +13,7 @@ add_library(poecal_core
   src/magnify.cpp
   src/measurement.cpp
   src/minimal_model.cpp
+  src/minimal_model_compliance.cpp
   src/model.cpp
   src/rigid_body.cpp
 )

@@ -1,5 +1,6 @@
 poecal_add_test(core_tests
   SOURCES
+    test_compliance.cpp
     test_jacobian_check.cpp
     test_joint_limits.cpp
     test_kinematics.cpp

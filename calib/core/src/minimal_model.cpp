@@ -1,6 +1,7 @@
 #include "poecal/core/minimal_model.hpp"
 
 #include "poecal/core/auxiliary_frames.hpp"
+#include "poecal/core/error.hpp"
 #include "poecal/core/kinematics.hpp"
 
 #include <fmt/format.h>
@@ -26,18 +27,13 @@ Vec3 rotation_derivative(const Vec3& w, const Vec3& u, double q, double s, doubl
   return q * u + (1 - c) * wu + (q - s) * w.cross(wu);
 }
 
-Vec6 twist(const Vec3& w, const Vec3& v) {
-  Vec6 x;
-  x << w, v;
-  return x;
-}
-
 /// Ad(g) [0; v] = [0; R v]: a third of Ad_apply's work.
 Vec6 translation_column(const SE3& g, const Vec3& v) { return twist(Vec3::Zero(), g.R * v); }
 
 }  // namespace
 
-MinimalModel::MinimalModel(const Model& nominal) : nominal_(nominal) {
+MinimalModel::MinimalModel(const Model& nominal, const std::optional<ComplianceSpec>& compliance)
+    : nominal_(nominal), compliance_(compliance) {
   static constexpr const char* kRevolute[] = {"a", "b", "c", "d"};
   static constexpr const char* kPrismatic[] = {"a", "b"};
   static constexpr const char* kTool[] = {"phi_x", "phi_y", "phi_z", "t_x", "t_y", "t_z"};
@@ -62,6 +58,8 @@ MinimalModel::MinimalModel(const Model& nominal) : nominal_(nominal) {
   offset_.push_back(next);
   for (int k = 0; k < 6; ++k) parameters_.push_back({dof(), kTool[k], k < 3});
   tail_ = previous_inverse * nominal.home;
+  k_entry_.assign(types_.size(), -1);
+  if (compliance_) add_compliance();
 }
 
 std::string MinimalModel::parameter_label(int k) const {
@@ -80,6 +78,21 @@ bool MinimalModel::valid(const Eigen::Ref<const Eigen::VectorXd>& eta) const {
 template <bool WithJacobian>
 SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& eta,
                            Eigen::Ref<PoseJacobian>* J) const {
+  if (!compliance_) return evaluate_at<WithJacobian>(q, eta, J, nullptr, nullptr);
+  if constexpr (WithJacobian) return elastic_jacobian(q, eta, *J);
+  else return evaluate_at<false>(deflected(q, eta, gravity_torques(q, eta)), eta, nullptr, nullptr, nullptr);
+}
+
+template <bool WithJacobian>
+SE3 MinimalModel::evaluate_at(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& eta,
+                              Eigen::Ref<PoseJacobian>* J, const JointVector* tau, Chain* chain) const {
+  // Joint i's twist in {S} at q: a link of the chain, and with tau its k's column.
+  const auto record_axis = [&](int i, const SE3& T, const Vec6& zeta) {
+    const Vec6 axis = Ad_apply(T, zeta);
+    if (chain) chain->axes[static_cast<std::size_t>(i)] = axis;
+    if constexpr (WithJacobian)
+      if (const int e = k_entry_[static_cast<std::size_t>(i)]; tau && e >= 0) J->col(e) = (*tau)[i] * axis;
+  };
   SE3 T;  // P_i g_i, then P_{i+1} f(0)
   for (int i = 0; i < dof(); ++i) {
     T = T * step_[static_cast<std::size_t>(i)];
@@ -100,14 +113,17 @@ SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eig
         J->col(o + 2) = translation_column(T, Vec3::UnitX() - e.R.col(0));
         J->col(o + 3) = translation_column(T, Vec3::UnitY() - e.R.col(1));
       }
+      if (tau || chain) record_axis(i, T, twist(w, p.cross(w)));
     } else {
       e.p = w * qi;
       if constexpr (WithJacobian) {
         J->col(o) = translation_column(T, qi * Vec3(1, 0, -a / w.z()));
         J->col(o + 1) = translation_column(T, qi * Vec3(0, 1, -b / w.z()));
       }
+      if (tau || chain) record_axis(i, T, twist(Vec3::Zero(), w));
     }
     T = T * e;
+    if (chain) chain->placements[static_cast<std::size_t>(i) + 1] = T * g_[static_cast<std::size_t>(i)].inverse();
   }
   T = T * tail_;
   const int o = offset_[static_cast<std::size_t>(dof())];
@@ -124,6 +140,13 @@ SE3 MinimalModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eig
   }
   return T * SE3{R, t};
 }
+
+template SE3 MinimalModel::evaluate_at<false>(const Eigen::Ref<const Eigen::VectorXd>&,
+                                              const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<PoseJacobian>*,
+                                              const JointVector*, Chain*) const;
+template SE3 MinimalModel::evaluate_at<true>(const Eigen::Ref<const Eigen::VectorXd>&,
+                                             const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<PoseJacobian>*,
+                                             const JointVector*, Chain*) const;
 
 SE3 MinimalModel::forward_kinematics(const Eigen::Ref<const Eigen::VectorXd>& q,
                                      const Eigen::Ref<const Eigen::VectorXd>& eta) const {
@@ -153,6 +176,12 @@ Model MinimalModel::actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, s
   m.home = nominal_.home * SE3{exp_so3(eta.segment<3>(o)), eta.segment<3>(o + 3)};
   m.visuals = nominal_.visuals;  // the actual robot is drawn with the nominal's meshes
   m.urdf = nominal_.urdf;        // and keeps the names (and nominal link frames) of its URDF
+  m.masses = nominal_.masses;
+  if (compliance_) {
+    m.compliance = Compliance{std::vector<double>(types_.size(), 0.0), compliance_->loading};
+    for (std::size_t i = 0; i < types_.size(); ++i)
+      if (k_entry_[i] >= 0) m.compliance->k[i] = eta[k_entry_[i]];
+  }
   return m;
 }
 
@@ -178,6 +207,8 @@ std::optional<Eigen::VectorXd> MinimalModel::eta_of(const Model& actual) const {
   const SE3 E = nominal_.home.inverse() * actual.home;
   eta.segment<3>(offset_[static_cast<std::size_t>(dof())]) = log_so3(E.R);
   eta.segment<3>(offset_[static_cast<std::size_t>(dof())] + 3) = E.p;
+  for (std::size_t i = 0; i < types_.size(); ++i)
+    if (k_entry_[i] >= 0) eta[k_entry_[i]] = actual.compliance ? actual.compliance->k[i] : 0.0;
   return eta;
 }
 

@@ -19,12 +19,6 @@ Vec6 unit_twist(int k) {
   return e;
 }
 
-Vec6 twist(const Vec3& w, const Vec3& v) {
-  Vec6 x;
-  x << w, v;
-  return x;
-}
-
 /// Two unit vectors completing the unit vector w to a right-handed orthonormal basis.
 std::array<Vec3, 2> perpendicular_pair(const Vec3& w) {
   const Vec3 a = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();

@@ -215,6 +215,13 @@ inline Vec6 log_se3(const SE3& g) {
   return xi;
 }
 
+/// The twist [w; v].
+inline Vec6 twist(const Vec3& w, const Vec3& v) {
+  Vec6 x;
+  x << w, v;
+  return x;
+}
+
 /// Ad(g) = [[R, 0], [hat(p) R, R]], so that hat(Ad(g) xi) = g hat(xi) g^-1.
 inline Mat6 Ad(const SE3& g) {
   Mat6 m;

@@ -2,6 +2,7 @@
 // {S}, home pose f(0)), and the DH / MDH tables it can be made from.
 #pragma once
 
+#include "poecal/core/compliance.hpp"
 #include "poecal/core/lie.hpp"
 #include "poecal/core/visual.hpp"
 
@@ -77,7 +78,8 @@ struct UrdfNames {
   std::vector<UrdfJointName> joints;
 };
 
-/// A nominal POE model: f(q) = exp(hat(xi_1) q_1) ... exp(hat(xi_n) q_n) f(0).
+/// A nominal POE model: f(q) = exp(hat(xi_1) q_1) ... exp(hat(xi_n) q_n) f(0);
+/// an elastic one takes it at the deflected joint values q + k tau(q).
 /// `dh` keeps the table a model was made from, so simulations can perturb the
 /// geometry the user knows.
 struct Model {
@@ -86,7 +88,9 @@ struct Model {
   SE3 home;
   std::optional<DhTable> dh;
   std::vector<LinkVisual> visuals;
-  std::optional<UrdfNames> urdf;  // read from a URDF; kept by calibration
+  std::optional<UrdfNames> urdf;         // read from a URDF; kept by calibration
+  std::vector<PointMass> masses;         // what gravity loads the joints with (compliance.hpp)
+  std::optional<Compliance> compliance;  // an elastic robot: f(q) is taken at deflected_joints(q)
 
   int dof() const { return static_cast<int>(joints.size()); }
   int revolute_count() const;
