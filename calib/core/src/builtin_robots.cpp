@@ -36,6 +36,22 @@ std::vector<LinkVisual> dh_link_visuals(const std::string& name, const DhTable& 
   return visuals;
 }
 
+/// Link i's mass (i = 1..n), its centre of mass given in DH frame i, as the
+/// meshes are.
+struct DhMass {
+  double mass;
+  Vec3 centre;
+};
+
+std::vector<PointMass> dh_link_masses(const Model& model, const std::vector<DhMass>& masses) {
+  std::vector<PointMass> out;
+  for (std::size_t i = 0; i < masses.size(); ++i) {
+    const SE3& frame = model.visuals[i + 1].origin;  // DH frame i at q = 0
+    out.push_back({static_cast<int>(i) + 1, masses[i].mass, frame * masses[i].centre});
+  }
+  return out;
+}
+
 Model make_dh_robot(std::string name, std::initializer_list<DhRow> rows) {
   DhTable table;
   for (const DhRow& r : rows)
@@ -49,12 +65,21 @@ constexpr JointType R = JointType::revolute;
 constexpr JointType P = JointType::prismatic;
 
 Model ur5() {
-  return make_dh_robot("ur5", {{R, 0, kPi / 2, 0.089159, 0, 1},
-                               {R, -0.425, 0, 0, 0, 1},
-                               {R, -0.39225, 0, 0, 0, 1},
-                               {R, 0, kPi / 2, 0.10915, 0, 1},
-                               {R, 0, -kPi / 2, 0.09465, 0, 1},
-                               {R, 0, 0, 0.0823, 0, 1}});
+  Model m = make_dh_robot("ur5", {{R, 0, kPi / 2, 0.089159, 0, 1},
+                                  {R, -0.425, 0, 0, 0, 1},
+                                  {R, -0.39225, 0, 0, 0, 1},
+                                  {R, 0, kPi / 2, 0.10915, 0, 1},
+                                  {R, 0, -kPi / 2, 0.09465, 0, 1},
+                                  {R, 0, 0, 0.0823, 0, 1}});
+  // Universal Robots' published masses and centres of mass of the UR5 (CB3),
+  // "Parameters for calculations of kinematics and dynamics".
+  m.masses = dh_link_masses(m, {{3.7, {0, -0.02561, 0.00193}},
+                                {8.393, {0.2125, 0, 0.11336}},
+                                {2.275, {0.15, 0, 0.0265}},
+                                {1.219, {0, -0.0018, 0.01634}},
+                                {1.219, {0, 0.0018, 0.01634}},
+                                {0.1879, {0, 0, -0.001159}}});
+  return m;
 }
 
 Model kr500() {

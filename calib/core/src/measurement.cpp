@@ -81,4 +81,23 @@ void check_joint_count(const MeasurementSet& set, const Model& model) {
                     model.name, set.dof());
 }
 
+MeasurementSet pose_subset(const MeasurementSet& set, const std::vector<std::size_t>& poses) {
+  MeasurementSet out;
+  out.source = set.source;
+  out.kind = set.kind;
+  out.points_per_pose = set.points_per_pose;
+  out.header_line = set.header_line;
+  out.joints.resize(set.joints.rows(), static_cast<Eigen::Index>(poses.size()));
+  for (std::size_t m = 0; m < poses.size(); ++m) {
+    const std::size_t k = poses[m];
+    out.joints.col(static_cast<Eigen::Index>(m)) = set.joints.col(static_cast<Eigen::Index>(k));
+    out.poses.push_back(set.poses[k]);
+    out.lines.push_back(set.lines[k]);
+    if (!set.smr.empty()) out.smr.push_back(set.smr[k]);
+    const std::span<const Vec3> body = set.body_points(k);
+    if (set.kind == MeasurementKind::points) out.points.insert(out.points.end(), body.begin(), body.end());
+  }
+  return out;
+}
+
 }  // namespace poecal

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace poecal {
 
 JointLimits default_limits(JointType type) {
@@ -92,6 +94,12 @@ Model model_from_dh(std::string name, const DhTable& table) {
   }
   model.home = g * table.tool;
   return model;
+}
+
+std::string joint_label(const Model& model, int joint) {
+  if (model.urdf && joint < static_cast<int>(model.urdf->joints.size()))
+    return fmt::format("joint {} ({})", joint + 1, model.urdf->joints[static_cast<std::size_t>(joint)].joint);
+  return fmt::format("joint {}", joint + 1);
 }
 
 }  // namespace poecal

@@ -50,9 +50,12 @@ CalibrationResult calibrate(const Model& nominal, const MeasurementSet& calibrat
                             const IdentificationOptions& options) {
   check_joint_count(calibration, nominal);
   if (verification) check_joint_count(*verification, nominal);
-  const MinimalModel model(nominal);
+  // Calibration starts from the nominal geometry standing rigid: eta = 0.
+  Model rigid = nominal;
+  rigid.compliance.reset();
+  const MinimalModel model(rigid, options.compliance);
   CalibrationResult r;
-  r.nominal = nominal;
+  r.nominal = rigid;
   r.identification = identify(model, calibration, options);
   r.calibrated = model.actual_model(r.identification.eta, nominal.name + "-calibrated");
   for (int k = 0; k < model.parameter_count(); ++k) r.parameter_names.push_back(model.parameter_label(k));

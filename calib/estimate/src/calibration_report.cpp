@@ -134,6 +134,8 @@ std::vector<std::string> CalibrationResult::warnings() const {
         "explain: the model misses something the data hold (joint compliance, a payload, a wrong joint type, "
         "thermal drift), or the data hold errors that the data check does not name",
         floor->configurations, *e));
+  if (compliance)
+    for (std::string& c : compliance_warnings(*compliance, calibrated)) w.push_back(std::move(c));
   return w;
 }
 

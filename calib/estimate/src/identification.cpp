@@ -1,6 +1,9 @@
 #include "poecal/estimate/identification.hpp"
 
+#include "poecal/core/error.hpp"
 #include "poecal/core/rigid_body.hpp"
+
+#include <fmt/format.h>
 
 #include "baseline_identification.hpp"
 #include "identifier.hpp"
@@ -16,6 +19,9 @@ std::array<Vec3, 3> smr_layout(const MeasurementSet& data) {
 IdentificationResult identify(const MinimalModel& model, const MeasurementSet& data,
                               const IdentificationOptions& options) {
   options.validate();
+  if (model.compliance() && is_baseline(options.method))
+    throw UsageError(fmt::format("method {} identifies geometry only; compliance needs ml, robust, mim or tim",
+                                 method_name(options.method)));
   detail::Identifier identifier(model, data, options);
   if (!is_baseline(options.method)) return identifier.run();
   identifier.check();

@@ -51,8 +51,11 @@ CalibrationResult calibrate_checked(const Model& nominal, const MeasurementSet& 
   report.requested = mode == RegistrationMode::always;
   report.calibration_unregistered = unregistered;
   if (verification) report.verification_unregistered = summarize(pose_errors(nominal, *verification));
+  IdentificationOptions registered = options;
+  if (registered.compliance)
+    registered.compliance->loading = registered_loading(registered.compliance->loading, report.transforms);
   CalibrationResult result =
-      calibrate(registered_model(nominal, report.transforms), calibration, verification, options);
+      calibrate(registered_model(nominal, report.transforms), calibration, verification, registered);
   result.registration = std::move(report);
   return result;
 }
@@ -105,6 +108,7 @@ CalibrationResult calibrate_registered(const Model& nominal, const MeasurementSe
       if (better->rms * kMisreadingRatio <= given.rms)
         throw_misreading(calibration, as_read(given, "after calibration"), *better);
     }
+  if (options.compliance) result->compliance = compliance_report(*result, calibration, options, {});
   return std::move(*result);
 }
 

@@ -237,11 +237,19 @@ Registration register_frames(const Model& nominal, const MeasurementSet& data) {
                                          kMaxIterations));
 }
 
+Loading registered_loading(Loading loading, const Registration& r) {
+  loading.gravity = r.base.R * loading.gravity;
+  if (loading.payload) loading.payload->centre = r.tool.inverse() * loading.payload->centre;
+  return loading;
+}
+
 Model registered_model(const Model& nominal, const Registration& r) {
   Model m = nominal;
   for (Joint& j : m.joints) j.twist = Ad_apply(r.base, j.twist);
   m.home = r.base * nominal.home * r.tool;
   for (LinkVisual& v : m.visuals) v.origin = r.base * v.origin;
+  for (PointMass& b : m.masses) b.centre = r.base * b.centre;
+  if (m.compliance) m.compliance->loading = registered_loading(m.compliance->loading, r);
   if (m.urdf)
     for (UrdfJointName& j : m.urdf->joints) j.frame = r.base * j.frame;
   if (m.dh) {

@@ -84,7 +84,9 @@ Model perturbed_poe(const Model& nominal, Random& rng, const KinematicErrors& e)
 
 Model perturbed_robot(const Model& nominal, std::uint64_t seed, const KinematicErrors& errors) {
   Random rng(seed);
-  return nominal.dh ? perturbed_dh(nominal, rng, errors) : perturbed_poe(nominal, rng, errors);
+  Model actual = nominal.dh ? perturbed_dh(nominal, rng, errors) : perturbed_poe(nominal, rng, errors);
+  actual.masses = nominal.masses;  // where the nominal puts them at q = 0, as the minimal model does
+  return actual;
 }
 
 Eigen::MatrixXd random_joints(const Model& model, int poses, Random& rng) {

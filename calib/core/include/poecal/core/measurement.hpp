@@ -54,6 +54,9 @@ struct MeasurementSet {
 /// `source:line` when the points are coincident or nearly collinear.
 SE3 smr_frame(const SmrPoints& t, std::string_view source, std::size_t line);
 
+/// The poses `poses` (indices into `set`) of a set, in that order, with their lines.
+MeasurementSet pose_subset(const MeasurementSet& set, const std::vector<std::size_t>& poses);
+
 /// InputError unless the set has one joint column per joint of `model`.
 void check_joint_count(const MeasurementSet& set, const Model& model);
 

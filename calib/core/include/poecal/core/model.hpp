@@ -97,6 +97,9 @@ struct Model {
   int prismatic_count() const;
 };
 
+/// "joint 3", or "joint 3 (arm_2_joint)" for a model read from a URDF; `joint` 0-based.
+std::string joint_label(const Model& model, int joint);
+
 /// The exact POE form of a DH chain: joint i's axis is z of DH frame i-1 (standard)
 /// or of frame i (modified) at q = 0, in {S}; f(0) is the chain at q = 0.
 Model model_from_dh(std::string name, const DhTable& table);

@@ -5,6 +5,7 @@
 #include "poecal/core/measurement.hpp"
 #include "poecal/core/minimal_model.hpp"
 #include "poecal/core/model.hpp"
+#include "poecal/estimate/compliance.hpp"
 #include "poecal/estimate/identification.hpp"
 #include "poecal/estimate/outliers.hpp"
 #include "poecal/estimate/registration.hpp"
@@ -74,6 +75,7 @@ struct CalibrationResult {
   std::optional<SetReport> verification;
   std::optional<RegistrationReport> registration;
   std::optional<FloorReport> floor;
+  std::optional<ComplianceReport> compliance;  // with options.compliance
 
   /// "ur5: 30 parameters, method ml, converged after 4 iterations (step below
   /// tolerance)", as Ceres' Solver::Summary::BriefReport.
@@ -90,7 +92,8 @@ struct CalibrationResult {
 
   /// Not converged; each parameter combination the data does not determine;
   /// each bad pose of smr3 and points data and each outlier, with its file
-  /// and line; residuals far above the noise (excess() above kExcessRatio).
+  /// and line; residuals far above the noise (excess() above kExcessRatio);
+  /// compliances left out, negative or not significant.
   std::vector<std::string> warnings() const;
 };
 

@@ -41,6 +41,9 @@ struct IdentificationOptions {
   double rank_tolerance = 1e-10;
   /// ML with these weights instead of weights estimated from the residuals.
   std::optional<NoiseSigma> sigma;
+  /// Joint compliance under gravity beside the geometry (docs/compliance.md):
+  /// POE methods only.
+  std::optional<ComplianceSpec> compliance;
   /// Levenberg-Marquardt: damp any step that would raise the cost (off only to
   /// show what plain Gauss-Newton does).
   bool damping = true;

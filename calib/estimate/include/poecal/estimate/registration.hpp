@@ -49,8 +49,12 @@ Registration registration_start(const Model& nominal, const MeasurementSet& data
 double registration_cost(const Model& nominal, const MeasurementSet& data, const Registration& r);
 
 /// The nominal model seen from the measurement frame with the registered tool:
-/// twists Ad(X) xi_i, f(0) = X f(0) Y, visuals moved by X; so that its
-/// f(q) = X f_nominal(q) Y exactly.
+/// twists Ad(X) xi_i, f(0) = X f(0) Y, visuals and masses moved by X; so that
+/// its f(q) = X f_nominal(q) Y exactly.
 Model registered_model(const Model& nominal, const Registration& r);
+
+/// A loading seen from the measurement frame: gravity turned by X, the payload's
+/// centre in the registered tool frame.
+Loading registered_loading(Loading loading, const Registration& r);
 
 }  // namespace poecal
