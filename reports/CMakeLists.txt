@@ -14,6 +14,7 @@ add_library(poecal_reports
   src/error_field.cpp
   src/figures.cpp
   src/format.cpp
+  src/page_compliance.cpp
   src/page_convergence.cpp
   src/page_distributions.cpp
   src/page_identifiability.cpp

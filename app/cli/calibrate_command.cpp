@@ -80,6 +80,19 @@ Command add_calibrate_command(CLI::App& app) {
   c->add_option("--max-iterations", o.identification.max_iterations, "Most updates of the parameters")
       ->check(CLI::Range(1, IdentificationOptions::kMaxIterations))
       ->capture_default_str();
+  c->add_flag("--compliance", o.compliance.enabled,
+              "Identify a compliance per joint beside the geometry: joint i stands at q_i + k_i tau_i(q) under "
+              "gravity (the joints whose load varies over the data; needs the robot's masses)");
+  c->add_option("--compliance-joints", o.compliance.joints,
+                "NAMES: the compliant joints (URDF names or numbers from 1, comma-separated) instead of those chosen")
+      ->delimiter(',')
+      ->type_name("NAMES");
+  add_parsed_option(*c, "--gravity", o.compliance.loading.gravity, pipeline::parse_vector3,
+                    "X,Y,Z: gravity in the robot's base frame, m/s^2 (default 0,0,-9.81: floor-mounted)")
+      ->type_name("X,Y,Z");
+  add_parsed_option(*c, "--payload", o.compliance.loading.payload, pipeline::parse_payload,
+                    "MASS[,X,Y,Z]: a payload at the tool, kg, its centre in the tool frame (m)")
+      ->type_name("MASS[,X,Y,Z]");
   c->add_option("--actual", o.actual, "The true robot as a model file (simulated data), drawn in the renders");
   c->add_flag("--no-report", a.no_report, "Do not write report.pdf and figures/*.png");
   c->add_flag("--no-render", a.no_render,

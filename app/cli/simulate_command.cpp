@@ -73,6 +73,17 @@ Command add_simulate_command(CLI::App& app) {
   c->add_option("--actual", o.actual,
                 "The actual robot instead: a model file (JSON, such as --write-actual or calibrate's calibrated.json)")
       ->excludes(actual_seed);
+  c->add_option("--compliance-values", o.compliance_values,
+                "K1,..,Kn: an elastic actual robot, a compliance per joint (rad/Nm, prismatic m/N) deflecting it "
+                "under its masses")
+      ->delimiter(',')
+      ->type_name("K1,..,Kn");
+  add_parsed_option(*c, "--gravity", o.loading.gravity, pipeline::parse_vector3,
+                    "X,Y,Z: gravity in the robot's base frame for --compliance-values, m/s^2 (default 0,0,-9.81)")
+      ->type_name("X,Y,Z");
+  add_parsed_option(*c, "--payload", o.loading.payload, pipeline::parse_payload,
+                    "MASS[,X,Y,Z]: a payload at the tool for --compliance-values, kg, centre in the tool frame (m)")
+      ->type_name("MASS[,X,Y,Z]");
   c->add_option("--out", o.out, "Measurement CSV to write")->required();
   c->add_option("--write-actual", o.write_actual, "Also write the simulated actual robot as a model file (JSON)");
   return {c, [args] { return run(*args); }};

@@ -17,6 +17,7 @@ add_library(poecal_pipeline
   src/compare.cpp
   src/compare_record.cpp
   src/comparison.cpp
+  src/compliance_request.cpp
   src/compensate.cpp
   src/demo.cpp
   src/error_field.cpp

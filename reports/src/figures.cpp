@@ -15,8 +15,11 @@ std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images) {
 }
 
 std::vector<Figure> report_figures(const ResultRecord& r, const std::vector<ReportPicture>& renders) {
-  return {summary_figure(r, renders), convergence_figure(r), per_pose_figure(r, false), per_pose_figure(r, true),
-          distributions_figure(r),    parameters_figure(r),  identifiability_figure(r), renders_figure(renders)};
+  std::vector<Figure> figures{summary_figure(r, renders), convergence_figure(r),   per_pose_figure(r, false),
+                              per_pose_figure(r, true),   distributions_figure(r), parameters_figure(r),
+                              identifiability_figure(r),  renders_figure(renders)};
+  if (r.compliance) figures.push_back(compliance_figure(r));
+  return figures;
 }
 
 void draw_figure_page(Canvas& canvas, const std::string& header, const Figure& f, int number, int pages) {

@@ -41,6 +41,7 @@ Figure distributions_figure(const ResultRecord& r);
 Figure parameters_figure(const ResultRecord& r);
 Figure identifiability_figure(const ResultRecord& r);
 Figure renders_figure(const std::vector<ReportPicture>& renders);
+Figure compliance_figure(const ResultRecord& r);  // with r.compliance
 
 /// A report page: running header, numbered title, the figure, its caption
 /// ("Figure N."), the page number "N / pages".

@@ -37,7 +37,9 @@ SplitParameters split_parameters(const Parameters& p) {
     char letter = 0;
     std::string label;
     bool length = false;
-    if (std::sscanf(name.c_str(), "joint %d %c", &joint, &letter) == 2) {
+    if (std::sscanf(name.c_str(), "joint %d %c", &joint, &letter) == 2 && letter == 'k') {
+      continue;  // a compliance: on its own page, in its own unit
+    } else if (std::sscanf(name.c_str(), "joint %d %c", &joint, &letter) == 2) {
       label = fmt::format("{}<sub>{}</sub>", letter, joint);
       length = letter == 'c' || letter == 'd';
     } else if (name.rfind("tool phi_", 0) == 0) {

@@ -9,6 +9,7 @@ namespace poecal::reports {
 using record::BadPose;
 using record::ColorKey;
 using record::ColumnScaled;
+using record::ComplianceInfo;
 using record::ErrorSummary;
 using record::FloorInfo;
 using record::Identifiability;

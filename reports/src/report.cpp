@@ -38,7 +38,7 @@ std::vector<ReportFile> make_report(const ResultRecord& r, const std::vector<Rep
   PdfDocument pdf(theme::kPage);
   for (std::size_t i = 0; i < figures.size(); ++i)
     pdf.add_page([&](Canvas& canvas) {
-      draw_figure_page(canvas, page_header(r), figures[i], static_cast<int>(i) + 1, kReportPageCount);
+      draw_figure_page(canvas, page_header(r), figures[i], static_cast<int>(i) + 1, static_cast<int>(figures.size()));
     });
   std::vector<ReportFile> files{{"report.pdf", pdf.finish()}};
   for (ReportFile& f : png_files.get()) files.push_back(std::move(f));

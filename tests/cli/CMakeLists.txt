@@ -17,7 +17,7 @@ target_compile_definitions(cli_reliability_tests PRIVATE POECAL_EXE="$<TARGET_FI
 add_dependencies(cli_reliability_tests poecal)
 
 poecal_add_test(cli_urdf_tests
-  SOURCES test_cli_urdf.cpp test_cli_urdf_paths.cpp test_cli_export.cpp cli_support.cpp
+  SOURCES test_cli_urdf.cpp test_cli_urdf_paths.cpp test_cli_export.cpp test_cli_compliance.cpp cli_support.cpp
   LIBS fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
 target_compile_definitions(cli_urdf_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>")
 add_dependencies(cli_urdf_tests poecal)

@@ -119,7 +119,9 @@ TEST(ElasticCalibration, ReportsEachCompliance) {
     EXPECT_GT(c.jackknife_deviation, 0) << c.joint;
     EXPECT_LT(std::abs(c.k - truth), 5 * c.standard_deviation) << c.joint;
     // The shoulder and elbow carry tens of Nm; a wrist's load of one Nm may deflect within the noise.
-    if (c.joint <= 2) EXPECT_TRUE(c.significant()) << c.joint << ": " << c.k << " +- " << c.standard_deviation;
+    if (c.joint <= 2) {
+      EXPECT_TRUE(c.significant()) << c.joint << ": " << c.k << " +- " << c.standard_deviation;
+    }
     EXPECT_LE(c.load_min, c.load_max);
     EXPECT_NEAR(c.deflection_max, std::max(c.k * c.load_min, c.k * c.load_max), 1e-15);
     EXPECT_LT(std::abs(c.correlation_after), std::abs(c.correlation_before)) << c.joint;

@@ -4,6 +4,7 @@ poecal_add_test(io_tests
     test_measurement_csv.cpp
     test_model_export.cpp
     test_model_file.cpp
+    test_model_masses.cpp
     test_numbers.cpp
     test_urdf_export.cpp
     test_urdf_model.cpp

@@ -151,6 +151,9 @@ def calibrations():
         ("fixed_joint", ["--robot", "ur5_fixed6.json", "--calibration", "cal_fixed6.csv", *quiet]),
         ("units_pose", ["--robot", "ur5", "--calibration", "units_pose.csv", "--length-unit", "mm", *quiet]),
         ("outlier_point", ["--robot", "ur5", "--calibration", "outlier_point.csv", *quiet]),
+        ("compliance_pose", ["--robot", "ur5", "--calibration", "cal_pose.csv", "--compliance", *quiet]),
+        ("compliance_payload", ["--robot", "ur5", "--calibration", "cal_point.csv", "--compliance-joints", "2,3",
+                                "--payload", "1.5,0,0,0.05", "--gravity", "0,0.1,-9.8", *quiet]),
     ]
     return out
 

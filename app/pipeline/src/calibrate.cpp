@@ -104,6 +104,7 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
     throw;
   }
   warn_limits();
+  if (in.compliance && run.result.compliance) run.result.compliance->left_out = in.compliance->left_out;
   const CalibrationResult& result = run.result;
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
@@ -141,13 +142,17 @@ CalibrationRun run_calibration(const CalibrateOptions& o, const Log& log) {
   }
   std::optional<Model> actual;
   if (!o.actual.empty()) actual = load_model_file(o.actual);
+  IdentificationOptions identification = o.identification;
+  const std::optional<ComplianceChoice> compliance =
+      resolve_compliance(o.compliance, nominal, calibration, identification);
   const CalibrationInput input{nominal,
                                calibration,
                                verification ? &*verification : nullptr,
                                actual ? &*actual : nullptr,
                                &calibration_notes.units,
-                               verification ? &verification_notes.units : nullptr};
-  return calibrate_and_write(input, o.identification, o.registration, o.output, o.out, log);
+                               verification ? &verification_notes.units : nullptr,
+                               compliance ? &*compliance : nullptr};
+  return calibrate_and_write(input, identification, o.registration, o.output, o.out, log);
 }
 
 }  // namespace poecal::pipeline

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace poecal::pipeline {
@@ -72,11 +73,26 @@ void export_ur_kinematics(const Model& model, const ExportCommandOptions& o, Exp
 
 }  // namespace
 
+/// The formats hold geometry only: an elastic model's compliances and masses go
+/// into a model file beside the output, and the geometry is exported rigid.
+void write_compliance_beside(Model& model, const std::string& out, const Log& log) {
+  if (!model.compliance) return;
+  const std::string beside = std::filesystem::path(out).replace_extension(".elastic.json").string();
+  refuse_overwriting_inputs({"the elastic model beside --out", beside}, {{"--out", out}});
+  write_file_atomically(beside, model_to_json(model));
+  log.warn(fmt::format("{} holds the geometry only; the joint compliances and masses of robot '{}' are in {} (a "
+                       "model file of the whole elastic robot)",
+                       out, model.name, beside));
+  model.compliance.reset();
+}
+
 ExportRun run_export(const ExportCommandOptions& o, const Log& log) {
   refuse_overwriting_inputs({"--out", o.out}, {{"--robot", o.model.robot}, {"--into", o.into}});
   if (!o.into.empty() && o.format != ExportFormat::urdf && o.format != ExportFormat::ur_kinematics)
     throw UsageError("--into is for --format urdf and ur-kinematics");
   Model model = load_robot(o.model, log);
+  if (o.format == ExportFormat::urdf || o.format == ExportFormat::ur_kinematics)
+    write_compliance_beside(model, o.out, log);
   ExportRun run;
   run.robot = model.name;
   if (o.format == ExportFormat::ur_kinematics) {

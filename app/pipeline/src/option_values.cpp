@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
+#include <optional>
 
 #include <vector>
 
@@ -70,6 +72,37 @@ NoiseSigma parse_sigma(std::string_view text) {
     v[i] = n.value;
   }
   return {v[0], v[1]};
+}
+
+namespace {
+
+/// Comma-separated finite numbers, or nullopt.
+std::optional<std::vector<double>> parse_numbers(std::string_view text) {
+  std::vector<double> values;
+  while (true) {
+    const std::size_t comma = text.find(',');
+    const ParsedNumber n = parse_number(text.substr(0, comma));
+    if (!n || !std::isfinite(n.value)) return std::nullopt;
+    values.push_back(n.value);
+    if (comma == text.npos) return values;
+    text.remove_prefix(comma + 1);
+  }
+}
+
+}  // namespace
+
+Vec3 parse_vector3(std::string_view text) {
+  const auto v = parse_numbers(text);
+  if (!v || v->size() != 3) throw InputError(fmt::format("'{}' is not X,Y,Z: three numbers", text));
+  return {(*v)[0], (*v)[1], (*v)[2]};
+}
+
+Payload parse_payload(std::string_view text) {
+  const auto v = parse_numbers(text);
+  if (!v || (v->size() != 1 && v->size() != 4) || (*v)[0] < 0)
+    throw InputError(fmt::format("'{}' is not MASS[,X,Y,Z]: a mass in kg >= 0 and its centre in the tool frame (m)",
+                                 text));
+  return {(*v)[0], v->size() == 4 ? Vec3((*v)[1], (*v)[2], (*v)[3]) : Vec3::Zero()};
 }
 
 std::pair<int, int> parse_size(std::string_view text) {

@@ -130,6 +130,29 @@ record::RobustInfo robust_record(const RobustWeights& r) {
 }
 
 /// The predicted verification error, and what measurement noise adds to it.
+record::ComplianceInfo compliance_record(const ComplianceReport& c, const Model& model) {
+  record::ComplianceInfo out;
+  out.gravity_m_s2 = array3(c.loading.gravity);
+  if (c.loading.payload) out.payload = {{c.loading.payload->mass, array3(c.loading.payload->centre)}};
+  out.jackknife_blocks = c.jackknife_blocks;
+  for (const JointCompliance& j : c.joints) {
+    const auto i = static_cast<std::size_t>(j.joint);
+    out.joints.push_back({j.joint + 1,
+                          model.urdf ? model.urdf->joints[i].joint : std::string(),
+                          model.joints[i].type == JointType::revolute ? "rad/Nm" : "m/N",
+                          j.k,
+                          j.standard_deviation,
+                          j.jackknife_deviation,
+                          j.significant(),
+                          {j.load_min, j.load_max},
+                          {j.deflection_min, j.deflection_max},
+                          j.correlation_before,
+                          j.correlation_after});
+  }
+  for (int j : c.left_out) out.left_out.push_back(j + 1);
+  return out;
+}
+
 record::FloorInfo floor_record(const FloorReport& f) {
   return {f.configurations,
           static_cast<int>(f.poses),
@@ -169,6 +192,7 @@ record::ResultRecord result_record(const CalibrationResult& r, const std::vector
   out.noise = {id.sigma_estimated, id.sigma_position, id.sigma_orientation};
   if (id.robust) out.robust = robust_record(*id.robust);
   if (r.floor) out.floor = floor_record(*r.floor);
+  if (r.compliance) out.compliance = compliance_record(*r.compliance, r.calibrated);
   if (const std::optional<double> e = r.excess(); e && out.floor) out.floor->excess = {{*e, kExcessRatio}};
   out.parameters.eta = values(id.eta);
   out.parameters.names = r.parameter_names;

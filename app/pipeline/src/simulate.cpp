@@ -7,6 +7,8 @@
 #include "poecal/io/output_folder.hpp"
 #include "poecal/pipeline/read_options.hpp"
 
+#include <fmt/format.h>
+
 #include <sstream>
 
 namespace poecal::pipeline {
@@ -28,6 +30,18 @@ Model actual_model(const std::string& path, const Model& nominal) {
   return actual;
 }
 
+/// --compliance-values: the actual robot deflects under its masses.
+void make_elastic(Model& actual, const std::vector<double>& k, const Loading& loading) {
+  if (k.size() != static_cast<std::size_t>(actual.dof()))
+    throw UsageError(fmt::format("--compliance-values: {} values for the {} joints of robot '{}'", k.size(),
+                                 actual.dof(), actual.name));
+  if (actual.masses.empty())
+    throw InputError(fmt::format("--compliance-values: robot '{}' has no masses for gravity to load its joints with",
+                                 actual.name));
+  actual.compliance = Compliance{k, loading};
+  check_compliance(actual, *actual.compliance);
+}
+
 }  // namespace
 
 SimulationRun run_simulation(const SimulateOptions& o, const Log& log) {
@@ -39,6 +53,7 @@ SimulationRun run_simulation(const SimulateOptions& o, const Log& log) {
                             {{"--robot", o.robot.robot}, {"--actual", o.actual}, {"--joints", o.joints}});
   const Model nominal = load_robot(o.robot, log);
   SimulationRun run{{}, o.actual.empty() ? perturbed_robot(nominal, o.actual_seed) : actual_model(o.actual, nominal)};
+  if (!o.compliance_values.empty()) make_elastic(run.actual, o.compliance_values, o.loading);
   Random rng(o.seed);  // draws the joints (unless given), then the noise
   const Eigen::MatrixXd joints = o.joints.empty() ? random_joints(nominal, o.poses, rng)
                                                   : read_model_joints(o.joints, o.read, nominal, log);

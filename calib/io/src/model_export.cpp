@@ -189,6 +189,8 @@ ModelExport export_model(const Model& model, ExportFormat format) {
       DhFit fit = nearest_dh(model, format == ExportFormat::dh ? DhConvention::standard : DhConvention::modified);
       written = model_from_dh(model.name, fit.table);
       written.visuals = model.visuals;
+      written.masses = model.masses;
+      written.compliance = model.compliance;
       out.unrepresented_angle = std::move(fit.unrepresented_angle);
       break;
     }

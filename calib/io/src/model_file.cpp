@@ -203,6 +203,48 @@ std::vector<LinkVisual> read_visuals(const Node& root, int dof, const std::strin
   return visuals;
 }
 
+// ---------------------------------------------------------------------------
+// Masses and compliance
+
+double read_mass(const Node& node) {
+  const double m = read_number(node);
+  if (!(m >= 0)) node.fail("expected a mass in kg >= 0, found {}", m);
+  return m;
+}
+
+std::vector<PointMass> read_masses(const Node& root, int dof) {
+  namespace key = detail::load_key;
+  const auto node = root.find(key::masses);
+  if (!node) return {};
+  if (!node->value().is_array()) node->fail_expected("an array of link masses");
+  std::vector<PointMass> masses;
+  for (std::size_t i = 0; i < node->value().size(); ++i) {
+    const Node m = node->element(i);
+    m.expect_only_keys({key::link, key::mass, key::centre});
+    masses.push_back({read_link_index(m.at(key::link), dof), read_mass(m.at(key::mass)), read_vec3(m.at(key::centre))});
+  }
+  return masses;
+}
+
+std::optional<Compliance> read_compliance(const Node& root, int dof) {
+  namespace key = detail::load_key;
+  const auto node = root.find(key::compliance);
+  if (!node) return std::nullopt;
+  node->expect_only_keys({key::k, key::gravity, key::payload});
+  if (dof > kMaxCompliantDof) node->fail("an elastic robot has at most {} joints, this one {}", kMaxCompliantDof, dof);
+  const Node k = node->at(key::k);
+  if (!k.value().is_array() || k.value().size() != static_cast<std::size_t>(dof))
+    k.fail_expected(fmt::format("an array of {} compliances, one per joint (rad/Nm, prismatic m/N)", dof));
+  Compliance c;
+  for (std::size_t i = 0; i < k.value().size(); ++i) c.k.push_back(read_number(k.element(i)));
+  if (const auto g = node->find(key::gravity)) c.loading.gravity = read_vec3(*g);
+  if (const auto p = node->find(key::payload)) {
+    p->expect_only_keys({key::mass, key::centre});
+    c.loading.payload = Payload{read_mass(p->at(key::mass)), read_vec3(p->at(key::centre))};
+  }
+  return c;
+}
+
 /// "urdf": {"base_link", "tip_link", "joints": [{"name", "link", "frame"}]}, one
 /// entry per joint: the names URDF export keeps (model.hpp, UrdfNames).
 std::optional<UrdfNames> read_urdf_names(const Node& root, int dof) {
@@ -265,7 +307,8 @@ Joint read_poe_joint(const Node& node) {
 }
 
 Model read_dh_model(const Node& root, DhConvention convention, std::string name) {
-  root.expect_only_keys({"schema", "name", "convention", "joints", "base", "tool", "visuals", "urdf"});
+  root.expect_only_keys({"schema", "name", "convention", "joints", "base", "tool", "visuals", "urdf",
+                         detail::load_key::masses, detail::load_key::compliance});
   DhTable table;
   table.convention = convention;
   for (const Node& joint : read_joint_nodes(root)) table.joints.push_back(read_dh_joint(joint));
@@ -275,7 +318,8 @@ Model read_dh_model(const Node& root, DhConvention convention, std::string name)
 }
 
 Model read_poe_model(const Node& root, std::string name) {
-  root.expect_only_keys({"schema", "name", "convention", "joints", "home", "visuals", "urdf"});
+  root.expect_only_keys({"schema", "name", "convention", "joints", "home", "visuals", "urdf", detail::load_key::masses,
+                         detail::load_key::compliance});
   Model model;
   model.name = std::move(name);
   for (const Node& joint : read_joint_nodes(root)) model.joints.push_back(read_poe_joint(joint));
@@ -306,6 +350,8 @@ Model read_model(const Node& root, const std::string& source) {
   else convention.fail_expected("\"dh\", \"mdh\" or \"poe\"");
   model.visuals = read_visuals(root, model.dof(), source);
   model.urdf = read_urdf_names(root, model.dof());
+  model.masses = read_masses(root, model.dof());
+  model.compliance = read_compliance(root, model.dof());
   return model;
 }
 

@@ -24,3 +24,17 @@ inline constexpr std::string_view uri = "uri";
 inline constexpr std::array<std::string_view, 4> shapes{mesh, box, cylinder, sphere};
 
 }  // namespace poecal::detail::visual_key
+
+// The masses and the compliance of an elastic robot (docs/compliance.md).
+namespace poecal::detail::load_key {
+
+inline constexpr std::string_view masses = "masses";  // [{"link", "mass", "centre"}]
+inline constexpr std::string_view link = "link";
+inline constexpr std::string_view mass = "mass";  // kg
+inline constexpr std::string_view centre = "centre";
+inline constexpr std::string_view compliance = "compliance";  // {"k", "gravity", "payload"}
+inline constexpr std::string_view k = "k";
+inline constexpr std::string_view gravity = "gravity";
+inline constexpr std::string_view payload = "payload";  // {"mass", "centre"}
+
+}  // namespace poecal::detail::load_key

@@ -100,6 +100,25 @@ ordered_json visuals_json(const std::vector<LinkVisual>& visuals) {
   return out;
 }
 
+ordered_json masses_json(const std::vector<PointMass>& masses) {
+  namespace key = detail::load_key;
+  const auto k = [](std::string_view name) { return std::string(name); };
+  ordered_json out = ordered_json::array();
+  for (const PointMass& m : masses)
+    out.push_back({{k(key::link), m.link}, {k(key::mass), m.mass}, {k(key::centre), vec_json(m.centre)}});
+  return out;
+}
+
+ordered_json compliance_json(const Compliance& c) {
+  namespace key = detail::load_key;
+  const auto k = [](std::string_view name) { return std::string(name); };
+  ordered_json out = {{k(key::k), c.k}, {k(key::gravity), vec_json(c.loading.gravity)}};
+  if (c.loading.payload)
+    out[k(key::payload)] = {{k(key::mass), c.loading.payload->mass},
+                            {k(key::centre), vec_json(c.loading.payload->centre)}};
+  return out;
+}
+
 bool nearly_equal(const SE3& a, const SE3& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff() <= kDhMatchTolerance;
 }
@@ -144,6 +163,8 @@ std::string model_to_json(const Model& model) {
       joints.push_back({{"name", j.joint}, {"link", j.link}, {"frame", pose_json(j.frame)}});
     out["urdf"] = {{"base_link", model.urdf->base_link}, {"tip_link", model.urdf->tip_link}, {"joints", joints}};
   }
+  if (!model.masses.empty()) out[std::string(detail::load_key::masses)] = masses_json(model.masses);
+  if (model.compliance) out[std::string(detail::load_key::compliance)] = compliance_json(*model.compliance);
   return out.dump(2) + "\n";
 }
 

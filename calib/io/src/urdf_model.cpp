@@ -303,6 +303,26 @@ std::map<std::string, LinkPlacement> link_placements(const urdf::ModelInterface&
 
 bool is_finite(const SE3& g) { return g.R.allFinite() && g.p.allFinite(); }
 
+/// Every link's <inertial> mass and centre of mass, carried by the chain link
+/// it hangs from (as its visuals are); a mass that is no finite number >= 0 is
+/// a warning, and left out.
+void add_link_masses(const urdf::ModelInterface& urdf, const std::map<std::string, LinkPlacement>& placed,
+                     const SE3& S_from_shown, const std::string& source, UrdfModel& out) {
+  for (const auto& [name, p] : placed) {
+    const urdf::LinkConstSharedPtr link = urdf.getLink(name);
+    if (!link || !link->inertial) continue;
+    const urdf::Inertial& in = *link->inertial;
+    const urdf::Vector3& c = in.origin.position;
+    const Vec3 centre = S_from_shown * (p.shown * Vec3(c.x, c.y, c.z));
+    if (!(std::isfinite(in.mass) && in.mass >= 0) || !centre.allFinite()) {
+      out.warnings.push_back(fmt::format("{}: link '{}': inertial mass {} is not a finite number >= 0; it is left out",
+                                         source, name, in.mass));
+      continue;
+    }
+    if (in.mass > 0) out.model.masses.push_back({p.moving_with, in.mass, centre});
+  }
+}
+
 /// The URDF's link frames in {S} (every joint at zero), and what is drawn of each link.
 void add_links_and_visuals(const urdf::ModelInterface& urdf, const Chain& chain, const UrdfOptions& options,
                            const std::vector<std::string>& skipped, const std::string& source, UrdfModel& out) {
@@ -319,6 +339,7 @@ void add_links_and_visuals(const urdf::ModelInterface& urdf, const Chain& chain,
   // a joint moved above the base moves the rest of the robot relative to it, not {S}
   detail::add_link_visuals(urdf, shown, placed.at(chain.base->name).shown.inverse(), options.geometry,
                            MeshSearch(source, options.package_path, options.allow_any_path), out);
+  add_link_masses(urdf, placed, placed.at(chain.base->name).shown.inverse(), source, out);
 }
 
 }  // namespace

@@ -163,6 +163,36 @@ void describe(Io& io, RobustInfo& r) {
 }
 
 template <class Io>
+void describe(Io& io, ComplianceInfo::Joint& j) {
+  io.field("joint", j.joint);
+  io.field("name", j.name);
+  io.field("unit", j.unit);
+  io.field("k", j.k);
+  io.field("standard_deviation", j.standard_deviation);
+  io.field("jackknife_deviation", j.jackknife_deviation);
+  io.field("significant", j.significant);
+  io.field("load_range", j.load_range);
+  io.field("deflection_range", j.deflection_range);
+  io.field("correlation_before", j.correlation_before);
+  io.field("correlation_after", j.correlation_after);
+}
+
+template <class Io>
+void describe(Io& io, ComplianceInfo::Payload& p) {
+  io.field("mass_kg", p.mass_kg);
+  io.field("centre_m", p.centre_m);
+}
+
+template <class Io>
+void describe(Io& io, ComplianceInfo& c) {
+  io.field("gravity_m_s2", c.gravity_m_s2);
+  io.optional("payload", c.payload);
+  io.field("jackknife_blocks", c.jackknife_blocks);
+  io.field("joints", c.joints);
+  io.defaulted("left_out", c.left_out);
+}
+
+template <class Io>
 void describe(Io& io, FloorInfo& f) {
   io.field("configurations", f.configurations);
   io.defaulted("poses", f.poses);
@@ -254,6 +284,7 @@ void describe(Io& io, ResultRecord& r) {
   io.defaulted("noise", r.noise);
   io.optional("robust", r.robust);
   io.optional("floor", r.floor);
+  io.optional("compliance", r.compliance);
   io.field("parameters", r.parameters);
   io.defaulted("axes", r.axes);
   io.optional("registration", r.registration);

@@ -43,7 +43,8 @@ std::vector<ReportFile> make_report(const record::ResultRecord& result, const st
                                     const ReportOptions& options = {});
 
 /// Number of PDF pages make_report writes (always the same, so that pages
-/// keep their numbers; a page without data shows a note).
+/// keep their numbers; a page without data shows a note), and one more, the
+/// last, for a calibration with compliance.
 constexpr int kReportPageCount = 8;
 
 }  // namespace poecal::reports

@@ -5,6 +5,7 @@
 
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/io/measurement_units.hpp"
+#include "poecal/pipeline/compliance_request.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 #include "poecal/record/result_record.hpp"
@@ -29,6 +30,7 @@ struct CalibrateOptions {
   std::string verification;  // empty: none
   ReadOptions read;          // units and --strict-columns (the joint types come from the robot)
   IdentificationOptions identification;
+  ComplianceRequest compliance;
   RegistrationMode registration = RegistrationMode::automatic;
   std::string actual;  // model file of the true robot (simulated data), drawn in the renders; empty: none
   OutputOptions output;
@@ -44,6 +46,8 @@ struct CalibrationInput {
   /// The units the files were read in, for result.json; null: not read from a file.
   const FileUnits* calibration_units = nullptr;
   const FileUnits* verification_units = nullptr;
+  /// The compliant joints chosen and those left out, with identification.compliance.
+  const ComplianceChoice* compliance = nullptr;
 };
 
 struct CalibrationRun {

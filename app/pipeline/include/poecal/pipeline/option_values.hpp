@@ -1,7 +1,8 @@
 // The text forms of option values that hold more than one number or name: the
 // noise of simulations ("gauss:SP,SR"), noise sigmas ("SP,SR"), a published
 // figure ("LABEL=RMS_MM"), an image size ("1280x960"), a magnification
-// ("auto" or a factor), a list of methods ("tim,mim,ml").
+// ("auto" or a factor), a list of methods ("tim,mim,ml"), a vector ("X,Y,Z"),
+// a payload ("MASS,X,Y,Z").
 // Numbers are read as poecal/io/numbers.hpp reads them, the same under every
 // locale; a bad value is an InputError naming the option.
 #pragma once
@@ -27,6 +28,12 @@ record::Reference parse_reference(std::string_view spec, std::string_view option
 
 /// "SP,SR": position and orientation sigmas (m, rad), both positive and finite.
 NoiseSigma parse_sigma(std::string_view text);
+
+/// "X,Y,Z": three finite numbers (--gravity, m/s^2 in the base frame).
+Vec3 parse_vector3(std::string_view text);
+
+/// "MASS[,X,Y,Z]": kg >= 0, and the centre in the tool frame (m; default 0).
+Payload parse_payload(std::string_view text);
 
 /// "WxH" in pixels, both positive.
 std::pair<int, int> parse_size(std::string_view text);

@@ -29,6 +29,9 @@ struct SimulateOptions {
   ReadOptions read;               // units of `joints` (the joint types come from the robot)
   std::string out;                // measurement CSV
   std::string write_actual;       // model file of the actual robot; empty: not written
+  /// An elastic actual robot: k per joint (rad/Nm, prismatic m/N) under `loading`; empty: as the actual is.
+  std::vector<double> compliance_values;
+  Loading loading;
 };
 
 struct SimulationRun {

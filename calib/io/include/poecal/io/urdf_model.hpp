@@ -70,7 +70,7 @@ struct UrdfModel {
 /// links off the chain, are InputErrors naming the file and the joint or link;
 /// so are joints that do not form one tree, non-finite transforms and more
 /// than kMaxUrdfChainJoints movable joints in the chain. Every link's visuals
-/// (UrdfOptions::geometry) become the model's, those off the chain placed with
+/// (UrdfOptions::geometry) and <inertial> masses become the model's, those off the chain placed with
 /// UrdfOptions::joint_values; an entry there naming a joint that is unknown,
 /// fixed, a mimic or in the chain is an InputError too.
 UrdfModel load_urdf(const std::string& path, const UrdfOptions& options);

@@ -228,6 +228,33 @@ struct FloorInfo {
   friend bool operator==(const FloorInfo&, const FloorInfo&) = default;
 };
 
+/// "compliance": the joint compliances identified beside the geometry
+/// (docs/compliance.md), with what loads them.
+struct ComplianceInfo {
+  struct Joint {
+    int joint = 0;  // from 1
+    std::string name;
+    std::string unit;  // "rad/Nm" or "m/N"
+    double k = 0, standard_deviation = 0, jackknife_deviation = 0;
+    bool significant = false;
+    std::array<double, 2> load_range{};        // Nm or N
+    std::array<double, 2> deflection_range{};  // rad or m
+    double correlation_before = 0, correlation_after = 0;
+    friend bool operator==(const Joint&, const Joint&) = default;
+  };
+  struct Payload {
+    double mass_kg = 0;
+    std::array<double, 3> centre_m{};
+    friend bool operator==(const Payload&, const Payload&) = default;
+  };
+  std::array<double, 3> gravity_m_s2{};
+  std::optional<Payload> payload;
+  int jackknife_blocks = 0;
+  std::vector<Joint> joints;
+  std::vector<int> left_out;  // joints from 1 whose load hardly varies
+  friend bool operator==(const ComplianceInfo&, const ComplianceInfo&) = default;
+};
+
 /// "robust": Huber's threshold and the poses the robust method
 /// down-weighted, lowest weight first.
 struct RobustInfo {
@@ -262,6 +289,7 @@ struct ResultRecord {
   Noise noise;                       // Noise{} when absent
   std::optional<RobustInfo> robust;  // robust method only
   std::optional<FloorInfo> floor;    // newer than the rest: may be absent
+  std::optional<ComplianceInfo> compliance;
   Parameters parameters;
   std::vector<JointAxisPair> axes;
   std::optional<RegistrationInfo> registration;

@@ -1,0 +1,111 @@
+// Compliance from the command line (docs/compliance.md): an elastic robot
+// simulated with --compliance-values calibrates back to its k, the TIAGo's
+// held-out sessions improve as the geometric model cannot, and bad values are
+// usage or input errors naming the option.
+#include "cli_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace poecal::test {
+namespace cli_compliance_test {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+constexpr int kUsage = 2;
+constexpr int kBadInput = 3;
+
+class CliCompliance : public CliFolder {
+ protected:
+  ProcessResult run(const std::vector<std::string>& args) const { return run_poecal(dir_, args); }
+  void run_ok(const std::vector<std::string>& args) const {
+    const ProcessResult r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+  }
+};
+
+TEST_F(CliCompliance, AnElasticUr5CalibratesBackToItsCompliances) {
+  run_ok({"simulate", "--robot", "ur5", "--poses", "60", "--seed", "2", "--noise", "none", "--compliance-values",
+          "0,2e-4,3e-4,1e-3,1.5e-3,0", "--out", "cal.csv", "--write-actual", "actual.json"});
+  const nlohmann::json actual = read_json(path("actual.json"));
+  ASSERT_TRUE(actual.contains("compliance"));
+  EXPECT_EQ(actual["masses"].size(), 6u);
+  run_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--compliance", "--out", "out", "--no-report",
+          "--no-render"});
+  const nlohmann::json r = read_json(path("out/result.json"));
+  EXPECT_LT(r["calibration"]["after"]["position_m"]["rms"].get<double>(), 1e-9);
+  const nlohmann::json& c = r["compliance"];
+  EXPECT_EQ(c["left_out"], nlohmann::json::array({1, 6}));  // a vertical axis; a centre on the last axis
+  ASSERT_EQ(c["joints"].size(), 4u);
+  const std::vector<double> truth{0, 2e-4, 3e-4, 1e-3, 1.5e-3, 0};
+  for (const nlohmann::json& j : c["joints"]) {
+    const double k = truth[j["joint"].get<std::size_t>() - 1];
+    EXPECT_NEAR(j["k"].get<double>() / k, 1.0, 1e-9) << j.dump();
+    EXPECT_EQ(j["unit"], "rad/Nm");
+  }
+  const nlohmann::json calibrated = read_json(path("out/calibrated.json"));
+  EXPECT_NEAR(calibrated["compliance"]["k"][2].get<double>(), 3e-4, 1e-12);
+  // The geometric model leaves the deflections.
+  run_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "rigid", "--no-report", "--no-render"});
+  EXPECT_GT(read_json(path("rigid/result.json"))["calibration"]["after"]["position_m"]["rms"].get<double>(), 1e-5);
+}
+
+TEST_F(CliCompliance, TheTiagosHeldOutSessionImproves) {
+  const fs::path tiago = fs::path(POECAL_TEST_DATA_DIR) / "tiago";
+  const fs::path data = tiago / "poecal";
+  std::vector<std::string> args{"calibrate",
+                                "--robot",
+                                (tiago / "urdf/tiago_48_schunk.urdf").string(),
+                                "--tip-link",
+                                "wrist_ft_tool_link",
+                                "--calibration",
+                                (data / "qualisys_2021-11-30_static_postures_pose.csv").string(),
+                                "--verification",
+                                (data / "qualisys_2021-11-26_static_postures_pose.csv").string(),
+                                "--no-render",
+                                "--no-report"};
+  std::vector<std::string> rigid = args, elastic = args;
+  rigid.insert(rigid.end(), {"--out", "rigid"});
+  elastic.insert(elastic.end(), {"--compliance", "--out", "elastic"});
+  run_ok(rigid);
+  run_ok(elastic);
+  const auto held_out = [&](const std::string& out) {
+    return read_json(path(out + "/result.json"))["verification"]["after"]["position_m"]["rms"].get<double>();
+  };
+  // measured: 3.31 mm geometric, 2.80 mm with compliance (docs/compliance.md)
+  EXPECT_LT(held_out("elastic"), 0.9 * held_out("rigid"));
+  const nlohmann::json c = read_json(path("elastic/result.json"))["compliance"];
+  EXPECT_EQ(c["left_out"], nlohmann::json::array({1, 2}));  // the torso lift carries a constant load, arm_1 none
+  EXPECT_EQ(c["joints"][0]["name"], "arm_2_joint");
+}
+
+TEST_F(CliCompliance, BadValuesAreNamed) {
+  run_ok({"simulate", "--robot", "ur5", "--poses", "30", "--out", "cal.csv"});
+  ProcessResult r = run({"simulate", "--robot", "ur5", "--compliance-values", "1,2", "--out", "x.csv"});
+  EXPECT_EQ(r.exit_code, kUsage) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("--compliance-values"));
+  r = run({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--gravity", "0,0", "--compliance"});
+  EXPECT_EQ(r.exit_code, kUsage) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("--gravity"));
+  r = run({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--payload", "-1", "--compliance"});
+  EXPECT_EQ(r.exit_code, kUsage) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("--payload"));
+  r = run({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--compliance-joints", "elbow"});
+  EXPECT_EQ(r.exit_code, kBadInput) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("no joint 'elbow'"));
+  r = run({"calibrate", "--robot", "kr500", "--calibration", "cal.csv", "--compliance", "--out", "k"});
+  EXPECT_EQ(r.exit_code, kBadInput) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("no masses"));
+  EXPECT_FALSE(fs::exists(path("k")));
+  r = run({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--compliance", "--method", "dh"});
+  EXPECT_EQ(r.exit_code, kUsage) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("geometry only"));
+}
+
+}  // namespace cli_compliance_test
+}  // namespace poecal::test
