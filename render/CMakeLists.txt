@@ -16,6 +16,7 @@ add_library(poecal_render
   src/osmesa_context.cpp
   src/primitives.cpp
   src/composite.cpp
+  src/outline.cpp
   src/renderer.cpp
   src/shaders.cpp
 )

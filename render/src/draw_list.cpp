@@ -121,6 +121,7 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   DrawList list;
   for (const RobotInstance& robot : scene.robots) {
     auto& layer = list.layers.emplace_back();
+    list.outlines.push_back(robot.outline);
     const int last_link = static_cast<int>(robot.links.size()) - 1;
     for (const LinkVisual& v : robot.visuals) {
       if (v.link < 0 || v.link > last_link)

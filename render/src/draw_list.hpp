@@ -7,6 +7,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -40,6 +41,7 @@ struct DrawItem {
 
 struct DrawList {
   std::vector<std::vector<DrawItem>> layers;   // one per robot, then one for triads and markers
+  std::vector<std::optional<Rgb>> outlines;    // per robot layer: RobotInstance::outline
   std::vector<Vec3> points;                    // everything drawn
   std::vector<Vec3> tool_points;               // the region of the tool close-up
   double triad_length = 0, marker_radius = 0;  // as drawn

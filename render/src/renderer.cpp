@@ -13,6 +13,7 @@
 #include "draw_list.hpp"
 #include "gl_objects.hpp"
 #include "osmesa_context.hpp"
+#include "outline.hpp"
 #include "poecal/core/error.hpp"
 #include "shaders.hpp"
 
@@ -75,8 +76,13 @@ struct Targets {
   GlProgram resolve = make_resolve_program();
   GlVertexArray no_attributes = GlVertexArray::make();  // the core profile draws with a vertex array bound
 
+  /// Grows only: a smaller frame (the error field's panels after the
+  /// overlays) draws into a corner of the larger target instead of making a
+  /// new one, which llvmpipe would zero.
   void ensure(int w, int h, int s) {
-    if (w == width && h == height && s == samples) return;
+    if (w <= width && h <= height && s == samples) return;
+    w = std::max(w, width);
+    h = std::max(h, height);
     width = w;
     height = h;
     samples = s;
@@ -102,16 +108,16 @@ struct Targets {
 
   /// Resolves the layer in `rectangles` (band rows), then reads colour and
   /// depth back there.
-  void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles) {
-    const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles, int frame_width) {
+    const auto pixels = static_cast<std::size_t>(frame_width) * static_cast<std::size_t>(height);
     layer.rgba.reserve(4 * pixels);
     layer.depth.reserve(pixels);
     draw_resolved(rectangles);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glPixelStorei(GL_PACK_ROW_LENGTH, width);
+    glPixelStorei(GL_PACK_ROW_LENGTH, frame_width);
     for (const Rect& r : rectangles) {
-      const std::size_t first = static_cast<std::size_t>(r.y0) * static_cast<std::size_t>(width) +
+      const std::size_t first = static_cast<std::size_t>(r.y0) * static_cast<std::size_t>(frame_width) +
                                 static_cast<std::size_t>(r.x0);
       glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, layer.rgba.data() + 4 * first);
       glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_DEPTH_COMPONENT, GL_FLOAT, layer.depth.data() + first);
@@ -167,6 +173,11 @@ struct Targets {
 
 constexpr double kScissoredClearFraction = 0.25;
 
+std::uint32_t outline_argb(const Rgb& c) {
+  const auto channel = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  return 0xff000000u | (channel(c.r) << 16) | (channel(c.g) << 8) | channel(c.b);
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -175,6 +186,7 @@ struct Renderer::Impl {
   MeshCache meshes;
   Targets targets;
   std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
+  std::vector<OutlineBuffer> outlines;    // per outlined layer, kept likewise
   std::vector<Image> blank_images;        // allocated by prepare(), taken by frames of their size
   int samples = 1;
   int max_size = 0;
@@ -272,6 +284,11 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
     mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles);
     rectangles[l] = layer_pixels[l].tiles.rectangles();
   }
+  std::vector<std::pair<std::size_t, std::uint32_t>> outlined;  // layer, colour
+  for (std::size_t l = 0; l < list.outlines.size(); ++l)
+    if (list.outlines[l]) outlined.emplace_back(l, outline_argb(*list.outlines[l]));
+  if (outlines.size() < outlined.size()) outlines.resize(outlined.size());
+  for (std::size_t o = 0; o < outlined.size(); ++o) outlines[o].reset(width, height);
   Image image = this->background(width, height, background);
   for (int y0 = 0; y0 < height; y0 += band) {
     const int y1 = std::min(height, y0 + band);
@@ -282,10 +299,14 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       if (in_band.empty()) continue;
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
-      targets.resolve_into(pixels, in_band);
+      targets.resolve_into(pixels, in_band, width);
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
+    for (std::size_t o = 0; o < outlined.size(); ++o)
+      outlines[o].record_rows(layer_pixels, outlined[o].first, y0, y1, range);
   }
+  for (std::size_t o = 0; o < outlined.size(); ++o)
+    outlines[o].draw(layer_pixels[outlined[o].first].tiles, outline_radius(width, height), outlined[o].second, image);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
   return image;
@@ -405,6 +426,7 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
     Scene one;
     one.robots = {scene.robots[static_cast<std::size_t>(i)]};
     one.robots.front().opacity = 1;
+    one.robots.front().outline.reset();  // alone in its panel, nothing covers it
     one.markers = scene.markers;
     // the sizes of triads and markers follow the whole scene, not one panel
     one.triad_length = all.triad_length;

@@ -83,9 +83,12 @@ render::Scene comparison_scene(const Model& nominal, const Comparison& c, const 
   render::RobotInstance base = instance(nominal, nominal, q, Role::nominal, alone ? 1.0 : kNominalOpacity);
   if (alone) base.color.reset();  // the meshes' own colours
   scene.robots.push_back(std::move(base));
-  if (c.actual)
+  if (c.actual) {
     scene.robots.push_back(instance(magnified_model(nominal, *c.actual, k), nominal, q, Role::actual,
                                     kComparedOpacity));
+    // the calibrated robot is drawn in front where they coincide: the outline keeps the actual one in sight
+    if (c.calibrated) scene.robots.back().outline = render::role_color(Role::actual);
+  }
   if (c.calibrated) {
     Model m = c.calibrated_eta ? magnified_minimal_model(nominal, *c.calibrated_eta, k)
                                : magnified_model(nominal, *c.calibrated, k);
@@ -134,7 +137,8 @@ std::string comparison_caption(const Model& nominal, const Comparison& c, const 
     text += fmt::format(" Deviations from the nominal drawn {} times larger (magnification {}x).", format_factor(k),
                         format_factor(k));
   if (c.actual && c.calibrated)
-    text += " Where the calibrated robot coincides with the actual one, it is drawn in front.";
+    text += " Where the calibrated robot coincides with the actual one, it is drawn in front, and the actual robot's "
+            "silhouette is outlined in vermilion over it.";
   return text;
 }
 

@@ -74,8 +74,11 @@ std::vector<RenderedFigure> render_calibration_figures(const Model& nominal, con
     f.width = ro.width;
     f.height = ro.height;
     f.image = renderer.render(scene, ro);
-    const render::Image& image = figures.emplace_back(std::move(f)).image;
-    pngs.push_back(std::async(std::launch::async, [&image] { return image::encode_png(image); }));
+    const RenderedFigure& shown = figures.emplace_back(std::move(f));
+    // the caption travels with the file (tEXt chunks), as the error field's does
+    pngs.push_back(std::async(std::launch::async, [&shown] {
+      return image::encode_png(shown.image, {.text = {{"Title", shown.title}, {"Description", shown.caption}}});
+    }));
   }
   for (std::size_t i = 0; i < figures.size(); ++i) figures[i].png = pngs[i].get();
   return figures;

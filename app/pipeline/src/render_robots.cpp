@@ -93,8 +93,10 @@ RenderRun run_render(const RenderCommandOptions& o, const Log& log) {
   }
   const render::Scene scene = comparison_scene(nominal, comparison, q, k);
   render::Renderer renderer;
-  write_file_atomically(o.out, image::encode_png(renderer.render(scene, o.render)));
-  return {k, comparison_caption(nominal, comparison, q, k)};
+  const std::string caption = comparison_caption(nominal, comparison, q, k);
+  write_file_atomically(o.out,
+                        image::encode_png(renderer.render(scene, o.render), {.text = {{"Description", caption}}}));
+  return {k, caption};
 }
 
 }  // namespace poecal::pipeline

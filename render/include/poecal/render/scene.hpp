@@ -21,6 +21,9 @@ struct RobotInstance {
   std::optional<SE3> tool;          // the tool frame f(q), drawn as an axis triad
   std::optional<Rgb> color;         // every link in this colour; none: the meshes' own colours
   double opacity = 1;               // below 1 the robot is see-through (overlays)
+  /// Also drawn as a silhouette outline in this colour, over the robots it
+  /// coincides with (overlays: the actual robot under the calibrated one).
+  std::optional<Rgb> outline;
 };
 
 /// sphere: a ball of the marker radius; cube: an axis-aligned cube of
