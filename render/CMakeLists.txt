@@ -10,6 +10,7 @@ add_library(poecal_render
   src/camera.cpp
   src/dependency_versions.cpp
   src/draw_list.cpp
+  src/floor.cpp
   src/gl_functions.cpp
   src/gpu_mesh.cpp
   src/mesh_loader.cpp

@@ -93,6 +93,17 @@ const GpuMesh& MeshCache::sphere() {
   return *sphere_;
 }
 
+const GpuMesh& MeshCache::floor_quad() {
+  if (floor_) return *floor_;
+  TriangleMesh quad;
+  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  quad.normals.assign(4, Eigen::Vector3f::UnitZ());
+  quad.colors.assign(4, Eigen::Vector4f::Ones());
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  floor_ = std::make_unique<GpuMesh>(quad);
+  return *floor_;
+}
+
 const GpuMesh& MeshCache::primitive(VisualShape shape, const Vec3& size) {
   auto& slot = primitives_[{shape, size.x(), size.y(), size.z()}];
   if (slot) return *slot;
@@ -138,6 +149,18 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
       layer.push_back(item);
       add_points(list.points, mesh, item.model);
     }
+  }
+  if (scene.floor && !list.points.empty()) {
+    // below the robots alone: markers (measured points) may hang lower
+    const FloorPlacement f = place_floor(list.points);
+    Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+    model.topLeftCorner<3, 3>() = Vec3(f.half_size, f.half_size, 1).asDiagonal();
+    model.topRightCorner<3, 1>() = f.center;
+    DrawItem item{&meshes.floor_quad(), model, Eigen::Vector4f::Ones(), 1.0f};
+    item.floor = true;
+    list.layers.insert(list.layers.begin(), {item});
+    list.outlines.insert(list.outlines.begin(), std::nullopt);
+    list.floor = f;
   }
   const double size = diagonal(list.points);
   const double triad = scene.triad_length > 0 ? scene.triad_length : kTriadFraction * size;

@@ -2,6 +2,7 @@
 // matrices and colours; and the points the camera must show.
 #pragma once
 
+#include "floor.hpp"
 #include "gpu_mesh.hpp"
 #include "poecal/render/scene.hpp"
 
@@ -22,12 +23,13 @@ class MeshCache {
   void add(const std::string& path, const TriangleMesh& mesh);
   const GpuMesh& arrow();
   const GpuMesh& sphere();
+  const GpuMesh& floor_quad();  // [-1, 1]^2 at z = 0, facing up
   /// A URDF primitive (box, cylinder, sphere), tessellated once per shape and size.
   const GpuMesh& primitive(VisualShape shape, const Vec3& size);
 
  private:
   std::map<std::string, std::unique_ptr<GpuMesh>> files_;
-  std::unique_ptr<GpuMesh> arrow_, sphere_;
+  std::unique_ptr<GpuMesh> arrow_, sphere_, floor_;
   std::map<std::tuple<VisualShape, double, double, double>, std::unique_ptr<GpuMesh>> primitives_;
 };
 
@@ -37,6 +39,7 @@ struct DrawItem {
   Eigen::Vector4f tint{-1, -1, -1, -1};  // alpha < 0: the mesh's own colours
   float opacity = 1;
   bool true_color = false;  // Marker::true_color
+  bool floor = false;       // the floor quad, drawn by the floor program
 };
 
 struct DrawList {
@@ -45,6 +48,7 @@ struct DrawList {
   std::vector<Vec3> points;                    // everything drawn
   std::vector<Vec3> tool_points;               // the region of the tool close-up
   double triad_length = 0, marker_radius = 0;  // as drawn
+  std::optional<FloorPlacement> floor;         // then layers[0] is the floor
 };
 
 DrawList build_draw_list(const Scene& scene, MeshCache& meshes);

@@ -36,6 +36,7 @@ GpuMesh::GpuMesh(const TriangleMesh& mesh)
       indices(GlBuffer::make()),
       index_count(static_cast<GLsizei>(mesh.indices.size())),
       positions(mesh.positions),
+      triangles(mesh.indices),
       lo(corner(mesh, false)),
       hi(corner(mesh, true)),
       center((0.5 * (lo + hi)).homogeneous()),

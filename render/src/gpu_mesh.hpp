@@ -4,6 +4,9 @@
 #include "gl_objects.hpp"
 #include "poecal/render/mesh.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace poecal::render {
 
 struct GpuMesh {
@@ -11,8 +14,9 @@ struct GpuMesh {
   GlBuffer vertices, indices;
   GLsizei index_count = 0;
   std::vector<Eigen::Vector3f> positions;
-  Eigen::Vector3d lo, hi;  // bounding box
-  Eigen::Vector4d center;  // of the bounding box, homogeneous
+  std::vector<std::uint32_t> triangles;  // kept for the floor's contact shadow
+  Eigen::Vector3d lo, hi;                // bounding box
+  Eigen::Vector4d center;                // of the bounding box, homogeneous
   bool has_colors = false;
   /// Every triangle's winding agrees with its normals, so back faces can be
   /// culled; other meshes are drawn two-sided.

@@ -183,6 +183,8 @@ std::uint32_t outline_argb(const Rgb& c) {
 struct Renderer::Impl {
   OsMesaContext context;
   GlProgram mesh_program = make_mesh_program();
+  GlProgram floor_program;  // made with the first floor
+  GlTexture shadow;         // the contact shadow of the frame being drawn
   MeshCache meshes;
   Targets targets;
   std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
@@ -213,6 +215,8 @@ struct Renderer::Impl {
   Image background(int width, int height, Background background);
   Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
   void draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
+  void draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection);
+  void upload_shadow(const DrawList& list);
   void draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
                        const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
 };
@@ -235,6 +239,7 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [depth, entry] : order) {
     const DrawItem& item = *entry;
+    if (item.floor) continue;  // drawn by draw_floor
     if (item.mesh->closed_outward) glEnable(GL_CULL_FACE);
     else glDisable(GL_CULL_FACE);
     const Eigen::Matrix4d model_view = view * item.model;
@@ -247,6 +252,43 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
     glUniform1i(true_color_location, item.true_color ? 1 : 0);
     item.mesh->draw();
   }
+}
+
+void Renderer::Impl::upload_shadow(const DrawList& list) {
+  std::vector<const GpuMesh*> meshes;
+  std::vector<Eigen::Matrix4d> models;
+  for (std::size_t l = 1; l < list.layers.size(); ++l)
+    for (const DrawItem& item : list.layers[l])
+      if (l < list.outlines.size()) {  // robots only, not triads and markers
+        meshes.push_back(item.mesh);
+        models.push_back(item.model);
+      }
+  const std::vector<float> shade = contact_shadow(*list.floor, meshes, models, kShadowTexels);
+  if (!shadow.get()) shadow = GlTexture::make();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, kShadowTexels, kShadowTexels, 0, GL_RED, GL_FLOAT, shade.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::Impl::draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection) {
+  if (!floor_program.get()) floor_program = make_floor_program();
+  glUseProgram(floor_program.get());
+  const Eigen::Matrix4f m = floor.model.cast<float>(), vp = view_projection.cast<float>();
+  glUniformMatrix4fv(floor_program.uniform("model"), 1, GL_FALSE, m.data());
+  glUniformMatrix4fv(floor_program.uniform("view_projection"), 1, GL_FALSE, vp.data());
+  glUniform1f(floor_program.uniform("grid"), static_cast<float>(list.floor->grid));
+  glUniform1i(floor_program.uniform("shadow"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow.get());
+  glDisable(GL_CULL_FACE);
+  floor.mesh->draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 namespace {
@@ -278,6 +320,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glEnable(GL_MULTISAMPLE);
+  if (list.floor) upload_shadow(list);
   layer_pixels.resize(layers);
   std::vector<std::vector<Rect>> rectangles(layers);
   for (std::size_t l = 0; l < layers; ++l) {
@@ -299,6 +342,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       if (in_band.empty()) continue;
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
+      if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
       targets.resolve_into(pixels, in_band, width);
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
@@ -388,18 +432,48 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
   OsMesaContext::release();
 }
 
+namespace {
+
+/// The framed camera with its far plane moved out to the floor's corners.
+Camera reaching_the_floor(Camera c, const DrawList& list) {
+  if (!list.floor) return c;
+  const Vec3 back = (c.eye - c.target).normalized();
+  const FloorPlacement& f = *list.floor;
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0}) {
+      const Vec3 corner = f.center + f.half_size * Vec3(sx, sy, 0);
+      c.far = std::max(c.far, 1.05 * (c.eye - corner).dot(back));
+    }
+  return c;
+}
+
+/// The tool close-up shows no floor: it would fill the view.
+const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions& options, Scene& copy) {
+  if (!scene.floor || options.view != View::tool) return scene;
+  copy = scene;
+  copy.floor = false;
+  return copy;
+}
+
+}  // namespace
+
 std::string Renderer::description() const { return impl().context.description(); }
 
-Camera Renderer::camera(const Scene& scene, const RenderOptions& options) {
+Camera Renderer::camera(const Scene& given, const RenderOptions& options) {
   Impl& impl = this->impl();
   impl.context.make_current();
+  Scene copy;
+  const Scene& scene = without_floor_in_tool_view(given, options, copy);
   const DrawList all = build_draw_list(scene, impl.meshes);
   const std::vector<Vec3>& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points
                                                                                            : all.points;
-  return frame_points(framed, options.view, static_cast<double>(options.width) / options.height);
+  return reaching_the_floor(frame_points(framed, options.view, static_cast<double>(options.width) / options.height),
+                            all);
 }
 
-Image Renderer::render(const Scene& scene, const RenderOptions& options) {
+Image Renderer::render(const Scene& given, const RenderOptions& options) {
+  Scene copy;
+  const Scene& scene = without_floor_in_tool_view(given, options, copy);
   Impl& impl = this->impl();
   impl.context.make_current();
   const int width = options.width, height = options.height;
@@ -412,7 +486,8 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
                                                                                            : all.points;
 
   if (options.layout == Layout::overlay || scene.robots.size() < 2) {
-    const Camera camera = frame_points(framed, options.view, static_cast<double>(width) / height);
+    const Camera camera =
+        reaching_the_floor(frame_points(framed, options.view, static_cast<double>(width) / height), all);
     return impl.render_panel(all, camera, width, height, options);
   }
 
@@ -420,7 +495,8 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
   const int panels = static_cast<int>(scene.robots.size());
   const int panel_width = width / panels;
   if (panel_width < 1) throw InputError(fmt::format("{} pixels are too narrow for {} panels", width, panels));
-  const Camera camera = frame_points(framed, options.view, static_cast<double>(panel_width) / height);
+  const Camera camera =
+      reaching_the_floor(frame_points(framed, options.view, static_cast<double>(panel_width) / height), all);
   Image image(width, height);
   for (int i = 0; i < panels; ++i) {
     Scene one;
@@ -428,6 +504,7 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
     one.robots.front().opacity = 1;
     one.robots.front().outline.reset();  // alone in its panel, nothing covers it
     one.markers = scene.markers;
+    one.floor = scene.floor;
     // the sizes of triads and markers follow the whole scene, not one panel
     one.triad_length = all.triad_length;
     one.marker_radius = all.marker_radius;

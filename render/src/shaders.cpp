@@ -32,8 +32,9 @@ void main() {
 )";
 
 // Lights are in view space: the key from the upper left behind the viewer,
-// a weaker fill from the right, and a sky-to-ground ambient term so that
-// surfaces facing away from both lights still show their shape.
+// a weaker fill from the right, a rim light from above behind the robot that
+// lifts its outline off the background, and a sky-to-ground ambient term so
+// that surfaces facing away from all of them still show their shape.
 constexpr const char* kMeshFragment = R"(#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
@@ -43,19 +44,58 @@ uniform bool true_color;  // a surface facing the viewer shows the albedo, no hi
 out vec4 out_color;
 const vec3 kKey = vec3(-0.4319, 0.5939, 0.6788);   // normalize(-0.40, 0.55, 0.73)
 const vec3 kFill = vec3(0.7497, -0.0500, 0.6597);  // normalize(0.75, -0.05, 0.66)
+const vec3 kRim = vec3(0.2873, 0.5747, -0.7663);   // normalize(0.30, 0.60, -0.80)
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(-v_position);
   float ambient = 0.20 + 0.08 * n.y;
-  float diffuse = 0.75 * max(dot(n, kKey), 0.0) + 0.28 * max(dot(n, kFill), 0.0);
+  float diffuse = 0.75 * max(dot(n, kKey), 0.0) + 0.28 * max(dot(n, kFill), 0.0) + 0.30 * max(dot(n, kRim), 0.0);
   float specular = true_color ? 0.0 : 0.18 * pow(max(dot(n, normalize(kKey + v)), 0.0), 48.0);
   // true colour: over the light a surface turned to the eye here would get
-  float facing = 0.20 + 0.08 * v.y + 0.75 * max(dot(v, kKey), 0.0) + 0.28 * max(dot(v, kFill), 0.0);
+  float facing = 0.20 + 0.08 * v.y + 0.75 * max(dot(v, kKey), 0.0) + 0.28 * max(dot(v, kFill), 0.0) +
+                 0.30 * max(dot(v, kRim), 0.0);
   float light = true_color ? (ambient + diffuse) / facing : ambient + diffuse;
   vec3 c = sqrt(clamp(v_albedo.rgb * light + vec3(specular), 0.0, 1.0));  // to sRGB
   float a = opacity * v_albedo.a;
   out_color = vec4(a * c, a);  // premultiplied, so that resolving keeps edge coverage
+}
+)";
+
+// The floor: unlit, a light grey with grid lines one pixel wide whatever the
+// distance (fwidth), darkened by the contact shadow, fading out at its edge.
+constexpr const char* kFloorVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 model;
+uniform mat4 view_projection;
+out vec2 v_world;  // x, y on the floor
+out vec2 v_local;  // [-1, 1]^2 over the floor square
+void main() {
+  vec4 w = model * vec4(position, 1.0);
+  v_world = w.xy;
+  v_local = position.xy;
+  gl_Position = view_projection * w;
+}
+)";
+
+constexpr const char* kFloorFragment = R"(#version 330 core
+in vec2 v_world;
+in vec2 v_local;
+uniform float grid;  // metres between lines
+uniform sampler2D shadow;
+out vec4 out_color;
+const float kFloor = 0.94;  // sRGB
+const float kLine = 0.84;
+const float kShadow = 0.55;  // the darkest the shadow makes the floor, as a fraction
+void main() {
+  vec2 g = v_world / grid;
+  vec2 d = abs(fract(g - 0.5) - 0.5) / fwidth(g);
+  float line = 1.0 - clamp(min(d.x, d.y), 0.0, 1.0);
+  float c = mix(kFloor, kLine, line);
+  c *= 1.0 - kShadow * texture(shadow, 0.5 * v_local + 0.5).r;
+  float r = length(v_local);
+  float a = 1.0 - smoothstep(0.55, 1.0, r);
+  out_color = vec4(vec3(a * c), a);  // premultiplied
 }
 )";
 
@@ -123,6 +163,8 @@ GlProgram link(const std::string& vertex, const std::string& fragment, const cha
 }  // namespace
 
 GlProgram make_mesh_program() { return link(kMeshVertex, kMeshFragment, "mesh"); }
+
+GlProgram make_floor_program() { return link(kFloorVertex, kFloorFragment, "floor"); }
 
 GlProgram make_resolve_program() { return link(kResolveVertex, kResolveFragment, "resolve"); }
 

@@ -326,7 +326,9 @@ TiagoRender render_tiago() {
   const UrdfModel loaded = load_urdf(tiago + "/urdf/tiago_48_schunk.urdf", options);
   Eigen::VectorXd q(8);
   q << 0.2, 1.2, 0.3, -1.5, 1.6, 0.5, 0.5, 0;
-  TiagoRender r{shared_renderer().render(pipeline::comparison_scene(loaded.model, {}, q, 1), RenderOptions{}), 0};
+  Scene scene = pipeline::comparison_scene(loaded.model, {}, q, 1);
+  scene.floor = false;  // the robot's own pixels are counted
+  TiagoRender r{shared_renderer().render(scene, RenderOptions{}), 0};
   for (const std::string& w : loaded.warnings)
     if (w.find("tiago_description") != std::string::npos || w.find("pmb2_description") != std::string::npos)
       ++r.missing_meshes;

@@ -79,6 +79,7 @@ render::Scene comparison_scene(const Model& nominal, const Comparison& c, const 
   check_compatible(nominal, c.actual, "actual");
   check_compatible(nominal, c.calibrated, "calibrated");
   render::Scene scene;
+  scene.floor = true;  // documentation figures: the robot stands on something
   const bool alone = !c.actual && !c.calibrated && !c.measured_position;
   render::RobotInstance base = instance(nominal, nominal, q, Role::nominal, alone ? 1.0 : kNominalOpacity);
   if (alone) base.color.reset();  // the meshes' own colours

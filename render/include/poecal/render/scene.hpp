@@ -47,6 +47,9 @@ struct Scene {
   std::vector<Marker> markers;
   double triad_length = 0;   // metres; 0: 12% of the robots' size
   double marker_radius = 0;  // metres; 0: 1.5% of the robots' size
+  /// A floor at the robots' lowest point, with a grid and a contact shadow
+  /// (documentation figures; not in the tool close-up).
+  bool floor = false;
 };
 
 }  // namespace poecal::render
