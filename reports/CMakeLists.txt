@@ -13,6 +13,7 @@ add_library(poecal_reports
   src/dependency_versions.cpp
   src/error_field.cpp
   src/figures.cpp
+  src/image_label.cpp
   src/format.cpp
   src/page_convergence.cpp
   src/page_distributions.cpp

@@ -27,6 +27,7 @@ add_library(poecal_pipeline
   src/option_values.cpp
   src/plan.cpp
   src/read_options.cpp
+  src/label.cpp
   src/render_robots.cpp
   src/report.cpp
   src/result_record.cpp

@@ -9,6 +9,7 @@ poecal_add_test(render_tests
     test_markers.cpp
     test_outline.cpp
     test_floor.cpp
+    test_label.cpp
   LIBS poecal::render poecal::pipeline GTest::gmock)
 # the compositor is private to the library, tested without a GL context
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)

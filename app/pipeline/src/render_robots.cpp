@@ -8,6 +8,7 @@
 #include "poecal/io/output_folder.hpp"
 #include "poecal/pipeline/comparison.hpp"
 #include "poecal/pipeline/error_field.hpp"
+#include "poecal/pipeline/label.hpp"
 #include "poecal/record/result_json.hpp"
 
 #include <fmt/format.h>
@@ -53,6 +54,26 @@ Model calibrated_model(const std::string& path) {
   return m;
 }
 
+/// "ur5: nominal, actual and calibrated"
+std::string label_title(const Model& nominal, const Comparison& c) {
+  const std::vector<render::Role> roles = comparison_roles(c);
+  std::string who;
+  for (std::size_t i = 0; i < roles.size(); ++i)
+    who += fmt::format("{}{}", i == 0 ? "" : i + 1 == roles.size() ? " and " : ", ", render::role_name(roles[i]));
+  return fmt::format("{}: {}", nominal.name, who);
+}
+
+render::Image labelled(const render::Image& image, const Model& nominal, const Comparison& c, double k,
+                       render::Renderer& renderer, const render::Scene& scene, render::RenderOptions options) {
+  // side by side: each panel is framed for its own width, as render() does
+  if (options.layout == render::Layout::side_by_side && scene.robots.size() > 1)
+    options.width /= static_cast<int>(scene.robots.size());
+  const ScaleBar bar = scale_bar(renderer.camera(scene, options), options.width, options.height);
+  const bool compared = comparison_roles(c).size() > 1 && (c.actual || c.calibrated);
+  const std::string magnification = compared ? fmt::format("deviations drawn {:g}x", k) : "";
+  return label_render(image, label_title(nominal, c), magnification, bar);
+}
+
 RenderRun run_error_field_render(const RenderCommandOptions& o) {
   const std::string calibrated = (std::filesystem::path(o.result).parent_path() / "calibrated.json").string();
   refuse_overwriting_inputs({"--out", o.out}, {{"--result", o.result}, {"calibrated.json", calibrated}});
@@ -73,6 +94,8 @@ RenderRun run_render(const RenderCommandOptions& o, const Log& log) {
   if (o.error_field != !o.result.empty())
     throw UsageError(o.error_field ? "--error-field draws from a result: give --result DIR/result.json"
                                    : "--result is for --error-field: give both");
+  if (o.error_field && o.label)
+    throw UsageError("--label is for robot renders: the error field carries its own titles");
   if (o.error_field) return run_error_field_render(o);
   if (o.robot.robot.empty()) throw UsageError("--robot is required (or --result with --error-field)");
   refuse_overwriting_inputs({"--out", o.out},
@@ -94,8 +117,9 @@ RenderRun run_render(const RenderCommandOptions& o, const Log& log) {
   const render::Scene scene = comparison_scene(nominal, comparison, q, k);
   render::Renderer renderer;
   const std::string caption = comparison_caption(nominal, comparison, q, k);
-  write_file_atomically(o.out,
-                        image::encode_png(renderer.render(scene, o.render), {.text = {{"Description", caption}}}));
+  render::Image image = renderer.render(scene, o.render);
+  if (o.label) image = labelled(image, nominal, comparison, k, renderer, scene, o.render);
+  write_file_atomically(o.out, image::encode_png(image, {.text = {{"Description", caption}}}));
   return {k, caption};
 }
 

@@ -24,6 +24,8 @@ struct RenderCommandOptions {
   /// with calibrated.json beside it for the robot; no --robot then.
   std::string result;
   bool error_field = false;
+  /// Burns a title, the magnification and a scale bar into the image (label.hpp).
+  bool label = false;
 };
 
 struct RenderRun {
