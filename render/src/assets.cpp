@@ -29,6 +29,14 @@ fs::path assets_dir() {
   return POECAL_SOURCE_ASSETS_DIR;  // the error names where the meshes were expected
 }
 
+std::string real_look(std::string_view path) {
+  static constexpr std::string_view kGenerated = "assets://meshes/ur5/", kReal = "assets://meshes/ur5_ros/";
+  if (!path.starts_with(kGenerated)) return std::string(path);
+  std::string real = std::string(kReal) + std::string(path.substr(kGenerated.size()));
+  std::error_code ec;
+  return fs::exists(resolve_asset_path(real), ec) ? real : std::string(path);
+}
+
 fs::path resolve_asset_path(std::string_view path) {
   if (path.starts_with(kAssetsScheme)) return assets_dir() / path.substr(kAssetsScheme.size());
   return fs::path(path);

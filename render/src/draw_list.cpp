@@ -122,7 +122,7 @@ std::vector<std::string> mesh_files(const Scene& scene) {
   for (const RobotInstance& robot : scene.robots)
     for (const LinkVisual& v : robot.visuals) {
       if (v.shape != VisualShape::mesh) continue;
-      std::string path = resolve_asset_path(v.mesh).string();
+      std::string path = resolve_asset_path(scene.real_looks ? real_look(v.mesh) : v.mesh).string();
       if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(std::move(path));
     }
   return files;
@@ -139,7 +139,9 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
         throw InputError(fmt::format("robot '{}': a visual of link {} (expected 0 to {})", robot.name, v.link,
                                      last_link));
       const bool file = v.shape == VisualShape::mesh;
-      const GpuMesh& mesh = file ? meshes.file(resolve_asset_path(v.mesh).string()) : meshes.primitive(v.shape, v.size);
+      const GpuMesh& mesh =
+          file ? meshes.file(resolve_asset_path(scene.real_looks ? real_look(v.mesh) : v.mesh).string())
+               : meshes.primitive(v.shape, v.size);
       const SE3 pose = robot.links[static_cast<std::size_t>(v.link)] * v.origin;
       DrawItem item{&mesh, file ? scaled(pose, v.scale) : pose.matrix(), kDefaultMeshColor,
                     static_cast<float>(robot.opacity)};

@@ -505,6 +505,7 @@ Image Renderer::render(const Scene& given, const RenderOptions& options) {
     one.robots.front().outline.reset();  // alone in its panel, nothing covers it
     one.markers = scene.markers;
     one.floor = scene.floor;
+    one.real_looks = scene.real_looks;
     // the sizes of triads and markers follow the whole scene, not one panel
     one.triad_length = all.triad_length;
     one.marker_radius = all.marker_radius;

@@ -50,6 +50,9 @@ struct Scene {
   /// A floor at the robots' lowest point, with a grid and a contact shadow
   /// (documentation figures; not in the tool close-up).
   bool floor = false;
+  /// Built-in robots drawn with their real robot's meshes where installed
+  /// (assets.hpp, real_look); false: the generated ones.
+  bool real_looks = true;
 };
 
 }  // namespace poecal::render
