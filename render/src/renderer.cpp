@@ -38,30 +38,38 @@ int band_rows(int wanted) {
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
-/// The tiles a layer can touch: each mesh's bounding box projected, one
-/// pixel wider for the edge samples; the whole frame when a box reaches
-/// behind the camera (close-ups).
+/// The pixels a mesh can touch: its bounding box projected, one pixel wider
+/// for the edge samples; the whole frame when the box reaches behind the
+/// camera (close-ups).
+Rect item_rectangle(const DrawItem& item, const Eigen::Matrix4d& view_projection, int width, int height) {
+  const Eigen::Matrix4d m = view_projection * item.model;
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
+                                 (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
+                                 (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
+    const Eigen::Vector4d clip = m * corner;
+    if (clip.w() <= 1e-9) return {0, 0, width, height};
+    const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  if (x1 < x0) return {};
+  return {static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
+          static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1};
+}
+
+/// The tiles a layer can touch, and each of its meshes' rectangle (to skip
+/// the meshes outside a band: the UR5's real meshes are 96 000 triangles).
 void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
-                TileMask& tiles) {
+                TileMask& tiles, std::vector<Rect>& rectangles) {
   tiles.reset(width, height);
+  rectangles.clear();
   for (const DrawItem& item : items) {
-    const Eigen::Matrix4d m = view_projection * item.model;
-    double x0 = width, y0 = height, x1 = 0, y1 = 0;
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
-                                   (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
-                                   (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
-      const Eigen::Vector4d clip = m * corner;
-      if (clip.w() <= 1e-9) return tiles.mark({0, 0, width, height});
-      const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
-      x0 = std::min(x0, x);
-      x1 = std::max(x1, x);
-      y0 = std::min(y0, y);
-      y1 = std::max(y1, y);
-    }
-    if (x1 < x0) continue;
-    tiles.mark({static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
-                static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1});
+    rectangles.push_back(item_rectangle(item, view_projection, width, height));
+    tiles.mark(rectangles.back());
   }
 }
 
@@ -214,15 +222,17 @@ struct Renderer::Impl {
   /// A frame of the background, in one of the blank images when one has the size.
   Image background(int width, int height, Background background);
   Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
-  void draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
+  /// The meshes of `items` whose rectangle reaches frame rows [y0, y1).
+  void draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
+                  const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
   void draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection);
   void upload_shadow(const DrawList& list);
-  void draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
-                       const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
+  void draw_layer_band(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
+                       const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
 };
 
-void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
-                                const Eigen::Matrix4d& projection) {
+void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
+                                const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection) {
   const GLuint program = mesh_program.get();
   glUseProgram(program);
   const Eigen::Matrix4f p = projection.cast<float>();
@@ -235,7 +245,11 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
   // Front to back, so that the depth test rejects hidden fragments before
   // they are shaded; the order does not change the image.
   std::vector<std::pair<double, const DrawItem*>> order;
-  for (const DrawItem& item : items) order.emplace_back(-(view * item.model * item.mesh->center).z(), &item);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Rect& r = rectangles[i];
+    if (r.empty() || r.y1 <= y0 || r.y0 >= y1) continue;
+    order.emplace_back(-(view * items[i].model * items[i].mesh->center).z(), &items[i]);
+  }
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [depth, entry] : order) {
     const DrawItem& item = *entry;
@@ -322,9 +336,9 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glEnable(GL_MULTISAMPLE);
   if (list.floor) upload_shadow(list);
   layer_pixels.resize(layers);
-  std::vector<std::vector<Rect>> rectangles(layers);
+  std::vector<std::vector<Rect>> rectangles(layers), item_rectangles(layers);
   for (std::size_t l = 0; l < layers; ++l) {
-    mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles);
+    mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles, item_rectangles[l]);
     rectangles[l] = layer_pixels[l].tiles.rectangles();
   }
   std::vector<std::pair<std::size_t, std::uint32_t>> outlined;  // layer, colour
@@ -341,7 +355,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
       if (in_band.empty()) continue;
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
-      draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
+      draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
       if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
       targets.resolve_into(pixels, in_band, width);
     }
@@ -369,8 +383,9 @@ Image Renderer::Impl::background(int width, int height, Background background) {
 /// Clears the band's target (llvmpipe clears a whole target as a cheap tile
 /// operation, but a scissored clear pixel by pixel: scissored only when the
 /// rectangle is small) and draws the layer into `r`.
-void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
-                                     const Eigen::Matrix4d& projection, const Rect& r, int band_pixels) {
+void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0,
+                                     int y1, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection,
+                                     const Rect& r, int band_pixels) {
   const GLfloat clear_color[] = {0, 0, 0, 0};
   const GLfloat clear_depth = 1;
   glBindFramebuffer(GL_FRAMEBUFFER, targets.ms_fbo.get());
@@ -379,7 +394,7 @@ void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const E
   glClearBufferfv(GL_COLOR, 0, clear_color);
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
   glEnable(GL_SCISSOR_TEST);
-  draw_layer(items, view, projection);
+  draw_layer(items, rectangles, y0, y1, view, projection);
   glDisable(GL_SCISSOR_TEST);
 }
 

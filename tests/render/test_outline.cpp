@@ -106,13 +106,13 @@ TEST(Outline, FollowsTheActualRobotWhenItMoves) {
     for (int x = 0; x < o.width; ++x) {
       if (image.pixels[static_cast<std::size_t>(y * o.width + x)] != kOutlineArgb) continue;
       const std::size_t i = static_cast<std::size_t>(y * o.width + x);
-      // on the moved robot, within the line width of its silhouette (or of an inner depth edge)
-      if (moved[i] && distance_to_outside(moved, o.width, o.height, x, y) <= 2) ++on_moved;
-      else ++elsewhere;
+      // on the moved robot: within the line width of its silhouette, or on an inner depth edge
+      if (!moved[i]) ++elsewhere;
+      else if (distance_to_outside(moved, o.width, o.height, x, y) <= 2) ++on_moved;
     }
   const int length = silhouette_length(moved, o.width, o.height);
   EXPECT_GT(on_moved, length / 3);
-  EXPECT_LT(elsewhere, on_moved / 10);
+  EXPECT_EQ(elsewhere, 0);
   // not where the actual robot was
   int on_still_only = 0;
   for (std::size_t i = 0; i < image.pixels.size(); ++i)

@@ -45,8 +45,8 @@ TEST(Ur5Look, BuiltinWithTheRealMeshesMatchesTheUrdf) {
   const UrdfModel urdf = load_urdf(dir + "/ur_description/urdf/ur5_robot.urdf", options);
   ASSERT_TRUE(urdf.warnings.empty()) << urdf.warnings.front();
   const Model builtin = *builtin_robot("ur5");
-  for (const Eigen::VectorXd& q : {Eigen::VectorXd::Zero(6).eval(),
-                                   (Eigen::VectorXd(6) << 0.4, -1.1, 1.3, -0.9, -1.4, 0.3).finished()}) {
+  for (const Eigen::VectorXd& q :
+       {Eigen::VectorXd::Zero(6).eval(), (Eigen::VectorXd(6) << 0.4, -1.1, 1.3, -0.9, -1.4, 0.3).finished()}) {
     const Image from_urdf = render_alone(urdf.model, q, false);
     const double real = mask_iou(render_alone(builtin, q, true), from_urdf);
     const double generated = mask_iou(render_alone(builtin, q, false), from_urdf);
