@@ -10,9 +10,9 @@ namespace poecal::render {
 namespace {
 
 constexpr double kFloorReach = 0.6;      // the floor reaches this many robot sizes beyond the robot
-constexpr double kShadowHeight = 0.18;   // of the robot's size: how far up a surface still shades the floor
+constexpr double kShadowHeight = 0.18;   // of the floor's half size: the height at which a surface shades e^-1 as much
 constexpr int kBlurPasses = 3;           // box blurs: nearly Gaussian
-constexpr double kBlurFraction = 0.012;  // box radius, of the floor's width
+constexpr double kBlurFraction = 0.024;  // box radius, of the floor's width
 
 /// Three box blurs of radius r along rows, then columns: deterministic and separable.
 void blur(std::vector<float>& v, int n, int r) {
@@ -88,7 +88,7 @@ std::vector<float> contact_shadow(const FloorPlacement& floor, const std::vector
           const double w0 = (b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px);
           const double w1 = (c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px);
           const double w2 = area - w0 - w1;
-          // inside, either winding; an edge-on triangle still marks the texels it passes
+          // inside, either winding (edge-on triangles leave their vertices, below)
           const bool inside = std::abs(area) < 1e-9 ? false
                               : area > 0            ? w0 >= 0 && w1 >= 0 && w2 >= 0
                                                     : w0 <= 0 && w1 <= 0 && w2 <= 0;
@@ -105,7 +105,7 @@ std::vector<float> contact_shadow(const FloorPlacement& floor, const std::vector
       s = std::max(s, static_cast<float>(std::exp(-v.z() / height)));
     }
   }
-  blur(shade, n, std::max(1, static_cast<int>(std::lround(kBlurFraction * n * 2))));
+  blur(shade, n, std::max(1, static_cast<int>(std::lround(kBlurFraction * n))));
   return shade;
 }
 

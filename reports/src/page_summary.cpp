@@ -167,7 +167,12 @@ void draw_section(Canvas& canvas, double y, const std::string& text) {
 
 void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, double top) {
   constexpr double kLegendRoom = 14;
-  const Rect box{0, top, theme::kFigureWidth, kHeight - top - 24 - kLegendRoom};
+  const TextStyle caption{
+      .size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center, .wrap_width = theme::kFigureWidth};
+  // the caption's own height: a longer one (the outline's sentence) takes it from the image, not from what follows
+  const std::string text = renders.empty() ? "" : renders.front().image->title + ". " + renders.front().image->caption;
+  const double caption_room = renders.empty() ? 24 : std::max(24.0, canvas.measure(text, caption).h + 3);
+  const Rect box{0, top, theme::kFigureWidth, kHeight - top - caption_room - kLegendRoom};
   if (renders.empty()) {
     draw_note(canvas, box,
               "No render: the renders of the nominal, actual and calibrated robot appear here "
@@ -176,10 +181,8 @@ void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, dou
   }
   const ReportImage& image = *renders.front().image;
   const Rect used = canvas.image(box, renders.front().pixels);
-  const TextStyle caption{
-      .size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center, .wrap_width = theme::kFigureWidth};
   draw_color_keys(canvas, {used.x, used.bottom() + 3}, image.legend);
-  canvas.text({theme::kFigureWidth / 2, used.bottom() + 3 + kLegendRoom}, image.title + ". " + image.caption, caption);
+  canvas.text({theme::kFigureWidth / 2, used.bottom() + 3 + kLegendRoom}, text, caption);
 }
 
 /// The comparison with registration only and the references, if any; returns
