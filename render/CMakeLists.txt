@@ -10,12 +10,14 @@ add_library(poecal_render
   src/camera.cpp
   src/dependency_versions.cpp
   src/draw_list.cpp
+  src/floor.cpp
   src/gl_functions.cpp
   src/gpu_mesh.cpp
   src/mesh_loader.cpp
   src/osmesa_context.cpp
   src/primitives.cpp
   src/composite.cpp
+  src/outline.cpp
   src/renderer.cpp
   src/shaders.cpp
 )

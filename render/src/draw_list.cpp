@@ -93,6 +93,17 @@ const GpuMesh& MeshCache::sphere() {
   return *sphere_;
 }
 
+const GpuMesh& MeshCache::floor_quad() {
+  if (floor_) return *floor_;
+  TriangleMesh quad;
+  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  quad.normals.assign(4, Eigen::Vector3f::UnitZ());
+  quad.colors.assign(4, Eigen::Vector4f::Ones());
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  floor_ = std::make_unique<GpuMesh>(quad);
+  return *floor_;
+}
+
 const GpuMesh& MeshCache::primitive(VisualShape shape, const Vec3& size) {
   auto& slot = primitives_[{shape, size.x(), size.y(), size.z()}];
   if (slot) return *slot;
@@ -111,7 +122,7 @@ std::vector<std::string> mesh_files(const Scene& scene) {
   for (const RobotInstance& robot : scene.robots)
     for (const LinkVisual& v : robot.visuals) {
       if (v.shape != VisualShape::mesh) continue;
-      std::string path = resolve_asset_path(v.mesh).string();
+      std::string path = resolve_asset_path(scene.real_looks ? real_look(v.mesh) : v.mesh).string();
       if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(std::move(path));
     }
   return files;
@@ -121,13 +132,16 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   DrawList list;
   for (const RobotInstance& robot : scene.robots) {
     auto& layer = list.layers.emplace_back();
+    list.outlines.push_back(robot.outline);
     const int last_link = static_cast<int>(robot.links.size()) - 1;
     for (const LinkVisual& v : robot.visuals) {
       if (v.link < 0 || v.link > last_link)
         throw InputError(fmt::format("robot '{}': a visual of link {} (expected 0 to {})", robot.name, v.link,
                                      last_link));
       const bool file = v.shape == VisualShape::mesh;
-      const GpuMesh& mesh = file ? meshes.file(resolve_asset_path(v.mesh).string()) : meshes.primitive(v.shape, v.size);
+      const GpuMesh& mesh =
+          file ? meshes.file(resolve_asset_path(scene.real_looks ? real_look(v.mesh) : v.mesh).string())
+               : meshes.primitive(v.shape, v.size);
       const SE3 pose = robot.links[static_cast<std::size_t>(v.link)] * v.origin;
       DrawItem item{&mesh, file ? scaled(pose, v.scale) : pose.matrix(), kDefaultMeshColor,
                     static_cast<float>(robot.opacity)};
@@ -137,6 +151,18 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
       layer.push_back(item);
       add_points(list.points, mesh, item.model);
     }
+  }
+  if (scene.floor && !list.points.empty()) {
+    // below the robots alone: markers (measured points) may hang lower
+    const FloorPlacement f = place_floor(list.points);
+    Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+    model.topLeftCorner<3, 3>() = Vec3(f.half_size, f.half_size, 1).asDiagonal();
+    model.topRightCorner<3, 1>() = f.center;
+    DrawItem item{&meshes.floor_quad(), model, Eigen::Vector4f::Ones(), 1.0f};
+    item.floor = true;
+    list.layers.insert(list.layers.begin(), {item});
+    list.outlines.insert(list.outlines.begin(), std::nullopt);
+    list.floor = f;
   }
   const double size = diagonal(list.points);
   const double triad = scene.triad_length > 0 ? scene.triad_length : kTriadFraction * size;

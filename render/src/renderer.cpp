@@ -9,10 +9,12 @@
 // first frame's time.
 #include "poecal/render/renderer.hpp"
 
+#include "band_targets.hpp"
 #include "composite.hpp"
 #include "draw_list.hpp"
 #include "gl_objects.hpp"
 #include "osmesa_context.hpp"
+#include "outline.hpp"
 #include "poecal/core/error.hpp"
 #include "shaders.hpp"
 
@@ -37,144 +39,59 @@ int band_rows(int wanted) {
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
-/// The tiles a layer can touch: each mesh's bounding box projected, one
-/// pixel wider for the edge samples; the whole frame when a box reaches
-/// behind the camera (close-ups).
+/// The pixels a mesh can touch: its bounding box projected, one pixel wider
+/// for the edge samples; the whole frame when the box reaches behind the
+/// camera (close-ups).
+Rect item_rectangle(const DrawItem& item, const Eigen::Matrix4d& view_projection, int width, int height) {
+  const Eigen::Matrix4d m = view_projection * item.model;
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
+                                 (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
+                                 (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
+    const Eigen::Vector4d clip = m * corner;
+    if (clip.w() <= 1e-9) return {0, 0, width, height};
+    const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  if (x1 < x0) return {};
+  return {static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
+          static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1};
+}
+
+/// The tiles a layer can touch, and each of its meshes' rectangle (to skip
+/// the meshes outside a band: the UR5's real meshes are 96 000 triangles).
 void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
-                TileMask& tiles) {
+                TileMask& tiles, std::vector<Rect>& rectangles) {
   tiles.reset(width, height);
+  rectangles.clear();
   for (const DrawItem& item : items) {
-    const Eigen::Matrix4d m = view_projection * item.model;
-    double x0 = width, y0 = height, x1 = 0, y1 = 0;
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
-                                   (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
-                                   (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
-      const Eigen::Vector4d clip = m * corner;
-      if (clip.w() <= 1e-9) return tiles.mark({0, 0, width, height});
-      const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
-      x0 = std::min(x0, x);
-      x1 = std::max(x1, x);
-      y0 = std::min(y0, y);
-      y1 = std::max(y1, y);
-    }
-    if (x1 < x0) continue;
-    tiles.mark({static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
-                static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1});
+    rectangles.push_back(item_rectangle(item, view_projection, width, height));
+    tiles.mark(rectangles.back());
   }
 }
 
-/// A multisampled colour + depth target of one band that every layer is drawn
-/// into, and its resolved single-sample copy that is read back; kept while the
-/// size stays.
-struct Targets {
-  int width = 0, height = 0, samples = 0;
-  GlTexture ms_color, ms_depth;
-  GlRenderbuffer color, depth;
-  GlFramebuffer ms_fbo, resolved_fbo;
-  GlProgram resolve = make_resolve_program();
-  GlVertexArray no_attributes = GlVertexArray::make();  // the core profile draws with a vertex array bound
-
-  void ensure(int w, int h, int s) {
-    if (w == width && h == height && s == samples) return;
-    width = w;
-    height = h;
-    samples = s;
-    ms_color = make_samples(GL_RGBA8);
-    ms_depth = make_samples(GL_DEPTH_COMPONENT32F);
-    ms_fbo = GlFramebuffer::make();
-    glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, ms_color.get(), 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, ms_depth.get(), 0);
-    check_complete("multisampled");
-    color = make_storage(GL_RGBA8);
-    depth = make_storage(GL_DEPTH_COMPONENT32F);
-    resolved_fbo = GlFramebuffer::make();
-    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
-    check_complete("resolved");
-    glUseProgram(resolve.get());
-    glUniform1i(resolve.uniform("color_samples"), 0);
-    glUniform1i(resolve.uniform("depth_samples"), 1);
-    glUniform1i(resolve.uniform("samples"), samples);
-  }
-
-  /// Resolves the layer in `rectangles` (band rows), then reads colour and
-  /// depth back there.
-  void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles) {
-    const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    layer.rgba.reserve(4 * pixels);
-    layer.depth.reserve(pixels);
-    draw_resolved(rectangles);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo.get());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glPixelStorei(GL_PACK_ROW_LENGTH, width);
-    for (const Rect& r : rectangles) {
-      const std::size_t first = static_cast<std::size_t>(r.y0) * static_cast<std::size_t>(width) +
-                                static_cast<std::size_t>(r.x0);
-      glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, layer.rgba.data() + 4 * first);
-      glReadPixels(r.x0, r.y0, r.width(), r.height(), GL_DEPTH_COMPONENT, GL_FLOAT, layer.depth.data() + first);
-    }
-    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  }
-
- private:
-  void draw_resolved(const std::vector<Rect>& rectangles) {
-    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.get());
-    glViewport(0, 0, width, height);
-    glUseProgram(resolve.get());
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms_color.get());
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms_depth.get());
-    glBindVertexArray(no_attributes.get());
-    glDisable(GL_CULL_FACE);
-    glDepthFunc(GL_ALWAYS);  // the depth test stays on: with it off, GL writes no depth
-    glEnable(GL_SCISSOR_TEST);
-    for (const Rect& r : rectangles) {
-      glScissor(r.x0, r.y0, r.width(), r.height());
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    glDisable(GL_SCISSOR_TEST);
-    glDepthFunc(GL_LESS);
-    glBindVertexArray(0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-  }
-
-  GlTexture make_samples(GLenum format) const {
-    GlTexture t = GlTexture::make();
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.get());
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, format, width, height, GL_TRUE);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    return t;
-  }
-
-  GlRenderbuffer make_storage(GLenum format) const {
-    GlRenderbuffer b = GlRenderbuffer::make();
-    glBindRenderbuffer(GL_RENDERBUFFER, b.get());
-    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-    return b;
-  }
-
-  void check_complete(const char* what) const {
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError(fmt::format("cannot make a {}x{} {} framebuffer", width, height, what));
-  }
-};
-
 constexpr double kScissoredClearFraction = 0.25;
+
+std::uint32_t outline_argb(const Rgb& c) {
+  const auto channel = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  return 0xff000000u | (channel(c.r) << 16) | (channel(c.g) << 8) | channel(c.b);
+}
 
 }  // namespace
 
 struct Renderer::Impl {
   OsMesaContext context;
   GlProgram mesh_program = make_mesh_program();
+  GlProgram floor_program;  // made with the first floor
+  GlTexture shadow;         // the contact shadow of the frame being drawn
   MeshCache meshes;
   Targets targets;
   std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
+  std::vector<OutlineBuffer> outlines;    // per outlined layer, kept likewise
   std::vector<Image> blank_images;        // allocated by prepare(), taken by frames of their size
   int samples = 1;
   int max_size = 0;
@@ -200,13 +117,17 @@ struct Renderer::Impl {
   /// A frame of the background, in one of the blank images when one has the size.
   Image background(int width, int height, Background background);
   Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
-  void draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
-  void draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
-                       const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
+  /// The meshes of `items` whose rectangle reaches frame rows [y0, y1).
+  void draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
+                  const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
+  void draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection);
+  void upload_shadow(const DrawList& list);
+  void draw_layer_band(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
+                       const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
 };
 
-void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
-                                const Eigen::Matrix4d& projection) {
+void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
+                                const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection) {
   const GLuint program = mesh_program.get();
   glUseProgram(program);
   const Eigen::Matrix4f p = projection.cast<float>();
@@ -219,10 +140,15 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
   // Front to back, so that the depth test rejects hidden fragments before
   // they are shaded; the order does not change the image.
   std::vector<std::pair<double, const DrawItem*>> order;
-  for (const DrawItem& item : items) order.emplace_back(-(view * item.model * item.mesh->center).z(), &item);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Rect& r = rectangles[i];
+    if (r.empty() || r.y1 <= y0 || r.y0 >= y1) continue;
+    order.emplace_back(-(view * items[i].model * items[i].mesh->center).z(), &items[i]);
+  }
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [depth, entry] : order) {
     const DrawItem& item = *entry;
+    if (item.floor) continue;  // drawn by draw_floor
     if (item.mesh->closed_outward) glEnable(GL_CULL_FACE);
     else glDisable(GL_CULL_FACE);
     const Eigen::Matrix4d model_view = view * item.model;
@@ -235,6 +161,43 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const Eigen:
     glUniform1i(true_color_location, item.true_color ? 1 : 0);
     item.mesh->draw();
   }
+}
+
+void Renderer::Impl::upload_shadow(const DrawList& list) {
+  std::vector<const GpuMesh*> meshes;
+  std::vector<Eigen::Matrix4d> models;
+  for (std::size_t l = 1; l < list.layers.size(); ++l)
+    for (const DrawItem& item : list.layers[l])
+      if (l < list.outlines.size()) {  // robots only, not triads and markers
+        meshes.push_back(item.mesh);
+        models.push_back(item.model);
+      }
+  const std::vector<float> shade = contact_shadow(*list.floor, meshes, models, kShadowTexels);
+  if (!shadow.get()) shadow = GlTexture::make();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, kShadowTexels, kShadowTexels, 0, GL_RED, GL_FLOAT, shade.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::Impl::draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection) {
+  if (!floor_program.get()) floor_program = make_floor_program();
+  glUseProgram(floor_program.get());
+  const Eigen::Matrix4f m = floor.model.cast<float>(), vp = view_projection.cast<float>();
+  glUniformMatrix4fv(floor_program.uniform("model"), 1, GL_FALSE, m.data());
+  glUniformMatrix4fv(floor_program.uniform("view_projection"), 1, GL_FALSE, vp.data());
+  glUniform1f(floor_program.uniform("grid"), static_cast<float>(list.floor->grid));
+  glUniform1i(floor_program.uniform("shadow"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow.get());
+  glDisable(GL_CULL_FACE);
+  floor.mesh->draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 namespace {
@@ -266,12 +229,18 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glEnable(GL_MULTISAMPLE);
+  if (list.floor) upload_shadow(list);
   layer_pixels.resize(layers);
-  std::vector<std::vector<Rect>> rectangles(layers);
+  std::vector<std::vector<Rect>> rectangles(layers), item_rectangles(layers);
   for (std::size_t l = 0; l < layers; ++l) {
-    mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles);
+    mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles, item_rectangles[l]);
     rectangles[l] = layer_pixels[l].tiles.rectangles();
   }
+  std::vector<std::pair<std::size_t, std::uint32_t>> outlined;  // layer, colour
+  for (std::size_t l = 0; l < list.outlines.size(); ++l)
+    if (list.outlines[l]) outlined.emplace_back(l, outline_argb(*list.outlines[l]));
+  if (outlines.size() < outlined.size()) outlines.resize(outlined.size());
+  for (std::size_t o = 0; o < outlined.size(); ++o) outlines[o].reset(width, height);
   Image image = this->background(width, height, background);
   for (int y0 = 0; y0 < height; y0 += band) {
     const int y1 = std::min(height, y0 + band);
@@ -281,11 +250,16 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
       if (in_band.empty()) continue;
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
-      draw_layer_band(list.layers[l], view, projection, bounding(in_band), width * band);
-      targets.resolve_into(pixels, in_band);
+      draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
+      if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
+      targets.resolve_into(pixels, in_band, width);
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
+    for (std::size_t o = 0; o < outlined.size(); ++o)
+      outlines[o].record_rows(layer_pixels, outlined[o].first, y0, y1, range);
   }
+  for (std::size_t o = 0; o < outlined.size(); ++o)
+    outlines[o].draw(layer_pixels[outlined[o].first].tiles, outline_radius(width, height), outlined[o].second, image);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
   return image;
@@ -304,8 +278,9 @@ Image Renderer::Impl::background(int width, int height, Background background) {
 /// Clears the band's target (llvmpipe clears a whole target as a cheap tile
 /// operation, but a scissored clear pixel by pixel: scissored only when the
 /// rectangle is small) and draws the layer into `r`.
-void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view,
-                                     const Eigen::Matrix4d& projection, const Rect& r, int band_pixels) {
+void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0,
+                                     int y1, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection,
+                                     const Rect& r, int band_pixels) {
   const GLfloat clear_color[] = {0, 0, 0, 0};
   const GLfloat clear_depth = 1;
   glBindFramebuffer(GL_FRAMEBUFFER, targets.ms_fbo.get());
@@ -314,7 +289,7 @@ void Renderer::Impl::draw_layer_band(const std::vector<DrawItem>& items, const E
   glClearBufferfv(GL_COLOR, 0, clear_color);
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
   glEnable(GL_SCISSOR_TEST);
-  draw_layer(items, view, projection);
+  draw_layer(items, rectangles, y0, y1, view, projection);
   glDisable(GL_SCISSOR_TEST);
 }
 
@@ -367,18 +342,48 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
   OsMesaContext::release();
 }
 
+namespace {
+
+/// The framed camera with its far plane moved out to the floor's corners.
+Camera reaching_the_floor(Camera c, const DrawList& list) {
+  if (!list.floor) return c;
+  const Vec3 back = (c.eye - c.target).normalized();
+  const FloorPlacement& f = *list.floor;
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0}) {
+      const Vec3 corner = f.center + f.half_size * Vec3(sx, sy, 0);
+      c.far = std::max(c.far, 1.05 * (c.eye - corner).dot(back));
+    }
+  return c;
+}
+
+/// The tool close-up shows no floor: it would fill the view.
+const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions& options, Scene& copy) {
+  if (!scene.floor || options.view != View::tool) return scene;
+  copy = scene;
+  copy.floor = false;
+  return copy;
+}
+
+}  // namespace
+
 std::string Renderer::description() const { return impl().context.description(); }
 
-Camera Renderer::camera(const Scene& scene, const RenderOptions& options) {
+Camera Renderer::camera(const Scene& given, const RenderOptions& options) {
   Impl& impl = this->impl();
   impl.context.make_current();
+  Scene copy;
+  const Scene& scene = without_floor_in_tool_view(given, options, copy);
   const DrawList all = build_draw_list(scene, impl.meshes);
   const std::vector<Vec3>& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points
                                                                                            : all.points;
-  return frame_points(framed, options.view, static_cast<double>(options.width) / options.height);
+  return reaching_the_floor(frame_points(framed, options.view, static_cast<double>(options.width) / options.height),
+                            all);
 }
 
-Image Renderer::render(const Scene& scene, const RenderOptions& options) {
+Image Renderer::render(const Scene& given, const RenderOptions& options) {
+  Scene copy;
+  const Scene& scene = without_floor_in_tool_view(given, options, copy);
   Impl& impl = this->impl();
   impl.context.make_current();
   const int width = options.width, height = options.height;
@@ -391,7 +396,8 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
                                                                                            : all.points;
 
   if (options.layout == Layout::overlay || scene.robots.size() < 2) {
-    const Camera camera = frame_points(framed, options.view, static_cast<double>(width) / height);
+    const Camera camera =
+        reaching_the_floor(frame_points(framed, options.view, static_cast<double>(width) / height), all);
     return impl.render_panel(all, camera, width, height, options);
   }
 
@@ -399,13 +405,17 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
   const int panels = static_cast<int>(scene.robots.size());
   const int panel_width = width / panels;
   if (panel_width < 1) throw InputError(fmt::format("{} pixels are too narrow for {} panels", width, panels));
-  const Camera camera = frame_points(framed, options.view, static_cast<double>(panel_width) / height);
+  const Camera camera =
+      reaching_the_floor(frame_points(framed, options.view, static_cast<double>(panel_width) / height), all);
   Image image(width, height);
   for (int i = 0; i < panels; ++i) {
     Scene one;
     one.robots = {scene.robots[static_cast<std::size_t>(i)]};
     one.robots.front().opacity = 1;
+    one.robots.front().outline.reset();  // alone in its panel, nothing covers it
     one.markers = scene.markers;
+    one.floor = scene.floor;
+    one.real_looks = scene.real_looks;
     // the sizes of triads and markers follow the whole scene, not one panel
     one.triad_length = all.triad_length;
     one.marker_radius = all.marker_radius;

@@ -21,6 +21,9 @@ struct RobotInstance {
   std::optional<SE3> tool;          // the tool frame f(q), drawn as an axis triad
   std::optional<Rgb> color;         // every link in this colour; none: the meshes' own colours
   double opacity = 1;               // below 1 the robot is see-through (overlays)
+  /// Also drawn as a silhouette outline in this colour, over the robots it
+  /// coincides with (overlays: the actual robot under the calibrated one).
+  std::optional<Rgb> outline;
 };
 
 /// sphere: a ball of the marker radius; cube: an axis-aligned cube of
@@ -44,6 +47,12 @@ struct Scene {
   std::vector<Marker> markers;
   double triad_length = 0;   // metres; 0: 12% of the robots' size
   double marker_radius = 0;  // metres; 0: 1.5% of the robots' size
+  /// A floor at the robots' lowest point, with a grid and a contact shadow
+  /// (documentation figures; not in the tool close-up).
+  bool floor = false;
+  /// Built-in robots drawn with their real robot's meshes where installed
+  /// (assets.hpp, real_look); false: the generated ones.
+  bool real_looks = true;
 };
 
 }  // namespace poecal::render
