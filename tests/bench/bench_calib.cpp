@@ -234,6 +234,30 @@ void BM_IdentificationJacobian_UR5(benchmark::State& state) {
 }
 BENCHMARK(BM_IdentificationJacobian_UR5);
 
+/// The elastic model (docs/compliance.md): a rigid pass for the loads, the
+/// deflected pass, and the loads' change with each geometric parameter.
+void BM_ElasticIdentificationJacobian_UR5(benchmark::State& state) {
+  const Model ur5 = *builtin_robot("ur5");
+  const MinimalModel model(ur5, ComplianceSpec{{1, 2, 3, 4}, Loading{}});
+  Random rng(1);
+  Eigen::VectorXd eta = random_eta(model, rng);
+  eta.tail(4).setConstant(5e-4);
+  const Eigen::MatrixXd joints = random_joints(ur5, kJointSets, rng);
+  PoseJacobian J(6, model.parameter_count());
+  Eigen::Index k = 0;
+  const HeapWatch heap;
+  for (auto _ : state) {
+    SE3 f = model.identification_jacobian(joints.col(k), eta, J);
+    benchmark::DoNotOptimize(f);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+    k = (k + 1) & (kJointSets - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+  if (kCountHeap) state.counters["allocs_per_pose"] = heap.allocations() / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ElasticIdentificationJacobian_UR5);
+
 // ---------------------------------------------------------------------------
 // Identification on simulated data: gauss 0.5 mm / 5 mrad as in the paper's
 // Calibration II (smr3 data takes the position part per SMR coordinate).
