@@ -70,7 +70,7 @@ Figure compliance_figure(const ResultRecord& r) {
       "\u00b5m/N) with its formal standard deviation and a jackknife one over 10 blocks of consecutive poses, "
       "which holds for systematic residuals too; significant: |k| above twice the larger. The load \u03c4 and the "
       "deflection k \u03c4 over the calibration data; r: the correlation of the load with the tool position error "
-      "along the joint's motion, nominal (before) and calibrated (after) model.";
+      "along the joint's motion after a geometric calibration (before) and after this one (after).";
   f.draw = [&r](Canvas& canvas) {
     const ComplianceInfo& c = *r.compliance;
     canvas.text({0, 0}, loading_text(c), {.size = 8, .wrap_width = theme::kFigureWidth});

@@ -137,6 +137,12 @@ ComplianceReport compliance_report(const CalibrationResult& result, const Measur
   for (int j : options.compliance->joints) entries.push_back(model.compliance_parameter(j));
   const std::vector<double> jack = jackknife(result, calibration, options, report.jackknife_blocks, entries);
   const std::vector<std::vector<double>> tau = loads(rigid(result.calibrated), calibration, report.loading);
+  // The geometric model on the same data and frames: what the compliances are to explain.
+  IdentificationOptions geometric_options = options;
+  geometric_options.compliance.reset();
+  const MinimalModel geometric_model(rigid(result.nominal));
+  const Model geometric = geometric_model.actual_model(identify(geometric_model, calibration, geometric_options).eta,
+                                                       result.nominal.name + "-geometric");
   const std::vector<int>& identified = result.identification.identified;
   for (std::size_t e = 0; e < entries.size(); ++e) {
     JointCompliance c;
@@ -151,7 +157,7 @@ ComplianceReport compliance_report(const CalibrationResult& result, const Measur
     c.load_max = *std::max_element(t.begin(), t.end());
     c.deflection_min = std::min(c.k * c.load_min, c.k * c.load_max);
     c.deflection_max = std::max(c.k * c.load_min, c.k * c.load_max);
-    c.correlation_before = correlation(t, error_along_joint(result.nominal, calibration, c.joint));
+    c.correlation_before = correlation(t, error_along_joint(geometric, calibration, c.joint));
     c.correlation_after = correlation(t, error_along_joint(result.calibrated, calibration, c.joint));
     report.joints.push_back(c);
   }

@@ -47,7 +47,8 @@ struct JointCompliance {
   double load_min = 0, load_max = 0;              // tau over the calibration data
   double deflection_min = 0, deflection_max = 0;  // k tau
   /// Pearson's r of the load with the tool position error along this joint's
-  /// motion, of the nominal (before) and calibrated (after) model.
+  /// motion, after a geometric calibration on the same data (before) and after
+  /// this one (after).
   double correlation_before = 0, correlation_after = 0;
 
   /// |k| above twice the larger of its deviations.
