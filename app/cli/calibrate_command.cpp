@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 namespace poecal::cli {
 
 namespace {
@@ -24,6 +26,28 @@ std::vector<std::pair<std::string, Method>> method_values() {
   return values;
 }
 
+/// "cross-validation (5 folds, seed 1): held-out 2.9000 mm / 3.1000 mrad RMS (ml)", a line per variant.
+void print_cross_validation(const record::CrossValidationInfo& cv) {
+  for (const record::CrossValidationInfo::Variant& v : cv.variants) {
+    fmt::print("cross-validation ({} folds, seed {}): held-out {:.4f} mm", cv.folds, cv.seed, v.position_rms_m * 1e3);
+    if (v.orientation_rms_rad) fmt::print(" / {:.4f} mrad", *v.orientation_rms_rad * 1e3);
+    fmt::print(" RMS ({}){}\n", v.label, v.failed_folds ? fmt::format(", {} folds failed", v.failed_folds) : "");
+  }
+}
+
+/// --cross-validate K and --cv-seed S (docs/cross-validation.md).
+void add_cross_validation_options(CLI::App& c, pipeline::CrossValidationRequest& r) {
+  c.add_option("--cross-validate", r.folds,
+               "K: also score the run's options on K folds of the calibration poses, each held out in turn and "
+               "predicted by a calibration on the others (2 to the number of poses; into result.json and the "
+               "summary)")
+      ->type_name("K")
+      ->check(CLI::Range(2, std::numeric_limits<int>::max()));
+  c.add_option("--cv-seed", r.seed, "Seed of the folds of --cross-validate (recorded in result.json)")
+      ->needs("--cross-validate")
+      ->capture_default_str();
+}
+
 int run(CalibrateArgs& a) {
   pipeline::CalibrateOptions& o = a.options;
   o.robot = robot_source(a.robot);
@@ -32,7 +56,7 @@ int run(CalibrateArgs& a) {
   o.registration = a.register_frames ? RegistrationMode::always
                    : a.no_register   ? RegistrationMode::never
                                      : RegistrationMode::automatic;
-  print_calibration_run(pipeline::run_calibration(o, console_log()));
+  print_calibration_run(pipeline::run_calibration(o, console_log("fold calibrations")));
   return 0;
 }
 
@@ -91,15 +115,18 @@ Command add_calibrate_command(CLI::App& app) {
               "model is more than 10 mm or 10 mrad RMS from the data)");
   c->add_flag("--no-register", a.no_register, "Never register the measurement and tool frames")->excludes("--register");
   add_reference_option(*c, o.output.references);
+  add_cross_validation_options(*c, o.output.cross_validation);
   return {c, [args] { return run(*args); }};
 }
 
 void print_calibration_run(const pipeline::CalibrationRun& run) {
   fmt::print("{}", run.result.full_report());
+  if (run.record.cross_validation) print_cross_validation(*run.record.cross_validation);
   const std::string d = run.folder.string();
   fmt::print("wrote {}/result.json and {}/calibrated.json\n", d, d);
   if (!run.record.renders.empty()) fmt::print("wrote {} renders into {}/figures/\n", run.record.renders.size(), d);
   if (run.report) fmt::print("wrote {}/report.pdf and {}/figures/\n", d, d);
 }
+}  // namespace
 
 }  // namespace poecal::cli

@@ -68,8 +68,8 @@ pipeline::RobotSource robot_source(const RobotArgs& a) {
   return s;
 }
 
-pipeline::Log console_log() {
-  auto progress = std::make_shared<ProgressReport>(stderr, "trials");
+pipeline::Log console_log(std::string what) {
+  auto progress = std::make_shared<ProgressReport>(stderr, std::move(what));
   return {[](std::string_view message) { fmt::print(stderr, "poecal: warning: {}\n", message); },
           [progress](int done, int total) { progress->update(done, total); }};
 }

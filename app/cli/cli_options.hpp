@@ -96,7 +96,8 @@ std::pair<std::string, double> parse_joint_value(std::string_view text);
 /// InputError (exit code 3), as the URDF options with a robot that is not a URDF are.
 pipeline::RobotSource robot_source(const RobotArgs& args);
 
-/// Warnings to stderr as "poecal: warning: ...", progress as progress.hpp draws it.
-pipeline::Log console_log();
+/// Warnings to stderr as "poecal: warning: ...", progress as progress.hpp draws it,
+/// counting `what`.
+pipeline::Log console_log(std::string what = "trials");
 
 }  // namespace poecal::cli

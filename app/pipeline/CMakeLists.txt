@@ -18,6 +18,7 @@ add_library(poecal_pipeline
   src/compare_record.cpp
   src/comparison.cpp
   src/compensate.cpp
+  src/cross_validation.cpp
   src/demo.cpp
   src/error_field.cpp
   src/error_field_data.cpp

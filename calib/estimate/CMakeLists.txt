@@ -6,6 +6,7 @@ add_library(poecal_estimate
   src/baseline_models.cpp
   src/calibration.cpp
   src/calibration_report.cpp
+  src/cross_validation.cpp
   src/data_check.cpp
   src/group_solve.cpp
   src/identifiability_hint.cpp

@@ -197,6 +197,23 @@ double draw_comparison(Canvas& canvas, const ResultRecord& r, double y) {
   return y + 14;
 }
 
+/// calibrate --cross-validate: a line per variant, "Cross-validation (5 folds,
+/// seed 1): held-out 2.9000 mm / 3.1000 mrad RMS (ml)"; returns the y below them.
+double draw_cross_validation(Canvas& canvas, const ResultRecord& r, double y) {
+  if (!r.cross_validation) return y;
+  const record::CrossValidationInfo& cv = *r.cross_validation;
+  const TextStyle text{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth};
+  for (const record::CrossValidationInfo::Variant& v : cv.variants) {
+    std::string line = fmt::format("Cross-validation ({} folds, seed {}): held-out {} mm", cv.folds, cv.seed,
+                                   format_mm(v.position_rms_m));
+    if (v.orientation_rms_rad) line += fmt::format(" / {} mrad", format_mrad(*v.orientation_rms_rad));
+    line += fmt::format(" RMS ({})", v.label);
+    if (v.failed_folds) line += fmt::format("; {} of {} folds did not identify", v.failed_folds, cv.folds);
+    y += canvas.text({0, y}, line + ".", text).h + 2;
+  }
+  return y + 14;
+}
+
 /// "poses 5, 1 (lines 6, 2)" of a set's outliers or bad poses, the first few.
 std::string pose_list(const std::vector<record::Outlier>& poses) {
   constexpr std::size_t kShown = 8;
@@ -248,12 +265,17 @@ Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& r
                    "these sigmas put into a measured pose, what measured data show at the floor. Compare measured "
                    "data with '+ noise', noise-free simulated data with 'floor'.";
   }
+  if (r.cross_validation)
+    f.caption += " 'Cross-validation' predicts each of K folds of the calibration poses with a calibration on the "
+                 "others: held-out errors include the noise and fall only when the model predicts the robot "
+                 "better; compare them with '+ noise', not with the calibration set's 'after'.";
   f.draw = [&r, &renders](Canvas& canvas) {
     double y = draw_info(canvas, r) + 14;
     draw_section(canvas, y, "Pose errors before and after calibration");
     y += 18;
     const Table table = error_table(r);
     y += draw_table(canvas, {0, y}, table) + 18;
+    y = draw_cross_validation(canvas, r, y);
     y = draw_comparison(canvas, r, y);
     y = draw_warnings(canvas, r, y);
     draw_section(canvas, y, "Nominal, actual and calibrated robot");

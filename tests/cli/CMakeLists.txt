@@ -3,7 +3,7 @@
 # test_man_page.cpp checks docs/man/poecal.1 against the binary's --help.
 poecal_add_test(cli_tests
   SOURCES test_cli.cpp test_cli_columns.cpp test_cli_data_check.cpp test_cli_fk.cpp test_cli_inputs.cpp
-    test_version.cpp test_man_page.cpp test_cli_error_field.cpp cli_support.cpp
+    test_version.cpp test_man_page.cpp test_cli_error_field.cpp test_cli_cross_validation.cpp cli_support.cpp
   LIBS poecal::io fmt::fmt nlohmann_json::nlohmann_json GTest::gmock)
 find_program(POECAL_PDFTOTEXT pdftotext REQUIRED)
 target_compile_definitions(cli_tests PRIVATE POECAL_EXE="$<TARGET_FILE:poecal>" POECAL_PDFTOTEXT="${POECAL_PDFTOTEXT}")

@@ -2,6 +2,7 @@ poecal_add_test(estimate_tests
   SOURCES
     test_baselines.cpp
     test_damping.cpp
+    test_cross_validation.cpp
     test_data_check.cpp
     test_floor.cpp
     test_identification.cpp

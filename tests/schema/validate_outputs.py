@@ -151,6 +151,10 @@ def calibrations():
         ("fixed_joint", ["--robot", "ur5_fixed6.json", "--calibration", "cal_fixed6.csv", *quiet]),
         ("units_pose", ["--robot", "ur5", "--calibration", "units_pose.csv", "--length-unit", "mm", *quiet]),
         ("outlier_point", ["--robot", "ur5", "--calibration", "outlier_point.csv", *quiet]),
+        # cross_validation with an orientation (pose data) and without (point data).
+        ("pose_cv", ["--robot", "ur5", "--calibration", "cal_pose.csv", "--cross-validate", "3", "--cv-seed", "5",
+                     *quiet]),
+        ("point_cv", ["--robot", "ur5", "--calibration", "cal_point.csv", "--cross-validate", "2", *quiet]),
     ]
     return out
 

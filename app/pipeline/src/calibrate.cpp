@@ -83,6 +83,21 @@ void warn_joint_limits(const MeasurementSet& set, const Model& nominal, const Lo
   for (const std::string& w : joint_limit_warnings(set, nominal)) log.warn(w);
 }
 
+/// --cross-validate: the run's options scored on held-out folds; none without.
+std::optional<CrossValidation> cross_validation(const CalibrationInput& in, const IdentificationOptions& identification,
+                                                RegistrationMode registration, const CrossValidationRequest& request,
+                                                const Log& log) {
+  if (request.folds == 0) return std::nullopt;
+  return run_cross_validation(request, in.nominal, in.calibration, identification, registration, log);
+}
+
+/// Into the record, its warnings too, as the calibration's are.
+void add_cross_validation(record::ResultRecord& record, const std::optional<CrossValidation>& cv) {
+  if (!cv) return;
+  record.cross_validation = cross_validation_record(*cv);
+  for (const std::string& w : cv->warnings()) record.warnings.push_back(w);
+}
+
 }  // namespace
 
 CalibrationRun calibrate_and_write(const CalibrationInput& in, const IdentificationOptions& identification,
@@ -91,6 +106,7 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   PreparedRenderer renderer;
   if (output.render) renderer = prepare_renderer(in.nominal);
   CalibrationRun run;
+  check_cross_validation(output.cross_validation, in.calibration);
   // After the data check, which names joint values in degrees as such, not as
   // a page of joint-limit warnings; before any other failure, which they may explain.
   const auto warn_limits = [&] {
@@ -104,6 +120,8 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
     throw;
   }
   warn_limits();
+  const std::optional<CrossValidation> cv =
+      cross_validation(in, identification, registration, output.cross_validation, log);
   const CalibrationResult& result = run.result;
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
@@ -111,6 +129,7 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   if (output.render) images = write_renders(dir, result, in, renderer, renders, log);
   run.record = result_record(result, renders, output.references);
   add_error_field_data(run.record, in.calibration, in.verification);
+  add_cross_validation(run.record, cv);
   if (in.calibration_units) run.record.calibration.units = units_record(*in.calibration_units);
   if (in.verification_units && run.record.verification)
     run.record.verification->units = units_record(*in.verification_units);

@@ -240,6 +240,23 @@ void describe(Io& io, Reference& r) {
 }
 
 template <class Io>
+void describe(Io& io, CrossValidationInfo::Variant& v) {
+  io.field("label", v.label);
+  io.field("position_rms_m", v.position_rms_m);
+  io.optional("orientation_rms_rad", v.orientation_rms_rad);
+  io.field("fold_position_rms_m", v.fold_position_rms_m);
+  io.field("failed_folds", v.failed_folds);
+}
+
+template <class Io>
+void describe(Io& io, CrossValidationInfo& c) {
+  io.field("folds", c.folds);
+  io.field("seed", c.seed);
+  io.field("poses", c.poses);
+  io.field("variants", c.variants);
+}
+
+template <class Io>
 void describe(Io& io, ResultRecord& r) {
   io.schema(kResultSchema);
   io.field("robot", r.robot);
@@ -260,6 +277,7 @@ void describe(Io& io, ResultRecord& r) {
   io.unless_empty("references", r.references);
   io.unless_empty("renders", r.renders);
   io.unless_empty("warnings", r.warnings);
+  io.optional("cross_validation", r.cross_validation);
 }
 
 }  // namespace poecal::record

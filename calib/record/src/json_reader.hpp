@@ -143,6 +143,14 @@ template <class T>
 void read_value(const Json& j, T& value, const Where& at) {
   if constexpr (is_scalar<T>) {
     read_scalar(j, value, at);
+  } else if constexpr (is_optional<T>) {
+    if (j.is_null()) {
+      value.reset();
+    } else {
+      typename T::value_type v{};
+      read_value(j, v, at);
+      value = std::move(v);
+    }
   } else if constexpr (is_named_values<T>) {
     if (!j.is_object()) at.expected("an object", j);
     value.clear();

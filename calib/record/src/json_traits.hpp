@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -26,6 +27,12 @@ template <class T>
 inline constexpr bool is_named_values = false;
 template <class V>
 inline constexpr bool is_named_values<std::vector<std::pair<std::string, V>>> = true;
+
+/// A list element that may be missing, written as null (a fold that failed).
+template <class T>
+inline constexpr bool is_optional = false;
+template <class T>
+inline constexpr bool is_optional<std::optional<T>> = true;
 
 /// Written as a JSON number, string or boolean.
 template <class T>

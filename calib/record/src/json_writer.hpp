@@ -73,6 +73,8 @@ template <class T>
 Json write_value(const T& value) {
   if constexpr (is_scalar<T>) {
     return Json(value);
+  } else if constexpr (is_optional<T>) {
+    return value ? write_value(*value) : Json(nullptr);
   } else if constexpr (is_named_values<T>) {
     Json j = Json::object();
     for (const auto& [name, v] : value) j[name] = write_value(v);

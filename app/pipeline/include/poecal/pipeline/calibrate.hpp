@@ -5,6 +5,7 @@
 
 #include "poecal/estimate/calibration.hpp"
 #include "poecal/io/measurement_units.hpp"
+#include "poecal/pipeline/cross_validation.hpp"
 #include "poecal/pipeline/log.hpp"
 #include "poecal/pipeline/robot_source.hpp"
 #include "poecal/record/result_record.hpp"
@@ -21,6 +22,7 @@ struct OutputOptions {
   bool render = true;                           // figures/robot_*.png, also shown in the report
   bool force = false;                           // write into a folder poecal did not write
   std::vector<record::Reference> references{};  // into result.json and the summary
+  CrossValidationRequest cross_validation{};    // --cross-validate: into result.json and the summary
 };
 
 struct CalibrateOptions {

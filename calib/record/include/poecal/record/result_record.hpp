@@ -8,6 +8,7 @@
 #include "poecal/record/error_statistics.hpp"
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -248,6 +249,24 @@ struct Reference {
   friend bool operator==(const Reference&, const Reference&) = default;
 };
 
+/// "cross_validation" (calibrate --cross-validate K): each variant's held-out
+/// errors over K folds of the calibration set's poses (docs/cross-validation.md).
+struct CrossValidationInfo {
+  struct Variant {
+    std::string label;
+    double position_rms_m = 0;                  // pooled over the held-out poses of the folds that identified
+    std::optional<double> orientation_rms_rad;  // absent for point data
+    std::vector<std::optional<double>> fold_position_rms_m;  // null where the fold failed
+    int failed_folds = 0;
+    friend bool operator==(const Variant&, const Variant&) = default;
+  };
+  int folds = 0;
+  std::uint64_t seed = 0;
+  int poses = 0;
+  std::vector<Variant> variants;
+  friend bool operator==(const CrossValidationInfo&, const CrossValidationInfo&) = default;
+};
+
 /// result.json, members in the file's key order.
 struct ResultRecord {
   RobotInfo robot;
@@ -265,9 +284,10 @@ struct ResultRecord {
   Parameters parameters;
   std::vector<JointAxisPair> axes;
   std::optional<RegistrationInfo> registration;
-  std::vector<Reference> references;  // the key is absent when empty
-  std::vector<RenderRecord> renders;  // the key is absent when empty
-  std::vector<std::string> warnings;  // the calibration's warnings; the key is absent when empty
+  std::vector<Reference> references;                         // the key is absent when empty
+  std::vector<RenderRecord> renders;                         // the key is absent when empty
+  std::vector<std::string> warnings;                         // the calibration's warnings; the key is absent when empty
+  std::optional<CrossValidationInfo> cross_validation = {};  // --cross-validate only; newest, last
   friend bool operator==(const ResultRecord&, const ResultRecord&) = default;
 };
 
