@@ -127,6 +127,5 @@ void print_calibration_run(const pipeline::CalibrationRun& run) {
   if (!run.record.renders.empty()) fmt::print("wrote {} renders into {}/figures/\n", run.record.renders.size(), d);
   if (run.report) fmt::print("wrote {}/report.pdf and {}/figures/\n", d, d);
 }
-}  // namespace
 
 }  // namespace poecal::cli

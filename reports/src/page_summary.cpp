@@ -266,9 +266,8 @@ Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& r
                    "data with '+ noise', noise-free simulated data with 'floor'.";
   }
   if (r.cross_validation)
-    f.caption += " 'Cross-validation' predicts each of K folds of the calibration poses with a calibration on the "
-                 "others: held-out errors include the noise and fall only when the model predicts the robot "
-                 "better; compare them with '+ noise', not with the calibration set's 'after'.";
+    f.caption += " 'Cross-validation': each of K folds of the calibration poses predicted by a calibration on the "
+                 "others; compare it with '+ noise'.";
   f.draw = [&r, &renders](Canvas& canvas) {
     double y = draw_info(canvas, r) + 14;
     draw_section(canvas, y, "Pose errors before and after calibration");

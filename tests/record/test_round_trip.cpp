@@ -36,6 +36,18 @@ TEST(RoundTrip, ResultWithNoOptionalPart) {
   EXPECT_EQ(j["axes"], Json::array());  // written even when empty
 }
 
+TEST(RoundTrip, CrossValidationWithAFailedFoldWritesNullForIt) {
+  ResultRecord r = test::full_result();
+  r.cross_validation = CrossValidationInfo{
+      3, 18446744073709551615ULL, 30, {{"ml", 2e-3, 3e-3, {1e-3, std::nullopt, 3e-3}, 1}, {"b", 1e-3, {}, {1e-3}, 0}}};
+  const std::string text = to_json(r);
+  EXPECT_EQ(parse_result(text), r);
+  const Json j = Json::parse(text);
+  EXPECT_EQ(j.at("cross_validation").at("variants")[0].at("fold_position_rms_m"), Json::parse("[0.001, null, 0.003]"));
+  EXPECT_FALSE(j.at("cross_validation").at("variants")[1].contains("orientation_rms_rad"));
+  EXPECT_FALSE(Json::parse(to_json(test::minimal_result())).contains("cross_validation"));
+}
+
 TEST(RoundTrip, NonFiniteNumbersOfNullableKeysAreWrittenAsNull) {
   ResultRecord r = test::full_result();
   r.identifiability.condition_number = std::numeric_limits<double>::infinity();
