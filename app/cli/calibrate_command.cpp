@@ -7,8 +7,6 @@
 
 #include <fmt/format.h>
 
-#include <limits>
-
 namespace poecal::cli {
 
 namespace {
@@ -42,7 +40,13 @@ void add_cross_validation_options(CLI::App& c, pipeline::CrossValidationRequest&
                "predicted by a calibration on the others (2 to the number of poses; into result.json and the "
                "summary)")
       ->type_name("K")
-      ->check(CLI::Range(2, std::numeric_limits<int>::max()));
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            int k = 0;
+            if (CLI::detail::lexical_cast(value, k) && k >= 2) return std::string();
+            return "the number of folds must be from 2 to the calibration set's poses, got " + value;
+          },
+          ""));
   c.add_option("--cv-seed", r.seed, "Seed of the folds of --cross-validate (recorded in result.json)")
       ->needs("--cross-validate")
       ->capture_default_str();
