@@ -211,6 +211,14 @@ double draw_cross_validation(Canvas& canvas, const ResultRecord& r, double y) {
     if (v.failed_folds) line += fmt::format("; {} of {} folds did not identify", v.failed_folds, cv.folds);
     y += canvas.text({0, y}, line + ".", text).h + 2;
   }
+  // Here, not in the figure's caption: that has no room left above the footer.
+  const TextStyle note{.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = theme::kFigureWidth};
+  y += canvas
+           .text({0, y},
+                 "Each fold of the calibration poses predicted by a calibration on the others: held-out errors "
+                 "include the noise, so compare them with '+ noise', not with 'after'.",
+                 note)
+           .h;
   return y + 14;
 }
 
@@ -265,9 +273,6 @@ Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& r
                    "these sigmas put into a measured pose, what measured data show at the floor. Compare measured "
                    "data with '+ noise', noise-free simulated data with 'floor'.";
   }
-  if (r.cross_validation)
-    f.caption += " 'Cross-validation': each of K folds of the calibration poses predicted by a calibration on the "
-                 "others; compare it with '+ noise'.";
   f.draw = [&r, &renders](Canvas& canvas) {
     double y = draw_info(canvas, r) + 14;
     draw_section(canvas, y, "Pose errors before and after calibration");
