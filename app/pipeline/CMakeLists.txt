@@ -19,6 +19,7 @@ add_library(poecal_pipeline
   src/comparison.cpp
   src/compliance_request.cpp
   src/compensate.cpp
+  src/cross_validation.cpp
   src/demo.cpp
   src/error_field.cpp
   src/error_field_data.cpp

@@ -200,6 +200,31 @@ double draw_comparison(Canvas& canvas, const ResultRecord& r, double y) {
   return y + 14;
 }
 
+/// calibrate --cross-validate: a line per variant, "Cross-validation (5 folds,
+/// seed 1): held-out 2.9000 mm / 3.1000 mrad RMS (ml)"; returns the y below them.
+double draw_cross_validation(Canvas& canvas, const ResultRecord& r, double y) {
+  if (!r.cross_validation) return y;
+  const record::CrossValidationInfo& cv = *r.cross_validation;
+  const TextStyle text{.size = theme::kBodyFont, .color = theme::kText, .wrap_width = theme::kFigureWidth};
+  for (const record::CrossValidationInfo::Variant& v : cv.variants) {
+    std::string line = fmt::format("Cross-validation ({} folds, seed {}): held-out {} mm", cv.folds, cv.seed,
+                                   format_mm(v.position_rms_m));
+    if (v.orientation_rms_rad) line += fmt::format(" / {} mrad", format_mrad(*v.orientation_rms_rad));
+    line += fmt::format(" RMS ({})", v.label);
+    if (v.failed_folds) line += fmt::format("; {} of {} folds did not identify", v.failed_folds, cv.folds);
+    y += canvas.text({0, y}, line + ".", text).h + 2;
+  }
+  // Here, not in the figure's caption: that has no room left above the footer.
+  const TextStyle note{.size = theme::kCaptionFont, .color = theme::kMuted, .wrap_width = theme::kFigureWidth};
+  y += canvas
+           .text({0, y},
+                 "Each fold of the calibration poses predicted by a calibration on the others: held-out errors "
+                 "include the noise, so compare them with '+ noise', not with 'after'.",
+                 note)
+           .h;
+  return y + 14;
+}
+
 /// "poses 5, 1 (lines 6, 2)" of a set's outliers or bad poses, the first few.
 std::string pose_list(const std::vector<record::Outlier>& poses) {
   constexpr std::size_t kShown = 8;
@@ -257,6 +282,7 @@ Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& r
     y += 18;
     const Table table = error_table(r);
     y += draw_table(canvas, {0, y}, table) + 18;
+    y = draw_cross_validation(canvas, r, y);
     y = draw_comparison(canvas, r, y);
     y = draw_warnings(canvas, r, y);
     draw_section(canvas, y, "Nominal, actual and calibrated robot");

@@ -109,7 +109,8 @@ TEST(ElasticCalibration, ReportsEachCompliance) {
   const MeasurementSet cal = simulate_measurements(actual, random_joints(nominal, 60, rng), MeasurementKind::pose,
                                                    {NoiseModel::Type::gauss, 1e-4, 1e-3}, rng, "cal.csv");
   const IdentificationOptions options = with_compliance(Method::ml, {1, 2, 3, 4});
-  const CalibrationResult r = calibrate_registered(nominal, cal, nullptr, options, RegistrationMode::never);
+  CalibrationResult r = calibrate_registered(nominal, cal, nullptr, options, RegistrationMode::never);
+  r.compliance = compliance_report(r, cal, options, {});
   ASSERT_TRUE(r.compliance);
   ASSERT_EQ(r.compliance->joints.size(), 4u);
   EXPECT_EQ(r.compliance->jackknife_blocks, kJackknifeBlocks);

@@ -108,7 +108,6 @@ CalibrationResult calibrate_registered(const Model& nominal, const MeasurementSe
       if (better->rms * kMisreadingRatio <= given.rms)
         throw_misreading(calibration, as_read(given, "after calibration"), *better);
     }
-  if (options.compliance) result->compliance = compliance_report(*result, calibration, options, {});
   return std::move(*result);
 }
 

@@ -75,7 +75,7 @@ struct CalibrationResult {
   std::optional<SetReport> verification;
   std::optional<RegistrationReport> registration;
   std::optional<FloorReport> floor;
-  std::optional<ComplianceReport> compliance;  // with options.compliance
+  std::optional<ComplianceReport> compliance;  // with options.compliance: compliance_report, which the pipeline calls
 
   /// "ur5: 30 parameters, method ml, converged after 4 iterations (step below
   /// tolerance)", as Ceres' Solver::Summary::BriefReport.
