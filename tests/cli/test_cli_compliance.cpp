@@ -71,7 +71,7 @@ TEST_F(CliCompliance, TheTiagosHeldOutSessionImproves) {
                                 "--no-report"};
   std::vector<std::string> rigid = args, elastic = args;
   rigid.insert(rigid.end(), {"--out", "rigid"});
-  elastic.insert(elastic.end(), {"--compliance", "--out", "elastic"});
+  elastic.insert(elastic.end(), {"--compliance", "--cross-validate", "5", "--out", "elastic"});
   run_ok(rigid);
   run_ok(elastic);
   const auto held_out = [&](const std::string& out) {
@@ -82,6 +82,12 @@ TEST_F(CliCompliance, TheTiagosHeldOutSessionImproves) {
   const nlohmann::json c = read_json(path("elastic/result.json"))["compliance"];
   EXPECT_EQ(c["left_out"], nlohmann::json::array({1, 2}));  // the torso lift carries a constant load, arm_1 none
   EXPECT_EQ(c["joints"][0]["name"], "arm_2_joint");
+  // The training session alone says so too: 2.56 mm held out against 4.07 (docs/compliance.md).
+  const nlohmann::json cv = read_json(path("elastic/result.json"))["cross_validation"]["variants"];
+  ASSERT_EQ(cv.size(), 2u);
+  EXPECT_EQ(cv[0]["label"], "ml + compliance");
+  EXPECT_EQ(cv[1]["label"], "ml geometric");
+  EXPECT_LT(cv[0]["position_rms_m"].get<double>(), 0.8 * cv[1]["position_rms_m"].get<double>());
 }
 
 TEST_F(CliCompliance, BadValuesAreNamed) {
