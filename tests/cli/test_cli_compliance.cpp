@@ -7,7 +7,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,46 @@ TEST_F(CliCompliance, AnElasticUr5CalibratesBackToItsCompliances) {
   // The geometric model leaves the deflections.
   run_ok({"calibrate", "--robot", "ur5", "--calibration", "cal.csv", "--out", "rigid", "--no-report", "--no-render"});
   EXPECT_GT(read_json(path("rigid/result.json"))["calibration"]["after"]["position_m"]["rms"].get<double>(), 1e-5);
+}
+
+/// The deflection depends on the pose reached: compensate iterates on the
+/// elastic model, and fk of its joints reaches the targets.
+TEST_F(CliCompliance, CompensateAndExportKeepTheDeflection) {
+  run_ok({"simulate", "--robot", "ur5", "--poses", "20", "--seed", "2", "--noise", "none", "--compliance-values",
+          "0,2e-3,3e-3,1e-3,1.5e-3,0", "--out", "targets.csv", "--write-actual", "actual.json"});
+  // the poses alone, so that the nominal inverse solution seeds the search, not the joints that made them
+  std::istringstream rows(read_text(path("targets.csv")));
+  std::string poses;
+  for (std::string line; std::getline(rows, line);) {
+    std::size_t at = 0;
+    for (int comma = 0; comma < 6; ++comma) at = line.find(',', at) + 1;
+    poses += line.substr(at) + "\n";
+  }
+  write_text(path("poses.csv"), poses);
+  run_ok({"compensate", "--robot", "ur5", "--model", "actual.json", "--targets", "poses.csv", "--out", "q.csv"});
+  run_ok({"fk", "--robot", "actual.json", "--joints", "q.csv", "--out", "reached.csv"});
+  const auto positions = [&](const std::string& file) {
+    std::vector<std::array<double, 3>> p;
+    std::istringstream in(read_text(path(file)));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<double> v;
+      std::istringstream fields(line);
+      for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+      p.push_back({v[6], v[7], v[8]});  // q1..q6 first
+    }
+    return p;
+  };
+  const auto wanted = positions("targets.csv"), reached = positions("reached.csv");
+  ASSERT_EQ(wanted.size(), reached.size());
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(reached[k][i], wanted[k][i], 1e-9) << "target " << k + 1;
+
+  const ProcessResult r = run({"export", "--robot", "actual.json", "--format", "urdf", "--out", "actual.urdf"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("actual.elastic.json"));
+  EXPECT_TRUE(read_json(path("actual.elastic.json")).contains("compliance"));
 }
 
 TEST_F(CliCompliance, TheTiagosHeldOutSessionImproves) {
