@@ -6,6 +6,7 @@
 #include "canvas.hpp"
 #include "poecal/image/colormap.hpp"
 #include "scale.hpp"
+#include "surfaces.hpp"
 #include "theme.hpp"
 
 #include <fmt/format.h>
@@ -109,31 +110,12 @@ image::Image compose_error_field(const ErrorFieldPanels& p) {
   if (p.before.width != p.after.width || p.before.height != p.after.height)
     throw std::invalid_argument("compose_error_field: the panels differ in size");
   const ErrorFieldLayout l = error_field_layout(p.before.width, p.before.height);
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  try {
-    Canvas canvas(cr);
-    draw_field(canvas, p, l);
-  } catch (...) {
-    cairo_destroy(cr);
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  const cairo_status_t status = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  image::Image out(l.width, l.height);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int y = 0; y < l.height; ++y)
-    std::memcpy(out.pixels.data() + static_cast<std::ptrdiff_t>(y) * l.width,
-                data + static_cast<std::ptrdiff_t>(y) * stride, static_cast<std::size_t>(l.width) * 4);
-  cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("error field: drawing failed: {}", cairo_status_to_string(status)));
-  return out;
+  return draw_pixels(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height), "error field",
+                     [&](Canvas& canvas) {
+                       cairo_set_source_rgb(canvas.cr(), 1, 1, 1);
+                       cairo_paint(canvas.cr());
+                       draw_field(canvas, p, l);
+                     });
 }
 
 }  // namespace poecal::reports

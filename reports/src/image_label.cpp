@@ -1,6 +1,7 @@
 #include "poecal/reports/image_label.hpp"
 
 #include "canvas.hpp"
+#include "surfaces.hpp"
 #include "theme.hpp"
 
 #include <fmt/format.h>
@@ -45,10 +46,9 @@ image::Image burn_label(const image::Image& image, const ImageLabel& label) {
     std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride,
                 image.pixels.data() + static_cast<std::ptrdiff_t>(y) * w, static_cast<std::size_t>(w) * 4);
   cairo_surface_mark_dirty(surface);
-  cairo_t* cr = cairo_create(surface);
   const LabelBands bands = label_bands(w, h);
-  try {
-    Canvas canvas(cr);
+  return draw_pixels(surface, "label", [&](Canvas& canvas) {
+    cairo_t* cr = canvas.cr();
     const auto band = [&](int y0, int rows) {
       cairo_rectangle(cr, 0, y0, w, rows);
       cairo_set_source_rgba(cr, 1, 1, 1, kBandOpacity);
@@ -74,22 +74,7 @@ image::Image burn_label(const image::Image& image, const ImageLabel& label) {
       canvas.text({bar.x0 - m, bottom_mid}, label.scale_bar_text,
                   {.size = size, .color = theme::kText, .h = Align::end, .v = Align::center});
     }
-  } catch (...) {
-    cairo_destroy(cr);
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  const cairo_status_t status = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  image::Image out(w, h);
-  for (int y = 0; y < h; ++y)
-    std::memcpy(out.pixels.data() + static_cast<std::ptrdiff_t>(y) * w, data + static_cast<std::ptrdiff_t>(y) * stride,
-                static_cast<std::size_t>(w) * 4);
-  cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("label: drawing failed: {}", cairo_status_to_string(status)));
-  return out;
+  });
 }
 
 }  // namespace poecal::reports

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace poecal::reports {
@@ -121,6 +122,32 @@ std::string PdfDocument::finish() {
   cairo_surface_finish(surface_);
   check(cairo_surface_status(surface_), "writing the PDF");
   return std::move(bytes_);
+}
+
+image::Image draw_pixels(cairo_surface_t* surface, std::string_view what, const std::function<void(Canvas&)>& draw) {
+  cairo_t* cr = cairo_create(surface);
+  try {
+    Canvas canvas(cr);
+    draw(canvas);
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  const int w = cairo_image_surface_get_width(surface), h = cairo_image_surface_get_height(surface);
+  image::Image out(w, h);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < h; ++y)
+    std::memcpy(out.pixels.data() + static_cast<std::ptrdiff_t>(y) * w, data + static_cast<std::ptrdiff_t>(y) * stride,
+                static_cast<std::size_t>(w) * 4);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(fmt::format("{}: drawing failed: {}", what, cairo_status_to_string(status)));
+  return out;
 }
 
 }  // namespace poecal::reports

@@ -213,12 +213,9 @@ void BM_NominalForwardKinematics_UR5(benchmark::State& state) {
 }
 BENCHMARK(BM_NominalForwardKinematics_UR5);
 
-void BM_IdentificationJacobian_UR5(benchmark::State& state) {
-  const Model ur5 = *builtin_robot("ur5");
-  const MinimalModel model(ur5);
-  Random rng(1);
-  const Eigen::VectorXd eta = random_eta(model, rng);
-  const Eigen::MatrixXd joints = random_joints(ur5, kJointSets, rng);
+/// identification_jacobian over kJointSets configurations, with the heap watched.
+void jacobian_bench(benchmark::State& state, const MinimalModel& model, const Eigen::VectorXd& eta,
+                    const Eigen::MatrixXd& joints) {
   PoseJacobian J(6, model.parameter_count());
   Eigen::Index k = 0;
   const HeapWatch heap;
@@ -232,6 +229,14 @@ void BM_IdentificationJacobian_UR5(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   if (kCountHeap) state.counters["allocs_per_pose"] = heap.allocations() / static_cast<double>(state.iterations());
 }
+
+void BM_IdentificationJacobian_UR5(benchmark::State& state) {
+  const Model ur5 = *builtin_robot("ur5");
+  const MinimalModel model(ur5);
+  Random rng(1);
+  const Eigen::VectorXd eta = random_eta(model, rng);
+  jacobian_bench(state, model, eta, random_joints(ur5, kJointSets, rng));
+}
 BENCHMARK(BM_IdentificationJacobian_UR5);
 
 /// The elastic model (docs/compliance.md): a rigid pass for the loads, the
@@ -242,19 +247,7 @@ void BM_ElasticIdentificationJacobian_UR5(benchmark::State& state) {
   Random rng(1);
   Eigen::VectorXd eta = random_eta(model, rng);
   eta.tail(4).setConstant(5e-4);
-  const Eigen::MatrixXd joints = random_joints(ur5, kJointSets, rng);
-  PoseJacobian J(6, model.parameter_count());
-  Eigen::Index k = 0;
-  const HeapWatch heap;
-  for (auto _ : state) {
-    SE3 f = model.identification_jacobian(joints.col(k), eta, J);
-    benchmark::DoNotOptimize(f);
-    benchmark::DoNotOptimize(J.data());
-    benchmark::ClobberMemory();
-    k = (k + 1) & (kJointSets - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-  if (kCountHeap) state.counters["allocs_per_pose"] = heap.allocations() / static_cast<double>(state.iterations());
+  jacobian_bench(state, model, eta, random_joints(ur5, kJointSets, rng));
 }
 BENCHMARK(BM_ElasticIdentificationJacobian_UR5);
 
