@@ -22,7 +22,7 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
   return CAIRO_STATUS_SUCCESS;
 }
 
-void check(cairo_status_t status, const char* what) {
+void check(cairo_status_t status, std::string_view what) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(fmt::format("report: {} failed: {}", what, cairo_status_to_string(status)));
 }
@@ -145,8 +145,7 @@ image::Image draw_pixels(cairo_surface_t* surface, std::string_view what, const 
     std::memcpy(out.pixels.data() + static_cast<std::ptrdiff_t>(y) * w, data + static_cast<std::ptrdiff_t>(y) * stride,
                 static_cast<std::size_t>(w) * 4);
   cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("{}: drawing failed: {}", what, cairo_status_to_string(status)));
+  check(status, fmt::format("drawing the {}", what));
   return out;
 }
 

@@ -3,6 +3,7 @@
 // cross_validation key with its seed, prints a line and puts one on the
 // report's summary; without the option the key is absent.
 #include "cli_support.hpp"
+#include "pdf_text.hpp"
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
@@ -38,16 +39,6 @@ class CliCrossValidation : public CliFolder {
   }
 };
 
-std::string summary_text(const fs::path& pdf) {
-  std::string text;
-  if (std::FILE* p = ::popen(fmt::format("'{}' -q '{}' -", POECAL_PDFTOTEXT, pdf.string()).c_str(), "r")) {
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) text.append(buffer, n);
-    ::pclose(p);
-  }
-  return text;
-}
-
 TEST_F(CliCrossValidation, AFoldCountOutsideTwoToThePosesIsAUsageError) {
   for (const char* folds : {"1", "21", "0"}) {
     const ProcessResult r = calibrate({"--cross-validate", folds, "--no-report"}, "out");
@@ -78,7 +69,7 @@ TEST_F(CliCrossValidation, ARunWritesTheKeyWithItsSeedAndShowsIt) {
   // Held out, the noise is not fitted: above the calibration set's own residuals.
   EXPECT_GT(v["position_rms_m"].get<double>(), j["calibration"]["after"]["position_m"]["rms"].get<double>());
   EXPECT_GT(v["orientation_rms_rad"].get<double>(), 0.0);
-  EXPECT_THAT(summary_text(path("cv/report.pdf")), HasSubstr("Cross-validation (4 folds, seed 7): held-out"));
+  EXPECT_THAT(pdf_text(path("cv/report.pdf")), HasSubstr("Cross-validation (4 folds, seed 7): held-out"));
 
   // The default seed is recorded too, and the same seed gives the same numbers.
   const ProcessResult d = calibrate({"--cross-validate", "4", "--no-report"}, "default");

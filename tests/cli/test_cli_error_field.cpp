@@ -3,6 +3,7 @@
 // --result --error-field` redraws the same bytes from the folder alone; a
 // result.json from before the figure is an input error (exit 3) naming the key.
 #include "cli_support.hpp"
+#include "pdf_text.hpp"
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
@@ -20,16 +21,6 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 class CliErrorField : public CliFolder {};
-
-std::string pdf_text(const fs::path& pdf) {
-  std::string text;
-  if (std::FILE* p = ::popen(fmt::format("'{}' -q '{}' -", POECAL_PDFTOTEXT, pdf.string()).c_str(), "r")) {
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) text.append(buffer, n);
-    ::pclose(p);
-  }
-  return text;
-}
 
 TEST_F(CliErrorField, DemoWritesListsAndReportsTheFigureAndRenderRedrawsIt) {
   const ProcessResult demo = run_poecal(dir_, {"demo", "--out", "D"});

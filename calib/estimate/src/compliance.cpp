@@ -68,10 +68,8 @@ std::vector<std::vector<double>> loads(const Model& model, const MeasurementSet&
 }
 
 /// sqrt((G - 1) / G sum (k_g - mean)^2) of the identifications without each block.
-std::vector<double> jackknife(const CalibrationResult& result, const MeasurementSet& calibration,
+std::vector<double> jackknife(const MinimalModel& model, const MeasurementSet& calibration,
                               const IdentificationOptions& options, int blocks, const std::vector<int>& entries) {
-  ComplianceSpec spec{options.compliance->joints, result.calibrated.compliance->loading};
-  const MinimalModel model(rigid(result.nominal), spec);
   std::vector<std::vector<double>> estimates(entries.size());
   const std::size_t m = calibration.size();
   for (int g = 0; g < blocks; ++g) {
@@ -103,11 +101,11 @@ ComplianceChoice choose_compliant_joints(const Model& nominal, const Measurement
                                  nominal.name));
   check_compliance(nominal, Compliance{std::vector<double>(static_cast<std::size_t>(nominal.dof()), 0.0), loading});
   ComplianceChoice choice;
+  std::vector<double> peak;  // per joint, the largest |load|
   for (const std::vector<double>& tau : loads(rigid(nominal), data, loading)) {
     choice.load_spread.push_back(standard_deviation(tau));
-    double peak = 0;
-    for (double t : tau) peak = std::max(peak, std::abs(t));
-    choice.load_peak.push_back(peak);
+    peak.push_back(0);
+    for (double t : tau) peak.back() = std::max(peak.back(), std::abs(t));
   }
   for (int j = 0; j < nominal.dof(); ++j) {
     const auto uj = static_cast<std::size_t>(j);
@@ -116,7 +114,7 @@ ComplianceChoice choose_compliant_joints(const Model& nominal, const Measurement
       continue;
     }
     const double spread = choice.load_spread[uj];
-    const bool varies = spread > kLoadSpreadFloor && spread > kLoadSpreadFraction * choice.load_peak[uj];
+    const bool varies = spread > kLoadSpreadFloor && spread > kLoadSpreadFraction * peak[uj];
     (varies ? choice.joints : choice.left_out).push_back(j);
   }
   return choice;
@@ -135,7 +133,7 @@ ComplianceReport compliance_report(const CalibrationResult& result, const Measur
   const MinimalModel model(rigid(result.nominal), ComplianceSpec{options.compliance->joints, report.loading});
   std::vector<int> entries;
   for (int j : options.compliance->joints) entries.push_back(model.compliance_parameter(j));
-  const std::vector<double> jack = jackknife(result, calibration, options, report.jackknife_blocks, entries);
+  const std::vector<double> jack = jackknife(model, calibration, options, report.jackknife_blocks, entries);
   const std::vector<std::vector<double>> tau = loads(rigid(result.calibrated), calibration, report.loading);
   // The geometric model on the same data and frames: what the compliances are to explain.
   IdentificationOptions geometric_options = options;

@@ -28,7 +28,6 @@ struct ComplianceChoice {
   std::vector<int> joints;          // 0-based, to identify
   std::vector<int> left_out;        // whose load varies too little
   std::vector<double> load_spread;  // per joint: the load's standard deviation over the data (Nm or N)
-  std::vector<double> load_peak;    // per joint: its largest |load| over the data
 };
 
 /// The joints whose load varies enough over `data` (the nominal model standing
