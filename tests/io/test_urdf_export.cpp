@@ -92,14 +92,14 @@ TEST(UrdfExport, TiagoReadsBackWithItsPoses) {
   const Model tiago =
       load_urdf((tiago_dir / "urdf/tiago_48_schunk.urdf").string(), {"", "wrist_ft_tool_link", {tiago_dir.string()}})
           .model;
-  // tests/data/tiago has one of the meshes (arm_6's); the export names it as
-  // the URDF did, package://tiago_description/..., found again in that folder.
-  // The four primitives (the torso column's box, the wrist's cylinders) come
-  // back as primitives; the export lists them by link, the reader by link name.
-  ASSERT_EQ(tiago.visuals.size(), 5u);
+  // The export names the meshes as the URDF did, package://tiago_description/...,
+  // found again in that folder. The four primitives (the torso column's box, the
+  // wrist's cylinders) come back as primitives; the export lists them by link,
+  // the reader by link name. The gripper's three meshes are not in the folder.
+  ASSERT_EQ(tiago.visuals.size(), 32u);
   const Model b = read_back(tiago, {tiago_dir.string()});
   expect_same_robot(tiago, b);
-  ASSERT_EQ(b.visuals.size(), 5u);
+  ASSERT_EQ(b.visuals.size(), 32u);
   for (const LinkVisual& v : tiago.visuals) {
     const auto same = [&](const LinkVisual& w) {
       return w.shape == v.shape && w.size == v.size && w.uri == v.uri && w.mesh == v.mesh && w.link == v.link &&

@@ -307,28 +307,29 @@ TEST(UrdfRealData, TiagoArmChainAndItsMeshes) {
   EXPECT_EQ(m.model.joints[0].limits.lower, 0.0);
   EXPECT_DOUBLE_EQ(m.model.joints[0].limits.upper, 0.35);
   EXPECT_DOUBLE_EQ(m.model.joints[1].limits.upper, 2.74889357189);
-  // 31 visual meshes: 18 of pmb2_description (the base), 10 of tiago_description
-  // of which only arm_6's is copied, 3 of the gripper's (a proprietary package);
-  // and 4 primitives: the torso column's box, 3 small cylinders at the wrist.
-  ASSERT_EQ(m.model.visuals.size(), 5u);
+  // 31 visual meshes: 18 of pmb2_description (the base), 10 of tiago_description,
+  // 3 of the gripper's (a proprietary package, not copied); and 4 primitives:
+  // the torso column's box, 3 small cylinders at the wrist.
+  ASSERT_EQ(m.model.visuals.size(), 32u);
   EXPECT_EQ(std::count_if(m.model.visuals.begin(), m.model.visuals.end(),
                           [](const LinkVisual& v) { return v.shape == VisualShape::box; }),
             1);
   EXPECT_EQ(std::count_if(m.model.visuals.begin(), m.model.visuals.end(),
                           [](const LinkVisual& v) { return v.shape == VisualShape::cylinder; }),
             3);
-  std::stable_partition(m.model.visuals.begin(), m.model.visuals.end(),
-                        [](const LinkVisual& v) { return v.shape == VisualShape::mesh; });
-  EXPECT_TRUE(fs::equivalent(m.model.visuals[0].mesh, tiago / "tiago_description/meshes/arm/arm_6-wrist-2010.stl"));
+  std::stable_partition(m.model.visuals.begin(), m.model.visuals.end(), [&](const LinkVisual& v) {
+    return v.shape == VisualShape::mesh &&
+           fs::equivalent(v.mesh, tiago / "tiago_description/meshes/arm/arm_6-wrist-2010.stl");
+  });
+  ASSERT_EQ(m.model.visuals[0].shape, VisualShape::mesh);
+  EXPECT_THAT(m.model.visuals[0].mesh, HasSubstr("arm_6-wrist-2010.stl"));
   EXPECT_EQ(m.model.visuals[0].link, 7);  // arm_6_link moves with arm_6_joint, the chain's 7th
   // arm_6_link's visual has a zero origin: {T} less arm_7_joint at zero and the three fixed joints
   const double h = 1.57079632679;
   const SE3 tip_in_arm_6 = rpy_pose(0, 0, 0, h, 0, h) * rpy_pose(0, 0, 0.046, h, -h, 3.14159265359) *
                            rpy_pose(0.00785, 0, 0, h, 0, h) * rpy_pose(0, 0, 0.012725, -h, -h, 0);
   EXPECT_LT(pose_distance(m.model.visuals[0].origin, m.model.home * tip_in_arm_6.inverse()), kChainTolerance);
-  EXPECT_EQ(m.warnings.size(), 30u);
-  EXPECT_EQ(count_containing(m.warnings, "no package 'pmb2_description'"), 18u);
-  EXPECT_EQ(count_containing(m.warnings, "not found: no file " + (tiago / "tiago_description/meshes/").string()), 9u);
+  EXPECT_EQ(m.warnings.size(), 3u);
   EXPECT_EQ(count_containing(m.warnings, "no package 'pal_wsg_gripper_description'"), 3u);
   // torso prismatic along z of {S} at 0.0985 + 0.193 + 0.597 m
   EXPECT_LT((Vec3(m.model.joints[0].twist.tail<3>()) - Vec3::UnitZ()).norm(), kChainTolerance);

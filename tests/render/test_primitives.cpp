@@ -16,7 +16,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -274,14 +276,12 @@ TEST(Images, LinksOffTheChainStandWhereTheirJointsPutThem) {
 // ---------------------------------------------------------------------------
 // The TIAGo of docs/real-robots.md: the torso column, a <box>, joins the robot
 
-/// The largest 8-connected part of the non-background pixels over all of them.
+/// The largest 8-connected part of the robot's pixels over all of them: those
+/// at least half opaque on a transparent background, so white parts count.
 double largest_part_fraction(const Image& image) {
   const int w = image.width, h = image.height;
   std::vector<int> part(static_cast<std::size_t>(w) * h, -1);
-  const auto robot = [&](int x, int y) {
-    const Rgba8 c = image.color(x, y);
-    return !(c.r == 255 && c.g == 255 && c.b == 255);
-  };
+  const auto robot = [&](int x, int y) { return image.color(x, y).a >= 128; };
   std::size_t all = 0, largest = 0;
   std::vector<std::pair<int, int>> todo;
   for (int y0 = 0; y0 < h; ++y0)
@@ -310,60 +310,58 @@ double largest_part_fraction(const Image& image) {
   return all == 0 ? 0 : static_cast<double>(largest) / static_cast<double>(all);
 }
 
-/// docs/real-robots.md's render: the package path is tests/data/tiago, after
-/// $POECAL_TIAGO_PACKAGES when set (a folder holding PAL's tiago_description and
-/// pmb2_description, as tests/data/tiago/SOURCE.md says where from).
+/// docs/real-robots.md's render, with PAL's meshes from tests/data/tiago.
 struct TiagoRender {
   Image image;
   std::size_t missing_meshes = 0;
 };
 
-TiagoRender render_tiago() {
-  const std::string tiago = std::string(POECAL_TEST_DATA_DIR) + "/tiago";
-  UrdfOptions options{"", "wrist_ft_tool_link", {tiago}};
-  if (const char* more = std::getenv("POECAL_TIAGO_PACKAGES"); more && *more)
-    options.package_path.insert(options.package_path.begin(), more);
-  const UrdfModel loaded = load_urdf(tiago + "/urdf/tiago_48_schunk.urdf", options);
+const std::string kTiago = std::string(POECAL_TEST_DATA_DIR) + "/tiago";
+const std::string kTiagoUrdf = kTiago + "/urdf/tiago_48_schunk.urdf";
+constexpr std::string_view kTorsoColumn = R"(<box size="0.18 0.2 0.55"/>)";
+
+std::string tiago_urdf_text() {
+  std::ifstream in(kTiagoUrdf);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TiagoRender render_tiago(const std::string& urdf_text) {
+  const UrdfModel loaded = parse_urdf(urdf_text, kTiagoUrdf, {"", "wrist_ft_tool_link", {kTiago}});
   Eigen::VectorXd q(8);
-  q << 0.2, 1.2, 0.3, -1.5, 1.6, 0.5, 0.5, 0;
+  q << 0.35, 1.2, 0.3, -1.5, 1.6, 0.5, 0.5, 0;  // the torso lift at its top
   Scene scene = pipeline::comparison_scene(loaded.model, {}, q, 1);
   scene.floor = false;  // the robot's own pixels are counted
-  TiagoRender r{shared_renderer().render(scene, RenderOptions{}), 0};
+  RenderOptions options;
+  options.background = Background::transparent;
+  TiagoRender r{shared_renderer().render(scene, options), 0};
   for (const std::string& w : loaded.warnings)
     if (w.find("tiago_description") != std::string::npos || w.find("pmb2_description") != std::string::npos)
       ++r.missing_meshes;
-  if (const char* dir = std::getenv("POECAL_TEST_IMAGES_DIR"))
-    std::ofstream(std::string(dir) + "/tiago.png", std::ios::binary) << image::encode_png(r.image);
   return r;
 }
 
-// With PAL's meshes the torso column (a <box>) joins the base to the torso
-// lift; without it the torso floated 20 cm above the base.
+// The torso column (a <box>) joins the base to the torso lift; without it the
+// torso floated 20 cm above the base.
 TEST(Images, TiagoIsOnePiece) {
-  const TiagoRender r = render_tiago();
+  const TiagoRender r = render_tiago(tiago_urdf_text());
+  EXPECT_EQ(r.missing_meshes, 0u);
   const double fraction = largest_part_fraction(r.image);
   RecordProperty("largest_part_fraction", std::to_string(fraction));
-  if (r.missing_meshes > 0)
-    GTEST_SKIP() << r.missing_meshes << " of PAL's meshes are not in the repository (tests/data/tiago/SOURCE.md); "
-                 << "set POECAL_TIAGO_PACKAGES to their folder. With the repository's: largest part " << fraction;
   EXPECT_GE(fraction, 0.97);
+  if (const char* dir = std::getenv("POECAL_TEST_IMAGES_DIR"))  // to look at
+    std::ofstream(std::string(dir) + "/tiago.png", std::ios::binary) << image::encode_png(r.image);
 }
 
-// The repository's TIAGo: arm_6's mesh, the wrist's cylinders with the tool
-// triad, and the torso column's box in its material's dark grey, apart.
-TEST(Images, TiagoWithTheRepositorysMeshesShowsTheTorsoColumn) {
-  const TiagoRender r = render_tiago();
-  if (r.missing_meshes == 0) GTEST_SKIP() << "PAL's meshes are there: TiagoIsOnePiece checks the render";
-  std::size_t dark = 0;  // DarkGrey is 0.1: shaded, below 0.25
-  for (int y = 0; y < r.image.height; ++y)
-    for (int x = 0; x < r.image.width; ++x) {
-      const Rgba8 c = r.image.color(x, y);
-      if (std::max({c.r, c.g, c.b}) < 64) ++dark;
-    }
-  EXPECT_GT(dark, r.image.pixels.size() / 10);
-  const double fraction = largest_part_fraction(r.image);
-  EXPECT_GT(fraction, 0.5);
-  EXPECT_LT(fraction, 0.97);  // two parts: the column and the wrist
+// The same measure sees a robot in pieces: the TIAGo without its torso column.
+TEST(Images, TiagoWithoutItsColumnIsInPieces) {
+  std::string text = tiago_urdf_text();
+  const std::size_t column = text.find(kTorsoColumn);
+  ASSERT_NE(column, std::string::npos);
+  text.replace(column, kTorsoColumn.size(), R"(<sphere radius="0.001"/>)");
+  const TiagoRender r = render_tiago(text);
+  if (const char* dir = std::getenv("POECAL_TEST_IMAGES_DIR"))
+    std::ofstream(std::string(dir) + "/tiago_nocol.png", std::ios::binary) << image::encode_png(r.image);
+  EXPECT_LT(largest_part_fraction(r.image), 0.9);
 }
 
 }  // namespace
