@@ -33,9 +33,9 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-/// Formats whose files say which axis is up; assimp turns COLLADA to +y up
-/// (applying <up_axis>) and glTF is +y up by definition.
-bool is_y_up_format(const std::string& ext) { return ext == ".dae" || ext == ".gltf" || ext == ".glb"; }
+/// glTF is +y up by definition. COLLADA's <up_axis> is ignored, as RViz and
+/// MoveIt do: URDF meshes are drawn there, and many say Y_UP in link frames.
+bool is_y_up_format(const std::string& ext) { return ext == ".gltf" || ext == ".glb"; }
 
 /// glTF colours are linear (glTF 2.0, 3.9.2); poecal's are sRGB like every
 /// other format's.
@@ -117,6 +117,7 @@ TriangleMesh load_mesh(const std::filesystem::path& path) {
   static thread_local Assimp::Importer importer;
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kSmoothingAngleDegrees);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   struct FreeScene {
     Assimp::Importer& importer;
     ~FreeScene() { importer.FreeScene(); }

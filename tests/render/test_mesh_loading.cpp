@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <utility>
 
 namespace poecal::render {
 namespace {
@@ -87,10 +89,24 @@ TEST(MeshLoading, ColladaUnitIsApplied) {
   EXPECT_TRUE((e.hi - e.lo).isApprox(Eigen::Vector3f(1, 0.5f, 2), kPositionTolerance)) << (e.hi - e.lo).transpose();
 }
 
-TEST(MeshLoading, ColladaYUpBecomesZUp) {
-  // 1 x 2 x 0.5 m with y up: its tall side becomes z
+TEST(MeshLoading, ColladaUpAxisIsIgnoredAsInRos) {
+  // 1 x 2 x 0.5 m marked Y_UP: drawn as written, as RViz draws it
   const Extent e = extent(load_mesh(kDataDir / "box_y_up.dae"));
-  EXPECT_TRUE((e.hi - e.lo).isApprox(Eigen::Vector3f(1, 0.5f, 2), kPositionTolerance)) << (e.hi - e.lo).transpose();
+  EXPECT_TRUE((e.hi - e.lo).isApprox(Eigen::Vector3f(1, 2, 0.5f), kPositionTolerance)) << (e.hi - e.lo).transpose();
+}
+
+// PAL's collision meshes say Y_UP but are written in the link frames of their
+// STL visuals: each encloses its visual to within 2 cm on every side.
+TEST(MeshLoading, TiagosColladaCollisionsEncloseTheirVisuals) {
+  const std::filesystem::path arm = std::filesystem::path(POECAL_TEST_DATA_DIR) / "tiago/tiago_description/meshes/arm";
+  for (const auto& [visual, collision] : {std::pair{"arm_2.stl", "arm_2_collision.dae"},
+                                          {"arm_3.stl", "arm_3_collision.dae"},
+                                          {"arm_6-wrist-2010.stl", "arm_6_collision-wrist-2010.dae"}}) {
+    const Extent v = extent(load_mesh(arm / visual)), c = extent(load_mesh(arm / collision));
+    EXPECT_TRUE(((v.lo - c.lo).array().abs() < 0.02f).all() && ((v.hi - c.hi).array().abs() < 0.02f).all())
+        << visual << ": " << v.lo.transpose() << " / " << v.hi.transpose() << " against " << c.lo.transpose() << " / "
+        << c.hi.transpose();
+  }
 }
 
 TEST(MeshLoading, MissingFileIsAnErrorNamingIt) {
