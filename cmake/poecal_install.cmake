@@ -3,8 +3,10 @@
 include(CMakePackageConfigHelpers)
 
 install(TARGETS poecal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# The UR5's .dae originals (7 MB) stay in the source tree: the renderer draws
+# the PLY files made from them.
 install(DIRECTORY assets/meshes assets/demo DESTINATION ${POECAL_INSTALL_DATADIR} COMPONENT runtime
-  PATTERN generate.py EXCLUDE)
+  PATTERN generate.py EXCLUDE PATTERN convert.py EXCLUDE PATTERN ur_description EXCLUDE)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 # docs/ beside README.md, as in the repository, so that the README's links hold.
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime

@@ -23,6 +23,10 @@ constexpr double kCubeHalfEdge = 0.75;
 constexpr double kTriadOriginRadius = 0.07;  // of the triad length
 constexpr double kToolRegion = 1.25;         // tool close-up: this many triad lengths around each tool
 const Eigen::Vector4f kDefaultMeshColor(0.70f, 0.70f, 0.70f, 1.0f);
+const Eigen::Vector4f kPedestalColor(0.58f, 0.59f, 0.61f, 1.0f);
+constexpr double kPedestalGap = 0.02;    // of the scene's diagonal: lower than this, the base stands on the floor
+constexpr double kPedestalRadius = 0.4;  // of the base's narrower side
+constexpr double kBarePedestal = 0.03;   // of the diagonal: the radius under a base with no visuals
 
 Eigen::Vector4f rgba(const Rgb& c) {
   return {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f};
@@ -128,6 +132,46 @@ std::vector<std::string> mesh_files(const Scene& scene) {
   return files;
 }
 
+namespace {
+
+/// The box of the first robot's base (link 0) as drawn, or its origin.
+std::pair<Vec3, Vec3> base_box(const Scene& scene, const std::vector<DrawItem>& layer) {
+  const RobotInstance& robot = scene.robots.front();
+  Vec3 lo = robot.links.front().p, hi = lo;
+  bool first = true;
+  for (std::size_t i = 0; i < robot.visuals.size(); ++i) {
+    if (robot.visuals[i].link != 0) continue;
+    std::vector<Vec3> points;
+    add_points(points, *layer[i].mesh, layer[i].model);
+    for (const Vec3& p : points) {
+      lo = first ? p : lo.cwiseMin(p);
+      hi = first ? p : hi.cwiseMax(p);
+      first = false;
+    }
+  }
+  return {lo, hi};
+}
+
+/// A robot posed below its base stands on a pedestal down to the floor, as a
+/// real one would; without it the base floats above the floor.
+void add_pedestal(DrawList& list, const Scene& scene, MeshCache& meshes, const FloorPlacement& floor) {
+  if (list.layers.empty() || scene.robots.empty() || scene.robots.front().links.empty()) return;
+  const double size = diagonal(list.points);
+  const auto [lo, hi] = base_box(scene, list.layers.front());
+  const double height = lo.z() - floor.center.z();
+  if (height < kPedestalGap * size) return;
+  const double radius = hi == lo ? kBarePedestal * size : kPedestalRadius * std::min(hi.x() - lo.x(), hi.y() - lo.y());
+  if (radius <= 0) return;
+  const Vec3 centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), floor.center.z() + 0.5 * height);
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  model.topRightCorner<3, 1>() = centre;
+  const GpuMesh& mesh = meshes.primitive(VisualShape::cylinder, Vec3(radius, height, 0));
+  list.layers.front().push_back({&mesh, model, kPedestalColor, static_cast<float>(scene.robots.front().opacity)});
+  add_points(list.points, mesh, model);
+}
+
+}  // namespace
+
 DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   DrawList list;
   for (const RobotInstance& robot : scene.robots) {
@@ -155,6 +199,7 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   if (scene.floor && !list.points.empty()) {
     // below the robots alone: markers (measured points) may hang lower
     const FloorPlacement f = place_floor(list.points);
+    add_pedestal(list, scene, meshes, f);
     Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
     model.topLeftCorner<3, 3>() = Vec3(f.half_size, f.half_size, 1).asDiagonal();
     model.topRightCorner<3, 1>() = f.center;

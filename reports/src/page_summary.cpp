@@ -167,6 +167,8 @@ void draw_section(Canvas& canvas, double y, const std::string& text) {
 
 void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, double top) {
   constexpr double kLegendRoom = 14;
+  // below this a robot is too small to read; the Renders page has it large
+  constexpr double kSmallestRender = 150;
   const TextStyle caption{
       .size = theme::kCaptionFont, .color = theme::kMuted, .h = Align::center, .wrap_width = theme::kFigureWidth};
   // the caption's own height: a longer one (the outline's sentence) takes it from the image, not from what follows
@@ -177,6 +179,11 @@ void draw_overlay(Canvas& canvas, const std::vector<ReportPicture>& renders, dou
     draw_note(canvas, box,
               "No render: the renders of the nominal, actual and calibrated robot appear here "
               "when the render step supplies them.");
+    return;
+  }
+  if (box.h < kSmallestRender) {
+    draw_note(canvas, {0, top, theme::kFigureWidth, 30},
+              "The tables above leave no room for the render here: it is on the Renders page.");
     return;
   }
   const ReportImage& image = *renders.front().image;

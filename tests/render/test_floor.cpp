@@ -76,6 +76,43 @@ TEST(Floor, ContactShadowDarkensTheFloorNearTheRobot) {
   }
 }
 
+/// A red base box (link 0) 0.3 m above a green box (link 1) standing on z = 0:
+/// an arm posed below its base.
+Scene raised_base_scene(bool floor) {
+  Scene s = box_scene(floor);
+  RobotInstance& r = s.robots.front();
+  r.links = {SE3{Mat3::Identity(), Vec3(0, 0, 0.5)}, SE3::identity()};
+  r.visuals.front().size = Vec3(0.2, 0.2, 0.1);  // z 0.45 to 0.55
+  r.visuals.front().origin = SE3::identity();
+  LinkVisual below = r.visuals.front();
+  below.link = 1;
+  below.origin = SE3{Mat3::Identity(), Vec3(0.3, 0, 0.05)};  // z 0 to 0.1, beside the pedestal
+  below.color = Eigen::Vector4d(0.1, 0.7, 0.1, 1);
+  r.visuals.push_back(below);
+  return s;
+}
+
+TEST(Floor, APedestalHoldsUpABasePosedAboveIt) {
+  const RenderOptions o = test_options();
+  for (const bool floor : {true, false}) {
+    const Scene s = raised_base_scene(floor);
+    const Image image = shared_renderer().render(s, o);
+    const Camera c = shared_renderer().camera(s, o);
+    const Pixel mid = at(image, c, Vec3(0, 0, 0.2));  // under the base, on the pedestal's axis
+    if (floor) {
+      // the pedestal's blue-grey (0.58, 0.59, 0.61, shaded), not the floor's 0.94 nor a box's red or green
+      EXPECT_LE(mid.r, mid.b);
+      EXPECT_LT(mid.b - mid.r, 16);
+      EXPECT_LT(mid.r, 200) << mid.r << " " << mid.g << " " << mid.b;
+    } else {
+      EXPECT_EQ(mid.r + mid.g + mid.b, 3 * 255);  // no floor, nothing to stand on
+    }
+  }
+  // a base on the floor needs none: the floor beside the box is the floor's grey
+  const Image standing = shared_renderer().render(box_scene(true), o);
+  EXPECT_NEAR(at(standing, shared_renderer().camera(box_scene(true), o), kFarX).r, 240, 6);
+}
+
 TEST(Floor, GridIsARoundLengthNearATwelfthOfTheScene) {
   EXPECT_DOUBLE_EQ(grid_spacing(1.2), 0.1);
   EXPECT_DOUBLE_EQ(grid_spacing(12), 1);
