@@ -121,6 +121,9 @@ Command add_calibrate_command(CLI::App& app) {
   add_parsed_option(*c, "--payload", o.compliance.loading.payload, pipeline::parse_payload,
                     "MASS[,X,Y,Z]: a payload at the tool, kg, its centre in the tool frame (m)")
       ->type_name("MASS[,X,Y,Z]");
+  c->add_flag("--estimate-payload", o.compliance.estimate_payload_mass,
+              "With --compliance: identify the payload's mass too, through the joints' deflections (its centre "
+              "from --payload, else the tool's origin; a mass given there is where the iteration starts)");
   c->add_option("--actual", o.actual, "The true robot as a model file (simulated data), drawn in the renders");
   c->add_flag("--no-report", a.no_report, "Do not write report.pdf and figures/*.png");
   c->add_flag("--no-render", a.no_render,

@@ -50,7 +50,14 @@ Table compliance_table(const ComplianceInfo& c) {
 std::string loading_text(const ComplianceInfo& c) {
   std::string s = fmt::format("Gravity ({:.3f}, {:.3f}, {:.3f}) m/s\u00b2 in {{S}}", c.gravity_m_s2[0],
                               c.gravity_m_s2[1], c.gravity_m_s2[2]);
-  if (c.payload)
+  if (c.payload && c.payload->estimate)
+    s += fmt::format("; payload identified: {:.4g} kg (sd {:.2g}, jackknife {:.2g}{}) at ({:.3f}, {:.3f}, {:.3f}) m "
+                     "in {{T}}",
+                     c.payload->mass_kg, c.payload->estimate->standard_deviation_kg,
+                     c.payload->estimate->jackknife_deviation_kg,
+                     c.payload->estimate->significant ? "" : "; not significant", c.payload->centre_m[0],
+                     c.payload->centre_m[1], c.payload->centre_m[2]);
+  else if (c.payload)
     s += fmt::format("; payload {:.3g} kg at ({:.3f}, {:.3f}, {:.3f}) m in {{T}}", c.payload->mass_kg,
                      c.payload->centre_m[0], c.payload->centre_m[1], c.payload->centre_m[2]);
   if (!c.left_out.empty()) {

@@ -37,8 +37,8 @@ SplitParameters split_parameters(const Parameters& p) {
     char letter = 0;
     std::string label;
     bool length = false;
-    if (std::sscanf(name.c_str(), "joint %d %c", &joint, &letter) == 2 && letter == 'k') {
-      continue;  // a compliance: on its own page, in its own unit
+    if ((std::sscanf(name.c_str(), "joint %d %c", &joint, &letter) == 2 && letter == 'k') || name == "tool m_payload") {
+      continue;  // a compliance or the payload's mass: on the compliance page, in its own unit
     } else if (std::sscanf(name.c_str(), "joint %d %c", &joint, &letter) == 2) {
       label = fmt::format("{}<sub>{}</sub>", letter, joint);
       length = letter == 'c' || letter == 'd';

@@ -143,6 +143,55 @@ TEST(ElasticMinimalModel, IdentificationJacobianMatchesCentralDifferences) {
   }
 }
 
+/// A minimal model that identifies the payload's mass too, and an eta with 3.2 kg.
+struct PayloadCase {
+  MinimalModel mm;
+  Eigen::VectorXd eta;
+};
+
+PayloadCase payload_case(const Model& nominal, Random& rng) {
+  ComplianceSpec spec{all_joints(nominal), tilted_loading(), true};
+  PayloadCase c{MinimalModel(nominal, spec), {}};
+  c.eta = elastic_eta(c.mm, rng);
+  c.eta[c.mm.payload_mass_parameter()] = 3.2;
+  return c;
+}
+
+TEST(ElasticMinimalModel, IdentifiesThePayloadsMass) {
+  Random rng(12);
+  for (const std::string& name : builtin_robot_names()) {
+    const Model nominal = loaded(name, rng);
+    const PayloadCase c = payload_case(nominal, rng);
+    ASSERT_EQ(c.mm.payload_mass_parameter(), c.mm.parameter_count() - 1);
+    EXPECT_EQ(c.mm.parameter_label(c.mm.payload_mass_parameter()), "tool m_payload");
+    // the actual robot carries the mass, and eta_of reads it back
+    const Model actual = c.mm.actual_model(c.eta, "actual");
+    ASSERT_TRUE(actual.compliance && actual.compliance->loading.payload);
+    EXPECT_EQ(actual.compliance->loading.payload->mass, 3.2);
+    const std::optional<Eigen::VectorXd> back = c.mm.eta_of(actual);
+    ASSERT_TRUE(back);
+    EXPECT_LT((*back - c.eta).cwiseAbs().maxCoeff(), 1e-12) << name;
+    for (int trial = 0; trial < 3; ++trial) {
+      const Eigen::VectorXd q = test::random_joint_vector(nominal, rng);
+      EXPECT_LT(test::pose_distance(c.mm.forward_kinematics(q, c.eta), forward_kinematics(actual, q)), 1e-12);
+      PoseJacobian J(6, c.mm.parameter_count());
+      c.mm.identification_jacobian(q, c.eta, J);
+      const auto f = [&](const Eigen::VectorXd& x) { return c.mm.forward_kinematics(q, x); };
+      const JacobianCheck check = check_pose_jacobian(f, c.eta, J);
+      EXPECT_LT(check.max_relative_error, 100 * kCentralDifferenceTolerance) << name << ": " << check.summary();
+      EXPECT_GT(J.col(c.mm.payload_mass_parameter()).norm(), 1e-6) << name << ": the mass deflects the joints";
+    }
+  }
+}
+
+TEST(ElasticMinimalModel, ThePayloadsMassNeedsACompliantJoint) {
+  EXPECT_THROW(MinimalModel(builtin("ur5"), ComplianceSpec{{}, {}, true}), InputError);
+  const MinimalModel mm(builtin("ur5"), ComplianceSpec{{1}, {}, true});  // no payload given: it starts at 0 kg
+  const std::optional<Eigen::VectorXd> eta = mm.eta_of(builtin("ur5"));
+  ASSERT_TRUE(eta);
+  EXPECT_EQ((*eta)[mm.payload_mass_parameter()], 0.0);
+}
+
 TEST(ElasticMinimalModel, RefusesAJointTwiceOrOutOfRange) {
   const Model m = builtin("ur5");
   EXPECT_THROW(MinimalModel(m, ComplianceSpec{{1, 1}, {}}), InputError);

@@ -74,6 +74,35 @@ INSTANTIATE_TEST_SUITE_P(
                       std::tuple{MeasurementKind::pose, Method::mim}, std::tuple{MeasurementKind::pose, Method::robust},
                       std::tuple{MeasurementKind::smr3, Method::ml}, std::tuple{MeasurementKind::point, Method::ml}));
 
+// A 4 kg payload 10 cm out on the tool's z, its mass identified from 1 kg
+// beside the compliances: the links' known masses fix the scale of k.
+TEST(ElasticCalibration, NoiseFreeDataGiveThePayloadsMass) {
+  const Model nominal = builtin("ur5");
+  Model actual = elastic_ur5(nominal);
+  actual.compliance->loading.payload = Payload{4.0, Vec3(0, 0, 0.1)};
+  Random rng(10);
+  const MeasurementSet cal =
+      simulate_measurements(actual, random_joints(nominal, 60, rng), MeasurementKind::pose, {}, rng, "cal.csv");
+  IdentificationOptions options = with_compliance(Method::ml, {1, 2, 3, 4});
+  options.compliance->loading.payload = Payload{1.0, Vec3(0, 0, 0.1)};
+  options.compliance->estimate_payload_mass = true;
+  // k and the mass act as a product: from 1 kg the iteration takes a dozen slow
+  // steps, which ML's noise estimate would end early on these noise-free data
+  options.sigma = NoiseSigma{1e-7, 1e-7};
+  CalibrationResult r = calibrate_registered(nominal, cal, nullptr, options, RegistrationMode::never);
+  EXPECT_LT(r.calibration.after_stats.position.max, test::kNoiseFreeError);
+  ASSERT_TRUE(r.calibrated.compliance && r.calibrated.compliance->loading.payload);
+  EXPECT_NEAR(r.calibrated.compliance->loading.payload->mass / 4.0, 1.0, 1e-9);
+  for (int j = 1; j <= 4; ++j)
+    EXPECT_NEAR(r.calibrated.compliance->k[static_cast<std::size_t>(j)] /
+                    actual.compliance->k[static_cast<std::size_t>(j)],
+                1.0, 1e-9);
+  r.compliance = compliance_report(r, cal, options, {});
+  ASSERT_TRUE(r.compliance->payload_mass);
+  EXPECT_NEAR(r.compliance->payload_mass->mass, 4.0, 1e-8);
+  EXPECT_TRUE(compliance_warnings(*r.compliance, r.calibrated).empty());
+}
+
 TEST(ElasticCalibration, BaselinesRefuseCompliance) {
   const Model nominal = builtin("ur5");
   Random rng(6);

@@ -154,6 +154,8 @@ def calibrations():
         ("compliance_pose", ["--robot", "ur5", "--calibration", "cal_pose.csv", "--compliance", *quiet]),
         ("compliance_payload", ["--robot", "ur5", "--calibration", "cal_point.csv", "--compliance-joints", "2,3",
                                 "--payload", "1.5,0,0,0.05", "--gravity", "0,0.1,-9.8", *quiet]),
+        ("compliance_payload_estimated", ["--robot", "ur5", "--calibration", "cal_pose.csv", "--compliance",
+                                          "--estimate-payload", *quiet]),
         # cross_validation with an orientation (pose data) and without (point data).
         ("pose_cv", ["--robot", "ur5", "--calibration", "cal_pose.csv", "--cross-validate", "3", "--cv-seed", "5",
                      *quiet]),

@@ -33,7 +33,12 @@ int joint_index(const Model& model, const std::string& name, std::string_view op
 
 std::optional<ComplianceChoice> resolve_compliance(const ComplianceRequest& request, const Model& nominal,
                                                    const MeasurementSet& calibration, IdentificationOptions& options) {
-  if (!request.enabled && request.joints.empty()) return std::nullopt;
+  if (!request.enabled && request.joints.empty()) {
+    if (request.estimate_payload_mass)
+      throw UsageError("--estimate-payload: the payload's mass shows only in the joints' deflections; add "
+                       "--compliance or --compliance-joints");
+    return std::nullopt;
+  }
   std::vector<int> asked;
   for (const std::string& name : request.joints) asked.push_back(joint_index(nominal, name, "--compliance-joints"));
   ComplianceChoice choice = choose_compliant_joints(nominal, calibration, request.loading, asked);
@@ -41,7 +46,7 @@ std::optional<ComplianceChoice> resolve_compliance(const ComplianceRequest& requ
     throw InputError(fmt::format("--compliance: no joint of robot '{}' carries a load that varies over {}: there is "
                                  "no compliance to identify",
                                  nominal.name, calibration.source));
-  options.compliance = ComplianceSpec{choice.joints, request.loading};
+  options.compliance = ComplianceSpec{choice.joints, request.loading, request.estimate_payload_mass};
   return choice;
 }
 

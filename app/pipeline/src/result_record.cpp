@@ -133,7 +133,10 @@ record::RobustInfo robust_record(const RobustWeights& r) {
 record::ComplianceInfo compliance_record(const ComplianceReport& c, const Model& model) {
   record::ComplianceInfo out;
   out.gravity_m_s2 = array3(c.loading.gravity);
-  if (c.loading.payload) out.payload = {{c.loading.payload->mass, array3(c.loading.payload->centre)}};
+  if (c.loading.payload) out.payload = {{c.loading.payload->mass, array3(c.loading.payload->centre), {}}};
+  if (c.payload_mass && out.payload)
+    out.payload->estimate = {
+        {c.payload_mass->standard_deviation, c.payload_mass->jackknife_deviation, c.payload_mass->significant()}};
   out.jackknife_blocks = c.jackknife_blocks;
   for (const JointCompliance& j : c.joints) {
     const auto i = static_cast<std::size_t>(j.joint);

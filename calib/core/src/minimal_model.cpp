@@ -178,7 +178,7 @@ Model MinimalModel::actual_model(const Eigen::Ref<const Eigen::VectorXd>& eta, s
   m.urdf = nominal_.urdf;        // and keeps the names (and nominal link frames) of its URDF
   m.masses = nominal_.masses;
   if (compliance_) {
-    m.compliance = Compliance{std::vector<double>(types_.size(), 0.0), compliance_->loading};
+    m.compliance = Compliance{std::vector<double>(types_.size(), 0.0), loading(eta)};
     for (std::size_t i = 0; i < types_.size(); ++i)
       if (k_entry_[i] >= 0) m.compliance->k[i] = eta[k_entry_[i]];
   }
@@ -209,6 +209,10 @@ std::optional<Eigen::VectorXd> MinimalModel::eta_of(const Model& actual) const {
   eta.segment<3>(offset_[static_cast<std::size_t>(dof())] + 3) = E.p;
   for (std::size_t i = 0; i < types_.size(); ++i)
     if (k_entry_[i] >= 0) eta[k_entry_[i]] = actual.compliance ? actual.compliance->k[i] : 0.0;
+  if (payload_entry_ >= 0)  // the start: the actual robot's payload, else the given one
+    eta[payload_entry_] = actual.compliance && actual.compliance->loading.payload
+                              ? actual.compliance->loading.payload->mass
+                              : compliance_->loading.payload->mass;
   return eta;
 }
 

@@ -26,6 +26,20 @@ void MinimalModel::add_compliance() {
     k_entry_[static_cast<std::size_t>(joint)] = parameter_count();
     parameters_.push_back({joint, "k", types_[static_cast<std::size_t>(joint)] == JointType::revolute});
   }
+  if (compliance_->estimate_payload_mass) {
+    if (compliance_->joints.empty())
+      throw InputError(fmt::format("robot '{}': the payload's mass shows only through compliant joints; none is given",
+                                   nominal_.name));
+    if (!compliance_->loading.payload) compliance_->loading.payload = Payload{};
+    payload_entry_ = parameter_count();
+    parameters_.push_back({dof(), "m_payload", false});
+  }
+}
+
+Loading MinimalModel::loading(const Eigen::Ref<const Eigen::VectorXd>& eta) const {
+  Loading load = compliance_ ? compliance_->loading : Loading{};
+  if (payload_entry_ >= 0) load.payload->mass = eta[payload_entry_];
+  return load;
 }
 
 int MinimalModel::compliance_parameter(int joint) const { return k_entry_[static_cast<std::size_t>(joint)]; }
@@ -37,7 +51,7 @@ JointVector MinimalModel::gravity_torques(const Eigen::Ref<const Eigen::VectorXd
   const auto n = static_cast<std::size_t>(dof());
   JointVector tau(dof());
   poecal::gravity_torques(std::span(chain.placements.data(), n + 1), std::span(chain.axes.data(), n), nominal_.masses,
-                          tool, compliance_ ? compliance_->loading : Loading{}, tau);
+                          tool, loading(eta), tau);
   return tau;
 }
 
@@ -63,7 +77,7 @@ Vec6 MinimalModel::zeta_derivative(int i, int r, const Eigen::Ref<const Eigen::V
 SE3 MinimalModel::elastic_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& eta, Eigen::Ref<PoseJacobian> J) const {
   const auto n = static_cast<std::size_t>(dof());
-  const Loading& load = compliance_->loading;
+  const Loading load = loading(eta);
   const Vec3& g = load.gravity;
   // The rigid chain at q, which the loads are taken on, and how each parameter moves it.
   Chain rigid;
@@ -105,6 +119,15 @@ SE3 MinimalModel::elastic_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
       change += eta[e] * dtau * bent.axes[uj];
     }
     J.col(p) += change;
+  }
+  // The payload's mass changes every load beyond it by the axis's share of its wrench.
+  if (payload_entry_ >= 0) {
+    Vec6 unit;
+    unit << (tool * load.payload->centre).cross(g), g;
+    Vec6 change = Vec6::Zero();
+    for (std::size_t j = 0; j < n; ++j)
+      if (const int e = k_entry_[j]; e >= 0) change += eta[e] * rigid.axes[j].dot(unit) * bent.axes[j];
+    J.col(payload_entry_) = change;
   }
   return f;
 }

@@ -130,9 +130,11 @@ ComplianceReport compliance_report(const CalibrationResult& result, const Measur
   report.loading = result.calibrated.compliance->loading;
   report.left_out = left_out;
   report.jackknife_blocks = static_cast<int>(std::min<std::size_t>(kJackknifeBlocks, calibration.size()));
-  const MinimalModel model(rigid(result.nominal), ComplianceSpec{options.compliance->joints, report.loading});
+  const MinimalModel model(rigid(result.nominal), ComplianceSpec{options.compliance->joints, report.loading,
+                                                                 options.compliance->estimate_payload_mass});
   std::vector<int> entries;
   for (int j : options.compliance->joints) entries.push_back(model.compliance_parameter(j));
+  if (model.payload_mass_parameter() >= 0) entries.push_back(model.payload_mass_parameter());
   const std::vector<double> jack = jackknife(model, calibration, options, report.jackknife_blocks, entries);
   const std::vector<std::vector<double>> tau = loads(rigid(result.calibrated), calibration, report.loading);
   // The geometric model on the same data and frames: what the compliances are to explain.
@@ -142,13 +144,16 @@ ComplianceReport compliance_report(const CalibrationResult& result, const Measur
   const Model geometric = geometric_model.actual_model(identify(geometric_model, calibration, geometric_options).eta,
                                                        result.nominal.name + "-geometric");
   const std::vector<int>& identified = result.identification.identified;
-  for (std::size_t e = 0; e < entries.size(); ++e) {
+  const auto formal_deviation = [&](int entry) {
+    const auto at = std::find(identified.begin(), identified.end(), entry);
+    return at == identified.end() ? 0.0
+                                  : result.identification.identifiability.standard_deviations[at - identified.begin()];
+  };
+  for (std::size_t e = 0; e < options.compliance->joints.size(); ++e) {
     JointCompliance c;
     c.joint = options.compliance->joints[e];
     c.k = result.identification.eta[entries[e]];
-    const auto at = std::find(identified.begin(), identified.end(), entries[e]);
-    if (at != identified.end())
-      c.standard_deviation = result.identification.identifiability.standard_deviations[at - identified.begin()];
+    c.standard_deviation = formal_deviation(entries[e]);
     c.jackknife_deviation = jack[e];
     const std::vector<double>& t = tau[static_cast<std::size_t>(c.joint)];
     c.load_min = *std::min_element(t.begin(), t.end());
@@ -159,6 +164,8 @@ ComplianceReport compliance_report(const CalibrationResult& result, const Measur
     c.correlation_after = correlation(t, error_along_joint(result.calibrated, calibration, c.joint));
     report.joints.push_back(c);
   }
+  if (const int entry = model.payload_mass_parameter(); entry >= 0)
+    report.payload_mass = {result.identification.eta[entry], formal_deviation(entry), jack.back()};
   return report;
 }
 
@@ -179,6 +186,13 @@ std::vector<std::string> compliance_warnings(const ComplianceReport& report, con
     else if (!c.significant())
       warnings.push_back(fmt::format("{}: {} is not significant (below twice its deviation)",
                                      joint_label(model, c.joint), value));
+  }
+  if (const std::optional<PayloadMassEstimate>& p = report.payload_mass) {
+    const std::string value = fmt::format("payload mass {:.4g} +- {:.2g} (jackknife {:.2g}) kg", p->mass,
+                                          p->standard_deviation, p->jackknife_deviation);
+    if (p->mass < 0 && p->significant())
+      warnings.push_back(value + " is negative: it absorbs an error of another kind");
+    else if (!p->significant()) warnings.push_back(value + " is not significant (below twice its deviation)");
   }
   return warnings;
 }

@@ -178,9 +178,17 @@ void describe(Io& io, ComplianceInfo::Joint& j) {
 }
 
 template <class Io>
+void describe(Io& io, ComplianceInfo::MassEstimate& e) {
+  io.field("standard_deviation_kg", e.standard_deviation_kg);
+  io.field("jackknife_deviation_kg", e.jackknife_deviation_kg);
+  io.field("significant", e.significant);
+}
+
+template <class Io>
 void describe(Io& io, ComplianceInfo::Payload& p) {
   io.field("mass_kg", p.mass_kg);
   io.field("centre_m", p.centre_m);
+  io.optional("estimate", p.estimate);
 }
 
 template <class Io>

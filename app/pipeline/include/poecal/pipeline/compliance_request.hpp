@@ -1,4 +1,4 @@
-// What `--compliance`, `--compliance-joints`, `--gravity` and `--payload`
+// What `--compliance`, `--compliance-joints`, `--gravity`, `--payload` and `--estimate-payload`
 // ask of a calibration, resolved against the robot and the data.
 #pragma once
 
@@ -15,9 +15,10 @@
 namespace poecal::pipeline {
 
 struct ComplianceRequest {
-  bool enabled = false;             // --compliance, or implied by joints
-  std::vector<std::string> joints;  // --compliance-joints: names or 1-based numbers; empty: chosen from the data
-  Loading loading;                  // --gravity, --payload
+  bool enabled = false;                // --compliance, or implied by joints
+  std::vector<std::string> joints;     // --compliance-joints: names or 1-based numbers; empty: chosen from the data
+  Loading loading;                     // --gravity, --payload
+  bool estimate_payload_mass = false;  // --estimate-payload
 };
 
 /// The joint (0-based) a name or a 1-based number means; InputError naming

@@ -48,6 +48,9 @@ struct Compliance {
 struct ComplianceSpec {
   std::vector<int> joints;
   Loading loading;
+  /// Identify the payload's mass too (its centre as given; the given mass, or
+  /// 0 without a payload, is where the iteration starts).
+  bool estimate_payload_mass = false;
 };
 
 /// The most joints the compliance path handles; its buffers live on the stack.

@@ -28,7 +28,8 @@ struct Parameter {
 
 class MinimalModel {
  public:
-  /// With `compliance`, eta ends in one k per compliant joint (docs/compliance.md):
+  /// With `compliance`, eta ends in one k per compliant joint (docs/compliance.md),
+  /// and the payload's mass when the spec identifies it:
   /// the joints stand at q + k tau(q), tau evaluated rigid at q with the geometry
   /// of eta and the nominal's masses. InputError when the spec does not fit.
   explicit MinimalModel(const Model& nominal, const std::optional<ComplianceSpec>& compliance = std::nullopt);
@@ -44,6 +45,11 @@ class MinimalModel {
   const std::optional<ComplianceSpec>& compliance() const { return compliance_; }
   /// The entry of eta of joint i's k; -1 when the joint is rigid.
   int compliance_parameter(int joint) const;
+  /// The entry of eta of the payload's mass ("tool m_payload"); -1 when it is given.
+  int payload_mass_parameter() const { return payload_entry_; }
+  /// What loads the joints of the robot eta describes: the spec's, with the
+  /// payload's mass from eta when it is identified.
+  Loading loading(const Eigen::Ref<const Eigen::VectorXd>& eta) const;
   /// The joint loads tau(q) of the robot eta describes, standing rigid at q.
   JointVector gravity_torques(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& eta) const;
@@ -108,6 +114,7 @@ class MinimalModel {
   std::vector<Parameter> parameters_;
   std::optional<ComplianceSpec> compliance_;
   std::vector<int> k_entry_;  // per joint, its k's entry of eta; -1: rigid
+  int payload_entry_ = -1;    // the payload mass's entry of eta; -1: given
 };
 
 }  // namespace poecal

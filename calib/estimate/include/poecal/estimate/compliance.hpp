@@ -7,6 +7,9 @@
 #include "poecal/core/model.hpp"
 #include "poecal/estimate/identification.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <vector>
 
 namespace poecal {
@@ -54,9 +57,17 @@ struct JointCompliance {
   bool significant() const;
 };
 
+/// The payload's mass, when the calibration identified it (ComplianceSpec).
+struct PayloadMassEstimate {
+  double mass = 0;                                         // kg
+  double standard_deviation = 0, jackknife_deviation = 0;  // as JointCompliance's
+  bool significant() const { return std::abs(mass) > 2 * std::max(standard_deviation, jackknife_deviation); }
+};
+
 struct ComplianceReport {
   Loading loading;  // in {S} of the calibrated model (registered, when registration applied)
   std::vector<JointCompliance> joints;
+  std::optional<PayloadMassEstimate> payload_mass;
   std::vector<int> left_out;
   int jackknife_blocks = 0;
 };

@@ -243,9 +243,16 @@ struct ComplianceInfo {
     double correlation_before = 0, correlation_after = 0;
     friend bool operator==(const Joint&, const Joint&) = default;
   };
+  /// The payload's mass when the calibration identified it.
+  struct MassEstimate {
+    double standard_deviation_kg = 0, jackknife_deviation_kg = 0;
+    bool significant = false;
+    friend bool operator==(const MassEstimate&, const MassEstimate&) = default;
+  };
   struct Payload {
     double mass_kg = 0;
     std::array<double, 3> centre_m{};
+    std::optional<MassEstimate> estimate;
     friend bool operator==(const Payload&, const Payload&) = default;
   };
   std::array<double, 3> gravity_m_s2{};
