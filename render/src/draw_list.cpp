@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <utility>
 
 namespace poecal::render {
 
@@ -141,9 +142,9 @@ std::pair<Vec3, Vec3> base_box(const Scene& scene, const std::vector<DrawItem>& 
   bool first = true;
   for (std::size_t i = 0; i < robot.visuals.size(); ++i) {
     if (robot.visuals[i].link != 0) continue;
-    std::vector<Vec3> points;
-    add_points(points, *layer[i].mesh, layer[i].model);
-    for (const Vec3& p : points) {
+    const Eigen::Matrix4d& model = layer[i].model;
+    for (const Eigen::Vector3f& v : layer[i].mesh->positions) {
+      const Vec3 p = model.topLeftCorner<3, 3>() * v.cast<double>() + model.topRightCorner<3, 1>();
       lo = first ? p : lo.cwiseMin(p);
       hi = first ? p : hi.cwiseMax(p);
       first = false;
