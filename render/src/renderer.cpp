@@ -325,6 +325,17 @@ Renderer::Impl& Renderer::impl() const {
 
 namespace {
 
+/// The scene with each mesh visual a small box at its place: the same layers,
+/// floor, triads and markers, without reading a file.
+Scene with_boxes_for_meshes(Scene scene) {
+  constexpr double kBoxEdge = 0.05;  // metres
+  for (RobotInstance& robot : scene.robots)
+    for (LinkVisual& v : robot.visuals)
+      if (v.shape == VisualShape::mesh)
+        v = primitive_visual(v.link, VisualShape::box, Vec3::Constant(kBoxEdge), v.origin);
+  return scene;
+}
+
 /// What prepare() makes without GL.
 struct Loaded {
   std::vector<std::pair<std::string, TriangleMesh>> meshes;
@@ -350,12 +361,15 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
     return l;
   });
   Impl& impl = this->impl();  // the future's destructor waits if this throws
+  // While the meshes load, the scene with a box for each mesh compiles the
+  // same shaders (llvmpipe's code for them is most of a first frame) and
+  // allocates the band's targets.
+  RenderOptions band = options;
+  band.height = std::min(options.height, band_rows(options.band_rows));
+  render(with_boxes_for_meshes(scene), band);
   Loaded l = loaded.get();
   for (const auto& [path, mesh] : l.meshes) impl.meshes.add(path, mesh);
   impl.blank_images = std::move(l.images);
-  RenderOptions band = options;
-  band.height = std::min(options.height, band_rows(options.band_rows));
-  render(scene, band);
   OsMesaContext::release();
 }
 

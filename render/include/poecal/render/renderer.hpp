@@ -52,11 +52,11 @@ class Renderer {
   /// Gets ready for `frames` frames of `options` showing the meshes of
   /// `scene`, so that the first of them costs what the others do: reads the
   /// mesh files and allocates the frames' images on another thread while it
-  /// makes the context, then draws `scene` once, at the width of `options`
-  /// and one band of its rows (compiling the shaders, allocating the
-  /// targets), and keeps nothing of that picture. Then leaves the context
-  /// current on no thread: this is meant for a thread of its own while there
-  /// is other work, and render() may follow on any thread.
+  /// makes the context and draws `scene` once with a small box for each mesh,
+  /// at the width of `options` and one band of its rows (compiling the
+  /// shaders, allocating the targets), keeping nothing of that picture. Then
+  /// leaves the context current on no thread: this is meant for a thread of
+  /// its own while there is other work, and render() may follow on any thread.
   void prepare(const Scene& scene, const RenderOptions& options, int frames = 1);
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
