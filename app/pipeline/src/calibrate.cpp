@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include <future>
 #include <optional>
 
 namespace poecal::pipeline {
@@ -36,14 +37,28 @@ reports::ReportImage report_image(RenderedFigure& f, const std::vector<record::C
   return image;
 }
 
-/// The error field, after the robots' renders; if it fails, they stay.
-void write_error_field(OutputDir& dir, const CalibrationResult& result, const CalibrationInput& in,
-                       render::Renderer& renderer, std::vector<record::RenderRecord>& records,
-                       std::vector<reports::ReportImage>& images, const Log& log) {
+/// The error field's panels, drawn before the robots' renders so that its
+/// layout and PNG run beside them; no future if drawing failed (warned).
+std::future<ErrorFieldFigure> start_error_field(const CalibrationResult& result, const CalibrationInput& in,
+                                                render::Renderer& renderer, const Log& log) {
   try {
     ErrorFieldOptions field;
     field.renderer = &renderer;
-    RenderedFigure f = render_error_field(error_field_data(result, in.calibration, in.verification), field).figure;
+    ErrorFieldDrawing drawing = draw_error_field(error_field_data(result, in.calibration, in.verification), field);
+    return std::async(std::launch::async,
+                      [d = std::move(drawing)]() mutable { return finish_error_field(std::move(d)); });
+  } catch (const std::exception& e) {
+    log.warn(fmt::format("no error field: {}", e.what()));
+    return {};
+  }
+}
+
+/// The error field, after the robots' renders; if it fails, they stay.
+void write_error_field(OutputDir& dir, std::future<ErrorFieldFigure>& field, std::vector<record::RenderRecord>& records,
+                       std::vector<reports::ReportImage>& images, const Log& log) {
+  if (!field.valid()) return;
+  try {
+    RenderedFigure f = field.get().figure;
     dir.write("figures/error_field.png", f.png);
     records.push_back({"figures/error_field.png", f.title, f.caption, 1, {}});
     images.push_back(report_image(f, {}));
@@ -57,10 +72,12 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, const Calibratio
                                                 const CalibrationInput& in, PreparedRenderer& prepared,
                                                 std::vector<record::RenderRecord>& records, const Log& log) {
   std::vector<reports::ReportImage> images;
+  std::future<ErrorFieldFigure> field;
   try {
     const MeasurementSet& shown = in.verification ? *in.verification : in.calibration;
     const SetReport& errors = in.verification ? *result.verification : result.calibration;
     const std::unique_ptr<render::Renderer> renderer = prepared.get();
+    field = start_error_field(result, in, *renderer, log);
     for (RenderedFigure& f : render_result_figures(result, shown, errors, in.actual, renderer.get())) {
       const std::string file = "figures/" + f.name + ".png";
       dir.write(file, f.png);
@@ -68,7 +85,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, const Calibratio
       records.push_back({file, f.title, f.caption, f.magnification, legend});
       images.push_back(report_image(f, legend));
     }
-    write_error_field(dir, result, in, *renderer, records, images, log);
+    write_error_field(dir, field, records, images, log);
   } catch (const std::exception& e) {
     log.warn(fmt::format("no renders: {}", e.what()));
     records.clear();

@@ -89,7 +89,7 @@ double error_field_scale(const ErrorFieldData& data) {
   return top > 0 ? top : 1e-6;  // all exact: a micrometre keeps the map defined
 }
 
-ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOptions& o) {
+ErrorFieldDrawing draw_error_field(const ErrorFieldData& d, const ErrorFieldOptions& o) {
   const double top = error_field_scale(d);
   std::optional<render::Renderer> own;
   render::Renderer& renderer = o.renderer ? *o.renderer : own.emplace();
@@ -98,7 +98,8 @@ ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOpt
   ro.height = o.panel_height;
   const render::Scene before = field_scene(d, false, top), after = field_scene(d, true, top);
 
-  reports::ErrorFieldPanels panels;
+  ErrorFieldDrawing drawing;
+  reports::ErrorFieldPanels& panels = drawing.panels;
   panels.title = "Error field: position error over the workspace";
   panels.before_title = fmt::format("Before calibration (largest {:.3f} mm)", field_largest(d, false) * 1e3);
   panels.after_title = fmt::format("After calibration (largest {:.3f} mm)", field_largest(d, true) * 1e3);
@@ -108,7 +109,7 @@ ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOpt
   panels.scale_note = fmt::format("0 to {:.3f} mm: the largest error before calibration", top * 1e3);
   panels.verification = d.verification.has_value();
 
-  ErrorFieldFigure out;
+  ErrorFieldFigure& out = drawing.figure;
   out.camera = renderer.camera(before, ro);
   const reports::ErrorFieldLayout layout = reports::error_field_layout(ro.width, ro.height);
   out.panel_width = ro.width;
@@ -122,12 +123,22 @@ ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOpt
   f.name = "error_field";
   f.title = "Error field";
   f.caption = field_caption(d, top);
-  f.image = reports::compose_error_field(panels);
+  return drawing;
+}
+
+ErrorFieldFigure finish_error_field(ErrorFieldDrawing drawing) {
+  ErrorFieldFigure out = std::move(drawing.figure);
+  RenderedFigure& f = out.figure;
+  f.image = reports::compose_error_field(drawing.panels);
   f.width = f.image.width;
   f.height = f.image.height;
-  f.png = image::encode_png(f.image,
-                            {.compression_level = 1, .text = {{"Title", panels.title}, {"Description", f.caption}}});
+  f.png = image::encode_png(f.image, {.compression_level = 1,
+                                      .text = {{"Title", drawing.panels.title}, {"Description", f.caption}}});
   return out;
+}
+
+ErrorFieldFigure render_error_field(const ErrorFieldData& d, const ErrorFieldOptions& o) {
+  return finish_error_field(draw_error_field(d, o));
 }
 
 }  // namespace poecal::pipeline

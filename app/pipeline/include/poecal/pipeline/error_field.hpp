@@ -14,6 +14,7 @@
 #include "poecal/record/result_record.hpp"
 #include "poecal/render/camera.hpp"
 #include "poecal/render/renderer.hpp"
+#include "poecal/reports/error_field.hpp"
 
 #include <Eigen/Core>
 
@@ -72,5 +73,15 @@ struct ErrorFieldOptions {
 double error_field_scale(const ErrorFieldData& data);
 
 ErrorFieldFigure render_error_field(const ErrorFieldData& data, const ErrorFieldOptions& options = {});
+
+/// render_error_field in two steps: the panels, drawn with the renderer (on
+/// its thread), then the figure's layout and PNG, on any thread, so that they
+/// can run while the renderer draws something else.
+struct ErrorFieldDrawing {
+  reports::ErrorFieldPanels panels;
+  ErrorFieldFigure figure;  // all but the figure's pixels and PNG
+};
+ErrorFieldDrawing draw_error_field(const ErrorFieldData& data, const ErrorFieldOptions& options = {});
+ErrorFieldFigure finish_error_field(ErrorFieldDrawing drawing);
 
 }  // namespace poecal::pipeline
