@@ -122,18 +122,29 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
                          static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width);
     for (int x = tile.x0; x < tile.x1; ++x) {
       std::size_t n = 0;
+      std::array<const float*, kMaxLayers> depths{};  // of the present layers, in their order
       for (const LayerPixels* layer : layers) {
         const std::size_t i = static_cast<std::size_t>(y - layer->row0) * static_cast<std::size_t>(width) +
                               static_cast<std::size_t>(x);
         const std::uint8_t* rgba = layer->rgba.data() + 4 * i;
         if (rgba[3] == 0) continue;
-        const Fragment f{distance(layer->depth.data()[i]), rgba};
-        std::size_t j = n++;
+        depths[n] = layer->depth.data() + i;
+        fragments[n++].rgba = rgba;
+      }
+      if (n == 0) continue;
+      if (const std::uint8_t* c = fragments[0].rgba; n == 1 && c[3] == 0xff) {
+        // one opaque surface: its own colour, which the blend below rounds back to
+        row[x] = 0xff000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+        continue;
+      }
+      // nearest first (insertion, in place): coincident surfaces keep the layers' order
+      for (std::size_t k = 0; n > 1 && k < n; ++k) {
+        const Fragment f{distance(*depths[k]), fragments[k].rgba};
+        std::size_t j = k;
         for (; j > 0 && fragments[j - 1].distance * (1 + kCoincidentDepth) > f.distance; --j)
           fragments[j] = fragments[j - 1];
         fragments[j] = f;
       }
-      if (n == 0) continue;
       std::array<float, 4> acc{0, 0, 0, 0};
       for (std::size_t k = 0; k < n; ++k) {
         const float t = (1.0f - acc[3]) / 255.0f;
