@@ -19,6 +19,7 @@ add_library(poecal_render
   src/composite.cpp
   src/outline.cpp
   src/renderer.cpp
+  src/screen_rectangle.cpp
   src/shaders.cpp
 )
 poecal_library(poecal_render render)

@@ -16,12 +16,12 @@
 #include "osmesa_context.hpp"
 #include "outline.hpp"
 #include "poecal/core/error.hpp"
+#include "screen_rectangle.hpp"
 #include "shaders.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <future>
@@ -40,43 +40,9 @@ int band_rows(int wanted) {
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
-/// The pixels a mesh can touch: the part of its bounding box in front of the
-/// near plane, projected, one pixel wider for the edge samples; none when the
-/// box lies wholly outside the view. Close-ups have meshes reaching behind
-/// the camera: clipping their box keeps them from covering the whole frame.
+/// The pixels a mesh can touch (none when it is outside the view).
 Rect item_rectangle(const DrawItem& item, const Eigen::Matrix4d& view_projection, int width, int height) {
-  const Eigen::Matrix4d m = view_projection * item.model;
-  std::array<Eigen::Vector4d, 8> clip;
-  for (int c = 0; c < 8; ++c)
-    clip[static_cast<std::size_t>(c)] = m * Eigen::Vector4d((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
-                                                            (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
-                                                            (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
-  for (int axis = 0; axis < 3; ++axis)
-    for (const double side : {-1.0, 1.0})
-      if (std::all_of(clip.begin(), clip.end(), [&](const Eigen::Vector4d& p) { return side * p[axis] > p.w(); }))
-        return {};
-  double x0 = width, y0 = height, x1 = 0, y1 = 0;
-  const auto add = [&](const Eigen::Vector4d& p) {
-    const double x = (p.x() / p.w() + 1) * 0.5 * width, y = (p.y() / p.w() + 1) * 0.5 * height;
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  };
-  const auto in_front = [](const Eigen::Vector4d& p) { return p.z() + p.w(); };  // >= 0 before the near plane
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector4d& a = clip[static_cast<std::size_t>(c)];
-    if (in_front(a) >= 0) add(a);
-    for (const int bit : {1, 2, 4}) {  // the box's edges, each once, and where they cross the near plane
-      if (c & bit) continue;
-      const Eigen::Vector4d& b = clip[static_cast<std::size_t>(c | bit)];
-      const double da = in_front(a), db = in_front(b);
-      if ((da < 0) != (db < 0)) add(a + da / (da - db) * (b - a));
-    }
-  }
-  if (x1 < x0) return {};
-  return {static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
-          static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1};
+  return box_rectangle(item.mesh->lo, item.mesh->hi, view_projection * item.model, width, height);
 }
 
 /// The tiles a layer can touch, and each of its meshes' rectangle (to skip

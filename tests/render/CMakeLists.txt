@@ -5,6 +5,7 @@ poecal_add_test(render_tests
     test_builtin_meshes.cpp
     test_images.cpp
     test_composite.cpp
+    test_screen_rectangle.cpp
     test_primitives.cpp
     test_markers.cpp
     test_outline.cpp

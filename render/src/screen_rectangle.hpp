@@ -1,0 +1,20 @@
+// The pixels a box can reach in a frame, for the tiles a layer marks: its
+// part in front of the near plane, projected. Plain arithmetic, no GL.
+#pragma once
+
+#include "composite.hpp"
+
+#include <Eigen/Core>
+
+namespace poecal::render {
+
+/// The box [lo, hi] (model coordinates) under `model_view_projection` (GL's
+/// clip space) in a width x height frame, one pixel wider on each side for
+/// the edge samples; empty when the box lies wholly outside one plane of the
+/// view volume. A box reaching behind the camera (close-ups) is clipped at
+/// the near plane rather than taken to cover the frame. The rectangle may
+/// extend beyond the frame.
+Rect box_rectangle(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Matrix4d& model_view_projection,
+                   int width, int height);
+
+}  // namespace poecal::render
