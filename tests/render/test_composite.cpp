@@ -87,6 +87,18 @@ TEST(Composite, ALaterLayerIsInFrontOfAnEarlierOneItCoincidesWith) {
   EXPECT_EQ(image.at(2, kHeight - 2), 0xff00ff00u);
 }
 
+// Where one opaque surface is the only one, the pixel is its colour exactly;
+// a see-through one alone still blends with the background.
+TEST(Composite, ALoneOpaqueSurfaceKeepsItsColour) {
+  std::vector<LayerPixels> layers = layers_marked({{0, 0, 32, 32}, {0, 0, 32, 32}});
+  put(layers[1], 4, 3, {10, 200, 31, 255}, window_depth(2.0));
+  put(layers[0], 5, 3, {0, 0, 100, 100}, window_depth(2.0));
+  const Image image = composite_layers(layers, kWidth, kHeight, kRange, Background::white);
+  EXPECT_EQ(image.at(4, kHeight - 1 - 3), 0xff0ac81fu);
+  const std::uint32_t white = static_cast<std::uint32_t>((1 - 100 / 255.0) * 255 + 0.5);  // 155
+  EXPECT_EQ(image.at(5, kHeight - 1 - 3), (255u << 24) | (white << 16) | (white << 8) | (100 + white));
+}
+
 TEST(Composite, PixelsOutsideALayersMarkedTilesAreIgnored) {
   std::vector<LayerPixels> layers = layers_marked({{40, 0, 70, 32}});
   put(layers[0], 1, 1, {0, 0, 255, 255}, window_depth(1.0));
