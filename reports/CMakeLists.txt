@@ -2,6 +2,8 @@
 # with cairo and pango. Its input is result.json's record (plus renders as PNG
 # bytes), so `poecal report` and `poecal calibrate` draw from the same values.
 
+find_package(ZLIB REQUIRED)  # the renders' PNG data, embedded in the PDF as it is
+
 add_library(poecal_reports
   src/axes.cpp
   src/canvas.cpp
@@ -23,6 +25,7 @@ add_library(poecal_reports
   src/page_per_pose.cpp
   src/page_renders.cpp
   src/page_summary.cpp
+  src/pdf_png_images.cpp
   src/plots.cpp
   src/report.cpp
   src/scale.cpp
@@ -35,4 +38,4 @@ target_include_directories(poecal_reports PRIVATE src)
 target_link_libraries(poecal_reports
   PUBLIC poecal::record
   PUBLIC poecal::image
-  PRIVATE PkgConfig::POECAL_CAIRO fmt::fmt)
+  PRIVATE PkgConfig::POECAL_CAIRO fmt::fmt ZLIB::ZLIB)

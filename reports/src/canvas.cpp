@@ -1,5 +1,6 @@
 #include "canvas.hpp"
 
+#include "pdf_png_images.hpp"
 #include "poecal/reports/report.hpp"
 
 #include <fmt/format.h>
@@ -192,6 +193,7 @@ cairo_surface_t* opaque_pixels(const ReportImage& image) {
 
 cairo_surface_t* Picture::surface() const {
   if (surface_) return surface_;
+  if (placeholder_ >= 0) return surface_ = placeholder_surface(placeholder_);
   if ((surface_ = opaque_pixels(*image_))) return surface_;
   PngReader reader{&image_->png};
   cairo_surface_t* s = cairo_image_surface_create_from_png_stream(read_png, &reader);
@@ -202,14 +204,19 @@ cairo_surface_t* Picture::surface() const {
   return surface_ = s;
 }
 
+int Picture::width() const { return placeholder_ >= 0 ? width_ : cairo_image_surface_get_width(surface()); }
+int Picture::height() const { return placeholder_ >= 0 ? height_ : cairo_image_surface_get_height(surface()); }
+
 Rect Canvas::image(const Rect& box, const Picture& picture) {
   cairo_surface_t* img = picture.surface();
-  const double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
+  const double iw = picture.width(), ih = picture.height();
   const double scale = std::min(box.w / iw, box.h / ih);
   const Rect used{box.x + (box.w - iw * scale) / 2, box.y + (box.h - ih * scale) / 2, iw * scale, ih * scale};
   cairo_save(cr_);
   cairo_translate(cr_, used.x, used.y);
   cairo_scale(cr_, scale, scale);
+  const int sw = cairo_image_surface_get_width(img), sh = cairo_image_surface_get_height(img);
+  if (sw != iw || sh != ih) cairo_scale(cr_, iw / sw, ih / sh);  // a placeholder fills the image's place
   cairo_set_source_surface(cr_, img, 0, 0);
   cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_GOOD);
   cairo_paint(cr_);

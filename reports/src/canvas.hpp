@@ -64,16 +64,28 @@ struct ReportImage;  // report.hpp
 class Picture {
  public:
   explicit Picture(const ReportImage& image) : image_(&image) {}
+  /// Drawn as placeholder `index` of a width x height image (pdf_png_images.hpp).
+  Picture(const ReportImage& image, int placeholder, int width, int height)
+      : image_(&image), placeholder_(placeholder), width_(width), height_(height) {}
   ~Picture();
-  Picture(Picture&& o) noexcept : image_(o.image_), surface_(std::exchange(o.surface_, nullptr)) {}
+  Picture(Picture&& o) noexcept
+      : image_(o.image_),
+        placeholder_(o.placeholder_),
+        width_(o.width_),
+        height_(o.height_),
+        surface_(std::exchange(o.surface_, nullptr)) {}
   Picture& operator=(Picture&&) = delete;
   Picture(const Picture&) = delete;
   Picture& operator=(const Picture&) = delete;
   /// Throws std::runtime_error if the bytes are not a PNG.
   cairo_surface_t* surface() const;
+  /// The image's size in pixels (a placeholder's surface is smaller).
+  int width() const;
+  int height() const;
 
  private:
   const ReportImage* image_;  // outlives the picture
+  int placeholder_ = -1, width_ = 0, height_ = 0;
   mutable cairo_surface_t* surface_ = nullptr;
 };
 

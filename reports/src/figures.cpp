@@ -14,6 +14,17 @@ std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images) {
   return pictures;
 }
 
+std::vector<ReportPicture> pdf_pictures_of(const std::vector<ReportImage>& images,
+                                           const std::vector<std::optional<PngImageData>>& pngs) {
+  std::vector<ReportPicture> pictures;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    if (i < pngs.size() && pngs[i])
+      pictures.push_back({&images[i], Picture(images[i], static_cast<int>(i), pngs[i]->width, pngs[i]->height)});
+    else pictures.push_back({&images[i], Picture(images[i])});
+  }
+  return pictures;
+}
+
 std::vector<Figure> report_figures(const ResultRecord& r, const std::vector<ReportPicture>& renders) {
   std::vector<Figure> figures{summary_figure(r, renders), convergence_figure(r),   per_pose_figure(r, false),
                               per_pose_figure(r, true),   distributions_figure(r), parameters_figure(r),

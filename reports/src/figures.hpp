@@ -4,12 +4,14 @@
 #pragma once
 
 #include "canvas.hpp"
+#include "pdf_png_images.hpp"
 #include "scale.hpp"
 #include "surfaces.hpp"
 
 #include "poecal/reports/report.hpp"
 #include "record_types.hpp"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,6 +35,10 @@ struct ReportPicture {
 
 /// Each image's picture, decoded when first painted.
 std::vector<ReportPicture> pictures_of(const std::vector<ReportImage>& images);
+/// For the PDF: image i drawn as placeholder i where pngs[i] has data for it
+/// (pdf_png_images.hpp), else as by pictures_of.
+std::vector<ReportPicture> pdf_pictures_of(const std::vector<ReportImage>& images,
+                                           const std::vector<std::optional<PngImageData>>& pngs);
 
 Figure summary_figure(const ResultRecord& r, const std::vector<ReportPicture>& renders);
 Figure convergence_figure(const ResultRecord& r);

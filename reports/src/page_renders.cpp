@@ -44,9 +44,8 @@ void draw_render(Canvas& canvas, const Rect& cell, double width, bool beside, co
 constexpr double kWideAspect = 0.6;  // height over width below which a figure is wide
 
 double aspect_of(const ReportPicture& render) {
-  cairo_surface_t* s = render.pixels.surface();
-  const int w = cairo_image_surface_get_width(s);
-  return w > 0 ? static_cast<double>(cairo_image_surface_get_height(s)) / w : kAspect;
+  const int w = render.pixels.width();
+  return w > 0 ? static_cast<double>(render.pixels.height()) / w : kAspect;
 }
 
 double panorama_height(double aspect) { return kTitleRoom + theme::kFigureWidth * aspect + 3 + kCaptionRoom; }
