@@ -99,7 +99,11 @@ struct Renderer::Impl {
 
   /// A frame of the background, in one of the blank images when one has the size.
   Image background(int width, int height, Background background);
-  Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
+  /// `shared[l]`: layer l is the same in the frames of one render_each; the
+  /// first of them keeps its pixels in `kept`, the others take them from there.
+  Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options,
+                     const std::vector<bool>& shared = {}, bool keep = false);
+  std::vector<LayerPixels> kept;  // of shared layers, whole frames
   /// The meshes of `items` whose rectangle reaches frame rows [y0, y1).
   void draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
                   const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
@@ -196,7 +200,7 @@ std::vector<Rect> band_rectangles(const std::vector<Rect>& frame, int y0, int y1
 }  // namespace
 
 Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, int width, int height,
-                                   const RenderOptions& options) {
+                                   const RenderOptions& options, const std::vector<bool>& shared, bool keep) {
   const std::size_t layers = list.layers.size();
   if (layers > static_cast<std::size_t>(kMaxLayers))
     throw InputError(fmt::format("a render shows at most {} robots, not {}", kMaxLayers - 1, layers - 1));
@@ -232,10 +236,22 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       pixels.row0 = y0;
       const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
       if (in_band.empty()) continue;
+      const bool is_shared = l < shared.size() && shared[l];
+      const std::size_t first = static_cast<std::size_t>(y0) * static_cast<std::size_t>(width);
+      const std::size_t count = static_cast<std::size_t>(y1 - y0) * static_cast<std::size_t>(width);
+      if (is_shared && !keep) {  // drawn by the first frame: its rows, as they were read back
+        std::copy_n(kept[l].rgba.data() + 4 * first, 4 * count, pixels.rgba.data());
+        std::copy_n(kept[l].depth.data() + first, count, pixels.depth.data());
+        continue;
+      }
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
       if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
       targets.resolve_into(pixels, in_band, width);
+      if (is_shared) {
+        std::copy_n(pixels.rgba.data(), 4 * count, kept[l].rgba.data() + 4 * first);
+        std::copy_n(pixels.depth.data(), count, kept[l].depth.data() + first);
+      }
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
     for (std::size_t o = 0; o < outlined.size(); ++o)
@@ -365,6 +381,61 @@ const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions&
 }  // namespace
 
 std::string Renderer::description() const { return impl().context.description(); }
+
+namespace {
+
+bool same_items(const std::vector<DrawItem>& a, const std::vector<DrawItem>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const DrawItem& x, const DrawItem& y) {
+    return x.mesh == y.mesh && x.model == y.model && x.tint == y.tint && x.opacity == y.opacity &&
+           x.true_color == y.true_color && x.floor == y.floor;
+  });
+}
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y == b.fov_y && a.near == b.near &&
+         a.far == b.far;
+}
+
+}  // namespace
+
+std::vector<Image> Renderer::render_each(const std::vector<Scene>& scenes, const RenderOptions& options) {
+  std::vector<Image> images;
+  const auto one_by_one = [&] {
+    for (const Scene& s : scenes) images.push_back(render(s, options));
+    return images;
+  };
+  if (scenes.size() < 2 || options.layout != Layout::overlay || options.view == View::tool) return one_by_one();
+  Impl& impl = this->impl();
+  impl.context.make_current();
+  const int width = options.width, height = options.height;
+  if (width < 1 || height < 1 || width > impl.max_size || height > impl.max_size) return one_by_one();  // its error
+  std::vector<DrawList> lists;
+  std::vector<Camera> cameras;
+  for (const Scene& s : scenes) {
+    if (s.floor) return one_by_one();  // the floor's shadow is of every robot
+    lists.push_back(build_draw_list(s, impl.meshes));
+    if (lists.back().points.empty()) return one_by_one();
+    cameras.push_back(frame_points(lists.back().points, options.view, static_cast<double>(width) / height));
+  }
+  // robot layers only: the last one holds the triads and markers
+  const std::size_t robots = lists.front().outlines.size();
+  std::vector<bool> shared(robots, true);
+  for (std::size_t k = 1; k < lists.size(); ++k)
+    for (std::size_t l = 0; l < robots; ++l)
+      shared[l] = shared[l] && lists[k].outlines.size() == robots && same_camera(cameras[k], cameras[0]) &&
+                  same_items(lists[k].layers[l], lists[0].layers[l]);
+  if (std::none_of(shared.begin(), shared.end(), [](bool s) { return s; })) return one_by_one();
+  impl.kept.resize(robots);
+  const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  for (std::size_t l = 0; l < robots; ++l)
+    if (shared[l]) {
+      impl.kept[l].rgba.reserve(4 * pixels);
+      impl.kept[l].depth.reserve(pixels);
+    }
+  for (std::size_t k = 0; k < lists.size(); ++k)
+    images.push_back(impl.render_panel(lists[k], cameras[k], width, height, options, shared, k == 0));
+  return images;
+}
 
 Camera Renderer::camera(const Scene& given, const RenderOptions& options) {
   Impl& impl = this->impl();

@@ -166,6 +166,25 @@ TEST(Images, SameSceneGivesTheSameBytes) {
   EXPECT_EQ(encode_png(shared_renderer().render(scene, test_options())), first);
 }
 
+// Scenes alike but for their markers' colours: the robots are drawn once,
+// and each image is still the one render() gives its scene.
+TEST(Images, RenderEachGivesEachScenesOwnImage) {
+  Scene a = three_robot_scene();
+  a.floor = false;
+  a.markers.push_back({});
+  a.markers.back().position = a.robots.front().links.back().p;
+  a.markers.back().color = {0.9, 0.6, 0.0};
+  Scene b = a;
+  b.markers.back().color = {0.0, 0.45, 0.7};
+  RenderOptions o = test_options();
+  o.band_rows = 40;  // several bands
+  const std::vector<Image> both = shared_renderer().render_each({a, b}, o);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(encode_png(both[0]), encode_png(shared_renderer().render(a, o)));
+  EXPECT_EQ(encode_png(both[1]), encode_png(shared_renderer().render(b, o)));
+  EXPECT_NE(encode_png(both[0]), encode_png(both[1]));
+}
+
 // A frame is drawn in bands of rows; where they meet, nothing may show.
 TEST(Images, BandsDoNotChangeTheImage) {
   const Scene scene = three_robot_scene();

@@ -103,8 +103,9 @@ ErrorFieldDrawing draw_error_field(const ErrorFieldData& d, const ErrorFieldOpti
   panels.title = "Error field: position error over the workspace";
   panels.before_title = fmt::format("Before calibration (largest {:.3f} mm)", field_largest(d, false) * 1e3);
   panels.after_title = fmt::format("After calibration (largest {:.3f} mm)", field_largest(d, true) * 1e3);
-  panels.before = renderer.render(before, ro);
-  panels.after = renderer.render(after, ro);
+  std::vector<render::Image> images = renderer.render_each({before, after}, ro);  // the robot drawn once
+  panels.before = std::move(images[0]);
+  panels.after = std::move(images[1]);
   panels.scale_max_mm = top * 1e3;
   panels.scale_note = fmt::format("0 to {:.3f} mm: the largest error before calibration", top * 1e3);
   panels.verification = d.verification.has_value();

@@ -45,6 +45,12 @@ class Renderer {
   /// or unreadable are an InputError naming the file.
   Image render(const Scene& scene, const RenderOptions& options);
 
+  /// render() of each scene, for scenes alike but for some layers (the error
+  /// field's panels: one robot, the markers in other colours): a robot drawn
+  /// alike in every scene, by one camera, is drawn once. Overlays without a
+  /// floor share layers; other scenes are drawn one by one.
+  std::vector<Image> render_each(const std::vector<Scene>& scenes, const RenderOptions& options);
+
   /// The camera render() frames an overlay of `scene` with (all of it, or
   /// the tool region in the tool view), to place points in its image (project_to_image()).
   Camera camera(const Scene& scene, const RenderOptions& options);
