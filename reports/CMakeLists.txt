@@ -2,8 +2,6 @@
 # with cairo and pango. Its input is result.json's record (plus renders as PNG
 # bytes), so `poecal report` and `poecal calibrate` draw from the same values.
 
-find_package(ZLIB REQUIRED)  # the renders' PNG data, embedded in the PDF as it is
-
 add_library(poecal_reports
   src/axes.cpp
   src/canvas.cpp
@@ -38,4 +36,4 @@ target_include_directories(poecal_reports PRIVATE src)
 target_link_libraries(poecal_reports
   PUBLIC poecal::record
   PUBLIC poecal::image
-  PRIVATE PkgConfig::POECAL_CAIRO fmt::fmt ZLIB::ZLIB)
+  PRIVATE PkgConfig::POECAL_CAIRO fmt::fmt)

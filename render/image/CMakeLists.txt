@@ -6,8 +6,10 @@ add_library(poecal_image
   src/colormap.cpp
   src/image.cpp
   src/image_compare.cpp
+  src/png_data.cpp
   src/png_decode.cpp
   src/png_encode.cpp
 )
 poecal_library(poecal_image image)
-target_link_libraries(poecal_image PRIVATE PkgConfig::POECAL_LIBPNG fmt::fmt)
+find_package(ZLIB REQUIRED)  # png_data.cpp: the small inflation of a PDF writer's own streams
+target_link_libraries(poecal_image PRIVATE PkgConfig::POECAL_LIBPNG fmt::fmt ZLIB::ZLIB)

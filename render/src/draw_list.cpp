@@ -188,4 +188,51 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
   return list;
 }
 
+Scene with_boxes_for_meshes(Scene scene) {
+  constexpr double kBoxEdge = 0.05;  // metres
+  for (RobotInstance& robot : scene.robots)
+    for (LinkVisual& v : robot.visuals)
+      if (v.shape == VisualShape::mesh)
+        v = primitive_visual(v.link, VisualShape::box, Vec3::Constant(kBoxEdge), v.origin);
+  return scene;
+}
+
+namespace {
+
+bool same_items(const std::vector<DrawItem>& a, const std::vector<DrawItem>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const DrawItem& x, const DrawItem& y) {
+    return x.mesh == y.mesh && x.model == y.model && x.tint == y.tint && x.opacity == y.opacity &&
+           x.true_color == y.true_color && x.floor == y.floor;
+  });
+}
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y == b.fov_y && a.near == b.near &&
+         a.far == b.far;
+}
+
+}  // namespace
+
+std::vector<bool> shared_robot_layers(const std::vector<DrawList>& lists, const std::vector<Camera>& cameras) {
+  const std::size_t robots = lists.empty() ? 0 : lists.front().outlines.size();  // the last layer: triads, markers
+  std::vector<bool> shared(robots, true);
+  for (std::size_t k = 1; k < lists.size(); ++k)
+    for (std::size_t l = 0; l < robots; ++l)
+      shared[l] = shared[l] && lists[k].outlines.size() == robots && same_camera(cameras[k], cameras[0]) &&
+                  same_items(lists[k].layers[l], lists[0].layers[l]);
+  return shared;
+}
+
+Camera reaching_the_floor(Camera c, const DrawList& list) {
+  if (!list.floor) return c;
+  const Vec3 back = (c.eye - c.target).normalized();
+  const FloorPlacement& f = *list.floor;
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0}) {
+      const Vec3 corner = f.center + f.half_size * Vec3(sx, sy, 0);
+      c.far = std::max(c.far, 1.05 * (c.eye - corner).dot(back));
+    }
+  return c;
+}
+
 }  // namespace poecal::render

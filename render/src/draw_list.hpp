@@ -4,6 +4,7 @@
 
 #include "floor.hpp"
 #include "gpu_mesh.hpp"
+#include "poecal/render/camera.hpp"
 #include "poecal/render/scene.hpp"
 
 #include <map>
@@ -56,5 +57,16 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes);
 /// The resolved paths of the mesh files the scene's robots show, each once
 /// (primitives have none).
 std::vector<std::string> mesh_files(const Scene& scene);
+
+/// The scene with each mesh visual a small box at its place: the same layers,
+/// floor, triads and markers, without reading a file (Renderer::prepare).
+Scene with_boxes_for_meshes(Scene scene);
+
+/// For each robot layer of lists[0], whether every list draws it alike,
+/// seen by one camera (Renderer::render_each).
+std::vector<bool> shared_robot_layers(const std::vector<DrawList>& lists, const std::vector<Camera>& cameras);
+
+/// The framed camera with its far plane moved out to the floor's corners.
+Camera reaching_the_floor(Camera c, const DrawList& list);
 
 }  // namespace poecal::render

@@ -40,24 +40,14 @@ int band_rows(int wanted) {
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
-/// The pixels a mesh can touch (none when it is outside the view).
-Rect item_rectangle(const DrawItem& item, const Eigen::Matrix4d& view_projection, int width, int height) {
-  return box_rectangle(item.mesh->lo, item.mesh->hi, view_projection * item.model, width, height);
-}
-
-/// The tiles a layer can touch, and each of its meshes' rectangle (to skip
-/// the meshes outside a band: the UR5's real meshes are 96 000 triangles).
-void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
-                TileMask& tiles, std::vector<Rect>& rectangles) {
-  tiles.reset(width, height);
-  rectangles.clear();
-  for (const DrawItem& item : items) {
-    rectangles.push_back(item_rectangle(item, view_projection, width, height));
-    tiles.mark(rectangles.back());
-  }
-}
-
 constexpr double kScissoredClearFraction = 0.25;
+
+/// `count` pixels of `from` from pixel `from_first` on into `to` from `to_first`.
+void copy_pixels(const LayerPixels& from, std::size_t from_first, LayerPixels& to, std::size_t to_first,
+                 std::size_t count) {
+  std::copy_n(from.rgba.data() + 4 * from_first, 4 * count, to.rgba.data() + 4 * to_first);
+  std::copy_n(from.depth.data() + from_first, count, to.depth.data() + to_first);
+}
 
 std::uint32_t outline_argb(const Rgb& c) {
   const auto channel = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
@@ -240,18 +230,14 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       const std::size_t first = static_cast<std::size_t>(y0) * static_cast<std::size_t>(width);
       const std::size_t count = static_cast<std::size_t>(y1 - y0) * static_cast<std::size_t>(width);
       if (is_shared && !keep) {  // drawn by the first frame: its rows, as they were read back
-        std::copy_n(kept[l].rgba.data() + 4 * first, 4 * count, pixels.rgba.data());
-        std::copy_n(kept[l].depth.data() + first, count, pixels.depth.data());
+        copy_pixels(kept[l], first, pixels, 0, count);
         continue;
       }
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
       if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
       targets.resolve_into(pixels, in_band, width);
-      if (is_shared) {
-        std::copy_n(pixels.rgba.data(), 4 * count, kept[l].rgba.data() + 4 * first);
-        std::copy_n(pixels.depth.data(), count, kept[l].depth.data() + first);
-      }
+      if (is_shared) copy_pixels(pixels, 0, kept[l], first, count);
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
     for (std::size_t o = 0; o < outlined.size(); ++o)
@@ -307,17 +293,6 @@ Renderer::Impl& Renderer::impl() const {
 
 namespace {
 
-/// The scene with each mesh visual a small box at its place: the same layers,
-/// floor, triads and markers, without reading a file.
-Scene with_boxes_for_meshes(Scene scene) {
-  constexpr double kBoxEdge = 0.05;  // metres
-  for (RobotInstance& robot : scene.robots)
-    for (LinkVisual& v : robot.visuals)
-      if (v.shape == VisualShape::mesh)
-        v = primitive_visual(v.link, VisualShape::box, Vec3::Constant(kBoxEdge), v.origin);
-  return scene;
-}
-
 /// What prepare() makes without GL.
 struct Loaded {
   std::vector<std::pair<std::string, TriangleMesh>> meshes;
@@ -357,19 +332,6 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
 
 namespace {
 
-/// The framed camera with its far plane moved out to the floor's corners.
-Camera reaching_the_floor(Camera c, const DrawList& list) {
-  if (!list.floor) return c;
-  const Vec3 back = (c.eye - c.target).normalized();
-  const FloorPlacement& f = *list.floor;
-  for (const double sx : {-1.0, 1.0})
-    for (const double sy : {-1.0, 1.0}) {
-      const Vec3 corner = f.center + f.half_size * Vec3(sx, sy, 0);
-      c.far = std::max(c.far, 1.05 * (c.eye - corner).dot(back));
-    }
-  return c;
-}
-
 /// The tool close-up shows no floor: it would fill the view.
 const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions& options, Scene& copy) {
   if (!scene.floor || options.view != View::tool) return scene;
@@ -381,22 +343,6 @@ const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions&
 }  // namespace
 
 std::string Renderer::description() const { return impl().context.description(); }
-
-namespace {
-
-bool same_items(const std::vector<DrawItem>& a, const std::vector<DrawItem>& b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const DrawItem& x, const DrawItem& y) {
-    return x.mesh == y.mesh && x.model == y.model && x.tint == y.tint && x.opacity == y.opacity &&
-           x.true_color == y.true_color && x.floor == y.floor;
-  });
-}
-
-bool same_camera(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y == b.fov_y && a.near == b.near &&
-         a.far == b.far;
-}
-
-}  // namespace
 
 std::vector<Image> Renderer::render_each(const std::vector<Scene>& scenes, const RenderOptions& options) {
   std::vector<Image> images;
@@ -417,13 +363,8 @@ std::vector<Image> Renderer::render_each(const std::vector<Scene>& scenes, const
     if (lists.back().points.empty()) return one_by_one();
     cameras.push_back(frame_points(lists.back().points, options.view, static_cast<double>(width) / height));
   }
-  // robot layers only: the last one holds the triads and markers
-  const std::size_t robots = lists.front().outlines.size();
-  std::vector<bool> shared(robots, true);
-  for (std::size_t k = 1; k < lists.size(); ++k)
-    for (std::size_t l = 0; l < robots; ++l)
-      shared[l] = shared[l] && lists[k].outlines.size() == robots && same_camera(cameras[k], cameras[0]) &&
-                  same_items(lists[k].layers[l], lists[0].layers[l]);
+  const std::vector<bool> shared = shared_robot_layers(lists, cameras);
+  const std::size_t robots = shared.size();
   if (std::none_of(shared.begin(), shared.end(), [](bool s) { return s; })) return one_by_one();
   impl.kept.resize(robots);
   const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

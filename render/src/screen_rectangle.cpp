@@ -41,4 +41,14 @@ Rect box_rectangle(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const E
           static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1};
 }
 
+void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
+                TileMask& tiles, std::vector<Rect>& rectangles) {
+  tiles.reset(width, height);
+  rectangles.clear();
+  for (const DrawItem& item : items) {
+    rectangles.push_back(box_rectangle(item.mesh->lo, item.mesh->hi, view_projection * item.model, width, height));
+    tiles.mark(rectangles.back());
+  }
+}
+
 }  // namespace poecal::render

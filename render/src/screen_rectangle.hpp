@@ -3,6 +3,7 @@
 #pragma once
 
 #include "composite.hpp"
+#include "draw_list.hpp"
 
 #include <Eigen/Core>
 
@@ -16,5 +17,10 @@ namespace poecal::render {
 /// extend beyond the frame.
 Rect box_rectangle(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Matrix4d& model_view_projection,
                    int width, int height);
+
+/// The tiles a layer can touch, and each of its meshes' rectangle (to skip
+/// the meshes outside a band: the UR5's real meshes are 96 000 triangles).
+void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
+                TileMask& tiles, std::vector<Rect>& rectangles);
 
 }  // namespace poecal::render

@@ -6,23 +6,16 @@
 // names it, and the placeholders' streams are replaced in the finished file.
 #pragma once
 
+#include "poecal/image/png_data.hpp"
+
 #include <cairo.h>
 
-#include <cstdint>
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace poecal::reports {
 
-/// What of a PNG a PDF image stream can take as it is: 8-bit RGB, not
-/// interlaced; none for other PNGs (they are drawn from their pixels).
-struct PngImageData {
-  int width = 0, height = 0;
-  std::string idat;  // the IDAT chunks' data, joined: one zlib stream of filtered rows
-};
-std::optional<PngImageData> png_image_data(const std::vector<unsigned char>& png);
+using PngImageData = image::PngRgbData;
 
 /// The placeholder of image `index` (0 to 255): a 2 x 1 RGB24 surface whose
 /// pixels name it. The caller destroys it.

@@ -34,7 +34,7 @@ std::vector<std::optional<PngImageData>> pdf_png_data(const std::vector<ReportIm
   constexpr std::size_t kPlaceholders = 256;
   std::vector<std::optional<PngImageData>> data;
   for (std::size_t i = 0; i < images.size(); ++i) {
-    std::optional<PngImageData> d = i < kPlaceholders ? png_image_data(images[i].png) : std::nullopt;
+    std::optional<PngImageData> d = i < kPlaceholders ? image::png_rgb_data(images[i].png) : std::nullopt;
     if (d && !images[i].argb.empty() && (d->width != images[i].width || d->height != images[i].height)) d.reset();
     data.push_back(std::move(d));
   }

@@ -4,6 +4,7 @@
 #include "poecal/image/image_compare.hpp"
 #include "poecal/image/image_error.hpp"
 #include "poecal/image/png.hpp"
+#include "poecal/image/png_data.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -121,6 +122,35 @@ TEST(Png, TextChunksCarryTheirKeywordAndText) {
   EXPECT_EQ(png, encode_png(image, {.text = {{"Title", "A figure"}, {"Description", "What it shows"}}}));
   EXPECT_EQ(decode_png(png).pixels, image.pixels);
   EXPECT_EQ(encode_png(image).find("tEXt"), std::string::npos);
+}
+
+// The IDAT data of an RGB PNG inflate to its filtered rows: one filter byte
+// and three bytes a pixel per row, the rows' values as written.
+TEST(PngData, AnRgbPngsIdatInflatesToItsFilteredRows) {
+  const Image image = gradient(37, 23, true);
+  const std::string png = encode_png(image);
+  const std::optional<PngRgbData> d =
+      png_rgb_data(std::span(reinterpret_cast<const unsigned char*>(png.data()), png.size()));
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->width, 37);
+  EXPECT_EQ(d->height, 23);
+  const std::size_t rows = 23 * (1 + 3 * 37);
+  const std::optional<std::string> raw = inflate_at_most(d->idat, rows);
+  ASSERT_TRUE(raw);
+  ASSERT_EQ(raw->size(), rows);
+  // the first row has no row above it: UP leaves it as it is
+  const Rgba8 first = image.color(0, 0);
+  EXPECT_EQ(static_cast<unsigned char>((*raw)[1]), first.r);
+  EXPECT_EQ(static_cast<unsigned char>((*raw)[2]), first.g);
+  EXPECT_EQ(inflate_at_most(d->idat, rows - 1), std::nullopt);  // longer than allowed
+  EXPECT_EQ(inflate_at_most("not zlib", 100), std::nullopt);
+}
+
+TEST(PngData, OnlyRgbPngsHaveIt) {
+  const std::string rgba = encode_png(gradient(8, 8, false));
+  EXPECT_FALSE(png_rgb_data(std::span(reinterpret_cast<const unsigned char*>(rgba.data()), rgba.size())));
+  const std::string text = "not a PNG at all, but long enough to be read as one";
+  EXPECT_FALSE(png_rgb_data(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size())));
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ bool xref_finds_every_object(const std::string& pdf) {
 
 TEST(PdfPngImages, TheRendersIdatBytesAreItsImageStream) {
   const std::string png = image::encode_png(colour_ramp());
-  const std::optional<PngImageData> data = png_image_data(std::vector<unsigned char>(png.begin(), png.end()));
+  const std::optional<PngImageData> data = image::png_rgb_data(std::vector<unsigned char>(png.begin(), png.end()));
   ASSERT_TRUE(data);
   EXPECT_EQ(data->width, 96);
   EXPECT_EQ(data->height, 72);
@@ -72,7 +72,7 @@ TEST(PdfPngImages, OtherPngsAreLeftToCairo) {
   image::Image im = colour_ramp();
   im.pixels[0] = 0x80402010u;  // one see-through pixel: RGBA
   const std::string png = image::encode_png(im);
-  EXPECT_FALSE(png_image_data(std::vector<unsigned char>(png.begin(), png.end())));
+  EXPECT_FALSE(image::png_rgb_data(std::vector<unsigned char>(png.begin(), png.end())));
   const std::string pdf = make_report(test::fixture(), {ramp_render(png)}, kPdfAt72Dpi).front().content;
   EXPECT_EQ(pdf.find("/DecodeParms"), std::string::npos);
   EXPECT_NE(pdf.find("/Width 96\n   /Height 72\n"), std::string::npos);
