@@ -348,7 +348,7 @@ std::vector<Image> Renderer::render_each(const std::vector<Scene>& scenes, const
   std::vector<Image> images;
   const auto one_by_one = [&] {
     for (const Scene& s : scenes) images.push_back(render(s, options));
-    return images;
+    return std::move(images);
   };
   if (scenes.size() < 2 || options.layout != Layout::overlay || options.view == View::tool) return one_by_one();
   Impl& impl = this->impl();
