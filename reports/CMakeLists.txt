@@ -23,6 +23,7 @@ add_library(poecal_reports
   src/page_per_pose.cpp
   src/page_renders.cpp
   src/page_summary.cpp
+  src/pdf_png_images.cpp
   src/plots.cpp
   src/report.cpp
   src/scale.cpp

@@ -16,6 +16,7 @@
 #include "osmesa_context.hpp"
 #include "outline.hpp"
 #include "poecal/core/error.hpp"
+#include "screen_rectangle.hpp"
 #include "shaders.hpp"
 
 #include <fmt/format.h>
@@ -39,42 +40,14 @@ int band_rows(int wanted) {
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
-/// The pixels a mesh can touch: its bounding box projected, one pixel wider
-/// for the edge samples; the whole frame when the box reaches behind the
-/// camera (close-ups).
-Rect item_rectangle(const DrawItem& item, const Eigen::Matrix4d& view_projection, int width, int height) {
-  const Eigen::Matrix4d m = view_projection * item.model;
-  double x0 = width, y0 = height, x1 = 0, y1 = 0;
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector4d corner((c & 1 ? item.mesh->hi : item.mesh->lo).x(),
-                                 (c & 2 ? item.mesh->hi : item.mesh->lo).y(),
-                                 (c & 4 ? item.mesh->hi : item.mesh->lo).z(), 1.0);
-    const Eigen::Vector4d clip = m * corner;
-    if (clip.w() <= 1e-9) return {0, 0, width, height};
-    const double x = (clip.x() / clip.w() + 1) * 0.5 * width, y = (clip.y() / clip.w() + 1) * 0.5 * height;
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  }
-  if (x1 < x0) return {};
-  return {static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
-          static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1};
-}
-
-/// The tiles a layer can touch, and each of its meshes' rectangle (to skip
-/// the meshes outside a band: the UR5's real meshes are 96 000 triangles).
-void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,
-                TileMask& tiles, std::vector<Rect>& rectangles) {
-  tiles.reset(width, height);
-  rectangles.clear();
-  for (const DrawItem& item : items) {
-    rectangles.push_back(item_rectangle(item, view_projection, width, height));
-    tiles.mark(rectangles.back());
-  }
-}
-
 constexpr double kScissoredClearFraction = 0.25;
+
+/// `count` pixels of `from` from pixel `from_first` on into `to` from `to_first`.
+void copy_pixels(const LayerPixels& from, std::size_t from_first, LayerPixels& to, std::size_t to_first,
+                 std::size_t count) {
+  std::copy_n(from.rgba.data() + 4 * from_first, 4 * count, to.rgba.data() + 4 * to_first);
+  std::copy_n(from.depth.data() + from_first, count, to.depth.data() + to_first);
+}
 
 std::uint32_t outline_argb(const Rgb& c) {
   const auto channel = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
@@ -116,7 +89,11 @@ struct Renderer::Impl {
 
   /// A frame of the background, in one of the blank images when one has the size.
   Image background(int width, int height, Background background);
-  Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options);
+  /// `shared[l]`: layer l is the same in the frames of one render_each; the
+  /// first of them keeps its pixels in `kept`, the others take them from there.
+  Image render_panel(const DrawList& list, const Camera& camera, int width, int height, const RenderOptions& options,
+                     const std::vector<bool>& shared = {}, bool keep = false);
+  std::vector<LayerPixels> kept;  // of shared layers, whole frames
   /// The meshes of `items` whose rectangle reaches frame rows [y0, y1).
   void draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
                   const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
@@ -213,7 +190,7 @@ std::vector<Rect> band_rectangles(const std::vector<Rect>& frame, int y0, int y1
 }  // namespace
 
 Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, int width, int height,
-                                   const RenderOptions& options) {
+                                   const RenderOptions& options, const std::vector<bool>& shared, bool keep) {
   const std::size_t layers = list.layers.size();
   if (layers > static_cast<std::size_t>(kMaxLayers))
     throw InputError(fmt::format("a render shows at most {} robots, not {}", kMaxLayers - 1, layers - 1));
@@ -249,10 +226,18 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       pixels.row0 = y0;
       const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
       if (in_band.empty()) continue;
+      const bool is_shared = l < shared.size() && shared[l];
+      const std::size_t first = static_cast<std::size_t>(y0) * static_cast<std::size_t>(width);
+      const std::size_t count = static_cast<std::size_t>(y1 - y0) * static_cast<std::size_t>(width);
+      if (is_shared && !keep) {  // drawn by the first frame: its rows, as they were read back
+        copy_pixels(kept[l], first, pixels, 0, count);
+        continue;
+      }
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
       if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
       targets.resolve_into(pixels, in_band, width);
+      if (is_shared) copy_pixels(pixels, 0, kept[l], first, count);
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
     for (std::size_t o = 0; o < outlined.size(); ++o)
@@ -333,29 +318,19 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
     return l;
   });
   Impl& impl = this->impl();  // the future's destructor waits if this throws
+  // While the meshes load, the scene with a box for each mesh compiles the
+  // same shaders (llvmpipe's code for them is most of a first frame) and
+  // allocates the band's targets.
+  RenderOptions band = options;
+  band.height = std::min(options.height, band_rows(options.band_rows));
+  render(with_boxes_for_meshes(scene), band);
   Loaded l = loaded.get();
   for (const auto& [path, mesh] : l.meshes) impl.meshes.add(path, mesh);
   impl.blank_images = std::move(l.images);
-  RenderOptions band = options;
-  band.height = std::min(options.height, band_rows(options.band_rows));
-  render(scene, band);
   OsMesaContext::release();
 }
 
 namespace {
-
-/// The framed camera with its far plane moved out to the floor's corners.
-Camera reaching_the_floor(Camera c, const DrawList& list) {
-  if (!list.floor) return c;
-  const Vec3 back = (c.eye - c.target).normalized();
-  const FloorPlacement& f = *list.floor;
-  for (const double sx : {-1.0, 1.0})
-    for (const double sy : {-1.0, 1.0}) {
-      const Vec3 corner = f.center + f.half_size * Vec3(sx, sy, 0);
-      c.far = std::max(c.far, 1.05 * (c.eye - corner).dot(back));
-    }
-  return c;
-}
 
 /// The tool close-up shows no floor: it would fill the view.
 const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions& options, Scene& copy) {
@@ -368,6 +343,40 @@ const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions&
 }  // namespace
 
 std::string Renderer::description() const { return impl().context.description(); }
+
+std::vector<Image> Renderer::render_each(const std::vector<Scene>& scenes, const RenderOptions& options) {
+  std::vector<Image> images;
+  const auto one_by_one = [&] {
+    for (const Scene& s : scenes) images.push_back(render(s, options));
+    return std::move(images);
+  };
+  if (scenes.size() < 2 || options.layout != Layout::overlay || options.view == View::tool) return one_by_one();
+  Impl& impl = this->impl();
+  impl.context.make_current();
+  const int width = options.width, height = options.height;
+  if (width < 1 || height < 1 || width > impl.max_size || height > impl.max_size) return one_by_one();  // its error
+  std::vector<DrawList> lists;
+  std::vector<Camera> cameras;
+  for (const Scene& s : scenes) {
+    if (s.floor) return one_by_one();  // the floor's shadow is of every robot
+    lists.push_back(build_draw_list(s, impl.meshes));
+    if (lists.back().points.empty()) return one_by_one();
+    cameras.push_back(frame_points(lists.back().points, options.view, static_cast<double>(width) / height));
+  }
+  const std::vector<bool> shared = shared_robot_layers(lists, cameras);
+  const std::size_t robots = shared.size();
+  if (std::none_of(shared.begin(), shared.end(), [](bool s) { return s; })) return one_by_one();
+  impl.kept.resize(robots);
+  const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  for (std::size_t l = 0; l < robots; ++l)
+    if (shared[l]) {
+      impl.kept[l].rgba.reserve(4 * pixels);
+      impl.kept[l].depth.reserve(pixels);
+    }
+  for (std::size_t k = 0; k < lists.size(); ++k)
+    images.push_back(impl.render_panel(lists[k], cameras[k], width, height, options, shared, k == 0));
+  return images;
+}
 
 Camera Renderer::camera(const Scene& given, const RenderOptions& options) {
   Impl& impl = this->impl();

@@ -45,6 +45,12 @@ class Renderer {
   /// or unreadable are an InputError naming the file.
   Image render(const Scene& scene, const RenderOptions& options);
 
+  /// render() of each scene, for scenes alike but for some layers (the error
+  /// field's panels: one robot, the markers in other colours): a robot drawn
+  /// alike in every scene, by one camera, is drawn once. Overlays without a
+  /// floor share layers; other scenes are drawn one by one.
+  std::vector<Image> render_each(const std::vector<Scene>& scenes, const RenderOptions& options);
+
   /// The camera render() frames an overlay of `scene` with (all of it, or
   /// the tool region in the tool view), to place points in its image (project_to_image()).
   Camera camera(const Scene& scene, const RenderOptions& options);
@@ -52,11 +58,11 @@ class Renderer {
   /// Gets ready for `frames` frames of `options` showing the meshes of
   /// `scene`, so that the first of them costs what the others do: reads the
   /// mesh files and allocates the frames' images on another thread while it
-  /// makes the context, then draws `scene` once, at the width of `options`
-  /// and one band of its rows (compiling the shaders, allocating the
-  /// targets), and keeps nothing of that picture. Then leaves the context
-  /// current on no thread: this is meant for a thread of its own while there
-  /// is other work, and render() may follow on any thread.
+  /// makes the context and draws `scene` once with a small box for each mesh,
+  /// at the width of `options` and one band of its rows (compiling the
+  /// shaders, allocating the targets), keeping nothing of that picture. Then
+  /// leaves the context current on no thread: this is meant for a thread of
+  /// its own while there is other work, and render() may follow on any thread.
   void prepare(const Scene& scene, const RenderOptions& options, int frames = 1);
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
