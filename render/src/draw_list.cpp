@@ -167,7 +167,7 @@ void add_pedestal(DrawList& list, const Scene& scene, MeshCache& meshes, const F
   Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
   model.topRightCorner<3, 1>() = centre;
   const GpuMesh& mesh = meshes.primitive(VisualShape::cylinder, Vec3(radius, height, 0));
-  list.layers.front().push_back({&mesh, model, kPedestalColor, static_cast<float>(scene.robots.front().opacity)});
+  list.layers.front().push_back({&mesh, model, kPedestalColor, 1.0f});  // solid under a see-through robot
   add_points(list.points, mesh, model);
 }
 
