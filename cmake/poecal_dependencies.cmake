@@ -8,6 +8,8 @@ poecal_find_package(nlohmann_json 3.10)
 poecal_find_package(urdfdom)
 poecal_find_package(assimp)
 poecal_find_package(PkgConfig)
+# poecal::image inflates the PDF writer's own streams with zlib.
+poecal_find_package(ZLIB)
 # The URDF joint-graph check reads the XML with tinyxml, as urdfdom does.
 pkg_check_modules(POECAL_TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 pkg_check_modules(POECAL_LIBPNG REQUIRED IMPORTED_TARGET libpng)

@@ -20,5 +20,5 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libosmesa6, fonts-dejavu-core")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME poecal-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-  "poecal (= ${PROJECT_VERSION}), cmake, pkg-config, libeigen3-dev, libfmt-dev, nlohmann-json3-dev, liburdfdom-dev, libtinyxml-dev, libassimp-dev, libosmesa6-dev, libcairo2-dev, libpango1.0-dev, libpng-dev")
+  "poecal (= ${PROJECT_VERSION}), cmake, pkg-config, libeigen3-dev, libfmt-dev, nlohmann-json3-dev, liburdfdom-dev, libtinyxml-dev, libassimp-dev, libosmesa6-dev, libcairo2-dev, libpango1.0-dev, libpng-dev, zlib1g-dev")
 include(CPack)

@@ -11,5 +11,4 @@ add_library(poecal_image
   src/png_encode.cpp
 )
 poecal_library(poecal_image image)
-find_package(ZLIB REQUIRED)  # png_data.cpp: the small inflation of a PDF writer's own streams
 target_link_libraries(poecal_image PRIVATE PkgConfig::POECAL_LIBPNG fmt::fmt ZLIB::ZLIB)
