@@ -102,6 +102,35 @@ TEST_F(CliUrdf, SimulatedUrdfRobotCalibratesToItsActualRobot) {
   EXPECT_LT(result("again")["calibration"]["before"]["position_m"]["rms"].get<double>(), 1e-9);
 }
 
+// The URDF's mesh is found relative to the working folder; calibrated.json,
+// written two folders down, names it relative to itself, so that it is
+// found again from there (a model file's meshes are read relative to it).
+TEST_F(CliUrdf, CalibratedModelFindsTheUrdfsMeshesFromItsOwnFolder) {
+  std::string urdf = kArm;
+  const std::string bare = R"(<link name="l1"/>)";
+  urdf.replace(urdf.find(bare), bare.size(),
+               R"(<link name="l1"><visual><geometry><mesh filename="meshes/cube.stl"/></geometry></visual></link>)");
+  std::ofstream(dir_ / "mesh_arm.urdf") << urdf;
+  fs::create_directories(dir_ / "meshes");
+  fs::create_directories(dir_ / "models");
+  fs::copy_file(fs::path(POECAL_TEST_DATA_DIR) / "../render/data/cube_binary.stl", dir_ / "meshes/cube.stl");
+  ASSERT_EQ(poecal({"simulate", "--robot", "mesh_arm.urdf", "--tip-link", "tool", "--kind", "pose", "--poses", "30",
+                    "--actual-seed", "5", "--out", "cal.csv", "--write-actual", "models/actual.json"})
+                .exit_code,
+            0);
+  const RunResult c = poecal({"calibrate", "--robot", "mesh_arm.urdf", "--calibration", "cal.csv", "--no-render",
+                              "--no-report", "--out", "runs/first"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  std::ifstream in(dir_ / "runs/first/calibrated.json");
+  const nlohmann::json model = nlohmann::json::parse(in);
+  EXPECT_EQ(model["visuals"][0]["mesh"], "../../meshes/cube.stl");
+  for (const char* file : {"runs/first/calibrated.json", "models/actual.json"}) {
+    const RunResult r = poecal({"render", "--robot", file, "--out", "robot.png"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_THAT(r.output, ::testing::Not(HasSubstr("warning"))) << file;
+  }
+}
+
 TEST_F(CliUrdf, RegisterReportsBothTransformsAndTheErrorsWithout) {
   ASSERT_EQ(
       poecal({"simulate", "--robot", "arm.urdf", "--kind", "point", "--poses", "40", "--out", "cal.csv"}).exit_code, 0);

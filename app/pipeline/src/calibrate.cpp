@@ -153,11 +153,14 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   if (in.verification_units && run.record.verification)
     run.record.verification->units = units_record(*in.verification_units);
   dir.write("result.json", record::to_json(run.record));
-  dir.write("calibrated.json", model_to_json(result.calibrated));
+  const auto model_file = [&](const Model& m, const char* name) {
+    dir.write(name, model_to_json(with_meshes_relative_to(m, dir.target() / name)));
+  };
+  model_file(result.calibrated, "calibrated.json");
   // calibrated.json is in the measurement frame; this one in the robot's own base frame
   if (result.registration)
-    dir.write("calibrated_base_frame.json",
-              model_to_json(registered_model(result.calibrated, {result.registration->transforms.base.inverse(), {}})));
+    model_file(registered_model(result.calibrated, {result.registration->transforms.base.inverse(), {}}),
+               "calibrated_base_frame.json");
   if (output.report) write_report(dir, run.record, images);
   dir.commit();
   for (const std::string& w : result.warnings()) log.warn(w);

@@ -79,7 +79,7 @@ void write_compliance_beside(Model& model, const std::string& out, const Log& lo
   if (!model.compliance) return;
   const std::string beside = std::filesystem::path(out).replace_extension(".elastic.json").string();
   refuse_overwriting_inputs({"the elastic model beside --out", beside}, {{"--out", out}});
-  write_file_atomically(beside, model_to_json(model));
+  write_file_atomically(beside, model_to_json(with_meshes_relative_to(model, beside)));
   log.warn(fmt::format("{} holds the geometry only; the joint compliances and masses of robot '{}' are in {} (a "
                        "model file of the whole elastic robot)",
                        out, model.name, beside));
@@ -104,7 +104,7 @@ ExportRun run_export(const ExportCommandOptions& o, const Log& log) {
     return run;
   }
   if (o.format == ExportFormat::urdf) resolve_asset_meshes(model);
-  const ModelExport e = export_model(model, o.format);
+  const ModelExport e = export_model(with_meshes_relative_to(model, o.out), o.format);
   run.unrepresented_angle = e.unrepresented_angle;
   // The check reads what is written, not the table in memory.
   run.residual = compare_models(model, read_back(e.text, o.format, o.out, model), kExportCheckConfigurations, 1);

@@ -61,7 +61,8 @@ SimulationRun run_simulation(const SimulateOptions& o, const Log& log) {
   std::ostringstream csv;
   write_measurements(csv, run.set);
   write_file_atomically(o.out, csv.str());
-  if (!o.write_actual.empty()) write_file_atomically(o.write_actual, model_to_json(run.actual));
+  if (!o.write_actual.empty())
+    write_file_atomically(o.write_actual, model_to_json(with_meshes_relative_to(run.actual, o.write_actual)));
   return run;
 }
 

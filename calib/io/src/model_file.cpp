@@ -387,6 +387,19 @@ Model parse_model_json(std::string_view text, const std::string& source) {
 
 Model load_model_file(const std::string& path) { return parse_model_json(read_text_file(path), path); }
 
+Model with_meshes_relative_to(Model model, const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  const fs::path folder =
+      fs::absolute(file.parent_path().empty() ? fs::path(".") : file.parent_path()).lexically_normal();
+  for (LinkVisual& v : model.visuals) {
+    if (v.shape != VisualShape::mesh || v.mesh.starts_with(kAssetsScheme) || fs::path(v.mesh).is_absolute()) continue;
+    const fs::path mesh = fs::absolute(v.mesh).lexically_normal();
+    const fs::path relative = mesh.lexically_relative(folder);
+    v.mesh = (relative.empty() ? mesh : relative).string();
+  }
+  return model;
+}
+
 Model load_robot(const std::string& name_or_path) {
   if (auto model = builtin_robot(name_or_path)) return *std::move(model);
   if (is_urdf_path(name_or_path)) return load_urdf(name_or_path, {}).model;

@@ -3,6 +3,7 @@
 
 #include "poecal/core/model.hpp"
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -19,6 +20,11 @@ Model parse_model_json(std::string_view text, const std::string& source);
 /// The model as a JSON model file: the DH table it was made from when it has
 /// one, else its POE description. `parse_model_json` reads it back exactly.
 std::string model_to_json(const Model& model);
+
+/// The model with each mesh path that is relative to the working directory
+/// made relative to the folder of `file`, where a model file written there
+/// reads it from (load_model_file): write models through this.
+Model with_meshes_relative_to(Model model, const std::filesystem::path& file);
 
 /// A built-in robot name or a model file path.
 Model load_robot(const std::string& name_or_path);
