@@ -156,7 +156,7 @@ std::pair<Vec3, Vec3> base_box(const Scene& scene, const std::vector<DrawItem>& 
 /// A robot posed below its base stands on a pedestal down to the floor, as a
 /// real one would; without it the base floats above the floor.
 void add_pedestal(DrawList& list, const Scene& scene, MeshCache& meshes, const FloorPlacement& floor) {
-  if (list.layers.empty() || scene.robots.empty() || scene.robots.front().links.empty()) return;
+  if (scene.robots.front().links.empty()) return;  // the caller has robots, so layers
   const double size = diagonal(list.points);
   const auto [lo, hi] = base_box(scene, list.layers.front());
   const double height = lo.z() - floor.center.z();

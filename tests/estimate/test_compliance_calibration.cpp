@@ -103,6 +103,21 @@ TEST(ElasticCalibration, NoiseFreeDataGiveThePayloadsMass) {
   EXPECT_TRUE(compliance_warnings(*r.compliance, r.calibrated).empty());
 }
 
+TEST(ElasticCalibration, WarnsOfAPayloadMassNegativeOrNotSignificant) {
+  const Model ur5 = builtin("ur5");
+  ComplianceReport report;
+  report.payload_mass = PayloadMassEstimate{0.21, 0.06, 0.14};  // the TIAGo's
+  std::vector<std::string> w = compliance_warnings(report, ur5);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "payload mass 0.21 +- 0.06 (jackknife 0.14) kg is not significant (below twice its deviation)");
+  report.payload_mass = PayloadMassEstimate{-3.0, 0.1, 0.2};
+  w = compliance_warnings(report, ur5);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "payload mass -3 +- 0.1 (jackknife 0.2) kg is negative: it absorbs an error of another kind");
+  report.payload_mass = PayloadMassEstimate{3.0, 0.1, 0.2};
+  EXPECT_TRUE(compliance_warnings(report, ur5).empty());
+}
+
 TEST(ElasticCalibration, BaselinesRefuseCompliance) {
   const Model nominal = builtin("ur5");
   Random rng(6);

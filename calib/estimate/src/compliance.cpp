@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace poecal {
 
@@ -91,6 +92,20 @@ std::vector<double> jackknife(const MinimalModel& model, const MeasurementSet& c
   return deviation;
 }
 
+/// |value| above twice the larger of its two deviations.
+bool is_significant(double value, double standard_deviation, double jackknife_deviation) {
+  return std::abs(value) > 2 * std::max(standard_deviation, jackknife_deviation);
+}
+
+/// A warning for an estimate that is negative and significant (no physical
+/// quantity is: `negative` says which) or not significant; none otherwise.
+void warn_of_estimate(std::vector<std::string>& warnings, const std::string& estimate, double value, bool significant,
+                      std::string_view negative) {
+  if (value < 0 && significant)
+    warnings.push_back(fmt::format("{} is negative{}: it absorbs an error of another kind", estimate, negative));
+  else if (!significant) warnings.push_back(estimate + " is not significant (below twice its deviation)");
+}
+
 }  // namespace
 
 ComplianceChoice choose_compliant_joints(const Model& nominal, const MeasurementSet& data, const Loading& loading,
@@ -120,9 +135,9 @@ ComplianceChoice choose_compliant_joints(const Model& nominal, const Measurement
   return choice;
 }
 
-bool JointCompliance::significant() const {
-  return std::abs(k) > 2 * std::max(standard_deviation, jackknife_deviation);
-}
+bool JointCompliance::significant() const { return is_significant(k, standard_deviation, jackknife_deviation); }
+
+bool PayloadMassEstimate::significant() const { return is_significant(mass, standard_deviation, jackknife_deviation); }
 
 ComplianceReport compliance_report(const CalibrationResult& result, const MeasurementSet& calibration,
                                    const IdentificationOptions& options, const std::vector<int>& left_out) {
@@ -180,20 +195,14 @@ std::vector<std::string> compliance_warnings(const ComplianceReport& report, con
     const std::string value = fmt::format("k = {:.4g} +- {:.2g} (jackknife {:.2g}) {}", c.k * unit,
                                           c.standard_deviation * unit, c.jackknife_deviation * unit,
                                           revolute ? "mrad/Nm" : "um/N");
-    if (c.k < 0 && c.significant())
-      warnings.push_back(fmt::format("{}: {} is negative, which no spring is: it absorbs an error of another kind",
-                                     joint_label(model, c.joint), value));
-    else if (!c.significant())
-      warnings.push_back(fmt::format("{}: {} is not significant (below twice its deviation)",
-                                     joint_label(model, c.joint), value));
+    warn_of_estimate(warnings, fmt::format("{}: {}", joint_label(model, c.joint), value), c.k, c.significant(),
+                     ", which no spring is");
   }
-  if (const std::optional<PayloadMassEstimate>& p = report.payload_mass) {
-    const std::string value = fmt::format("payload mass {:.4g} +- {:.2g} (jackknife {:.2g}) kg", p->mass,
-                                          p->standard_deviation, p->jackknife_deviation);
-    if (p->mass < 0 && p->significant())
-      warnings.push_back(value + " is negative: it absorbs an error of another kind");
-    else if (!p->significant()) warnings.push_back(value + " is not significant (below twice its deviation)");
-  }
+  if (const std::optional<PayloadMassEstimate>& p = report.payload_mass)
+    warn_of_estimate(warnings,
+                     fmt::format("payload mass {:.4g} +- {:.2g} (jackknife {:.2g}) kg", p->mass, p->standard_deviation,
+                                 p->jackknife_deviation),
+                     p->mass, p->significant(), "");
   return warnings;
 }
 

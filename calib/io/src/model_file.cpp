@@ -102,9 +102,13 @@ double read_optional_number(const Node& parent, std::string_view key) {
 // Link visuals
 
 /// Meshes beside a model file move with it; "assets://" paths and absolute
-/// ones are kept as written.
+/// ones are kept as written (and are written as they are: with_meshes_relative_to).
+bool mesh_path_is_fixed(const std::string& mesh) {
+  return mesh.starts_with(kAssetsScheme) || std::filesystem::path(mesh).is_absolute();
+}
+
 std::string resolve_mesh_path(const std::string& mesh, const std::string& source) {
-  if (mesh.starts_with(kAssetsScheme) || std::filesystem::path(mesh).is_absolute()) return mesh;
+  if (mesh_path_is_fixed(mesh)) return mesh;
   return (std::filesystem::path(source).parent_path() / mesh).lexically_normal().string();
 }
 
@@ -392,7 +396,7 @@ Model with_meshes_relative_to(Model model, const std::filesystem::path& file) {
   const fs::path folder =
       fs::absolute(file.parent_path().empty() ? fs::path(".") : file.parent_path()).lexically_normal();
   for (LinkVisual& v : model.visuals) {
-    if (v.shape != VisualShape::mesh || v.mesh.starts_with(kAssetsScheme) || fs::path(v.mesh).is_absolute()) continue;
+    if (v.shape != VisualShape::mesh || mesh_path_is_fixed(v.mesh)) continue;
     const fs::path mesh = fs::absolute(v.mesh).lexically_normal();
     const fs::path relative = mesh.lexically_relative(folder);
     v.mesh = (relative.empty() ? mesh : relative).string();

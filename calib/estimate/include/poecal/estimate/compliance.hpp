@@ -7,8 +7,6 @@
 #include "poecal/core/model.hpp"
 #include "poecal/estimate/identification.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -61,7 +59,8 @@ struct JointCompliance {
 struct PayloadMassEstimate {
   double mass = 0;                                         // kg
   double standard_deviation = 0, jackknife_deviation = 0;  // as JointCompliance's
-  bool significant() const { return std::abs(mass) > 2 * std::max(standard_deviation, jackknife_deviation); }
+  /// |mass| above twice the larger of its deviations.
+  bool significant() const;
 };
 
 struct ComplianceReport {
