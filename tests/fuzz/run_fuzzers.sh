@@ -26,7 +26,7 @@ for t in "${targets[@]}"; do
       "$bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
       -artifact_prefix="$work/$t-" "$work/$t" "$here/corpus/$t" > "$work/$t.log" 2>&1; then
     tail -n 40 "$work/$t.log" >&2
-    for a in "$work/$t"-*; do [[ -e $a ]] && { echo "--- $a:" >&2; head -c 2000 "$a" | od -c | head -40 >&2; }; done
+    for a in "$work/$t"-*; do [[ -e $a ]] && { echo "--- $a:" >&2; head -c 8192 "$a" | cat -v >&2; echo >&2; }; done
     echo "run_fuzzers: $t FAILED" >&2
     exit 1
   fi

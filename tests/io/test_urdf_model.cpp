@@ -173,6 +173,19 @@ TEST(UrdfModel, Defects) {
               HasSubstr("--package-path: '/nonexistent/dir' is not a folder"));
 }
 
+// urdfdom passes a bad number's text to its log as a format string.
+TEST(UrdfModel, PercentSignsAreTextNotConversions) {
+  EXPECT_THAT(input_error([] { parse_xml(replaced(kArm, "xyz=\"0 0 0.4\"", "xyz=\"0 0 %n%s%s\"")); }),
+              HasSubstr("arm.urdf: cannot read the URDF: Unable to parse component [%n%s%s] to a double"));
+  const std::string odd = replaced(replaced(kArm, "\"head_tip\"", "\"tip_%n%s\""), "\"head_tip\"", "\"tip_%n%s\"");
+  const std::string colour = "<visual><geometry><box size=\"1 1 1\"/></geometry>"
+                             "<material name=\"m\"><color rgba=\"1 %n%s 0 1\"/></material></visual></link>";
+  const UrdfModel m = parse_xml(replaced(odd, "<link name=\"l2\"/>", "<link name=\"l2\">" + colour), {"", "tool", {}});
+  EXPECT_EQ(m.model.dof(), 3);
+  ASSERT_EQ(m.warnings.size(), 1U);
+  EXPECT_THAT(m.warnings[0], HasSubstr("[%n%s]"));
+}
+
 TEST(UrdfModel, MimicJointOffTheChainIsFine) {
   const std::string xml = replaced(kArm, "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><mimic joint=\"j1\"/>");
   EXPECT_EQ(parse_xml(xml, {"", "tool", {}}).model.dof(), 3);
