@@ -26,6 +26,7 @@ add_library(poecal_io
   src/urdf_joint_graph.cpp
   src/urdf_meshes.cpp
   src/urdf_model.cpp
+  src/urdf_parse.cpp
   src/urdf_visuals.cpp
 )
 poecal_library(poecal_io io)

@@ -3,10 +3,8 @@
 #include "poecal/core/error.hpp"
 #include "urdf_joint_graph.hpp"
 #include "urdf_meshes.hpp"
+#include "urdf_parse.hpp"
 #include "urdf_visuals.hpp"
-
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <fmt/format.h>
 
@@ -27,70 +25,6 @@ namespace {
 
 using LinkPtr = urdf::LinkConstSharedPtr;
 using JointPtr = urdf::JointConstSharedPtr;
-
-/// Collects urdfdom's console_bridge messages while it parses, so that a
-/// failed parse says why in the InputError instead of on stderr.
-class CapturedLog : public console_bridge::OutputHandler {
- public:
-  CapturedLog() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
-  ~CapturedLog() override { console_bridge::useOutputHandler(previous_); }
-  CapturedLog(const CapturedLog&) = delete;
-  CapturedLog& operator=(const CapturedLog&) = delete;
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) messages_.push_back(text);
-  }
-  std::vector<std::string> messages() && { return std::move(messages_); }
-
- private:
-  console_bridge::OutputHandler* previous_;
-  std::vector<std::string> messages_;
-};
-
-/// Hides console_bridge's handler: with none, console_bridge formats nothing.
-class SilencedLog {
- public:
-  SilencedLog() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(nullptr); }
-  ~SilencedLog() { console_bridge::useOutputHandler(previous_); }
-  SilencedLog(const SilencedLog&) = delete;
-  SilencedLog& operator=(const SilencedLog&) = delete;
-
- private:
-  console_bridge::OutputHandler* previous_;
-};
-
-struct ParsedUrdf {
-  urdf::ModelInterfaceSharedPtr urdf;  ///< null when urdfdom refused the text
-  std::vector<std::string> messages;   ///< urdfdom's errors, also those of a parse that went on
-};
-
-/// urdfdom hands some attribute text (a bad xyz, rpy, size or rgba) to
-/// console_bridge as a format string, so a '%' there would be read as a
-/// conversion. Such text is parsed with no log, and its messages come from a
-/// second parse of a copy with every '%' doubled: that formats back to '%'
-/// (names passed as arguments show '%%').
-ParsedUrdf parse_with_messages(const std::string& xml) {
-  if (xml.find('%') == std::string::npos) {
-    CapturedLog log;
-    auto urdf = urdf::parseURDF(xml);
-    return {std::move(urdf), std::move(log).messages()};
-  }
-  ParsedUrdf parsed;
-  {
-    const SilencedLog silence;
-    parsed.urdf = urdf::parseURDF(xml);
-  }
-  std::string escaped;
-  escaped.reserve(xml.size() + 16);
-  for (const char c : xml) escaped.append(c == '%' ? 2 : 1, c);
-  CapturedLog log;
-  urdf::parseURDF(escaped);
-  parsed.messages = std::move(log).messages();
-  return parsed;
-}
-
-std::string messages_text(const std::vector<std::string>& messages) {
-  return messages.empty() ? "not a valid URDF" : fmt::format("{}", fmt::join(messages, "; "));
-}
 
 SE3 to_se3(const urdf::Pose& pose) {
   const urdf::Rotation& r = pose.rotation;
@@ -396,8 +330,8 @@ bool is_urdf_path(std::string_view path) {
 
 UrdfModel parse_urdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
   check_joint_graph(xml, source);
-  auto [urdf, skipped] = parse_with_messages(xml);
-  if (!urdf) throw_input_error(source, 0, "", "cannot read the URDF: {}", messages_text(skipped));
+  auto [urdf, skipped] = detail::parse_with_messages(xml);
+  if (!urdf) throw_input_error(source, 0, "", "cannot read the URDF: {}", detail::messages_text(skipped));
   const ReleasedLinks released(*urdf);
   check_tree(*urdf, source);
   const Chain chain = find_chain(*urdf, options, source);
