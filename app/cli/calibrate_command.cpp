@@ -66,6 +66,14 @@ int run(CalibrateArgs& a) {
 
 }  // namespace
 
+CLI::Option* add_error_arrows_option(CLI::App& command, std::optional<double>& target) {
+  return add_parsed_option(command, "--error-arrows", target, pipeline::parse_magnify,
+                           "Draw each pose's position error vector in the error field (figures/error_field.png) as "
+                           "an arrow from its measured position, magnified by FACTOR in both panels; 'auto' makes "
+                           "the longest before calibration about a tenth of the figure (1, 2 or 5 x 10^n)")
+      ->type_name("auto|FACTOR");
+}
+
 CLI::Option* add_reference_option(CLI::App& command, std::vector<record::Reference>& target) {
   return command
       .add_option_function<std::vector<std::string>>(
@@ -134,6 +142,7 @@ Command add_calibrate_command(CLI::App& app) {
               "Register the measurement frame and the tool frame before calibrating (automatic when the nominal "
               "model is more than 10 mm or 10 mrad RMS from the data)");
   c->add_flag("--no-register", a.no_register, "Never register the measurement and tool frames")->excludes("--register");
+  add_error_arrows_option(*c, o.output.error_arrows);
   add_reference_option(*c, o.output.references);
   add_cross_validation_options(*c, o.output.cross_validation);
   return {c, [args] { return run(*args); }};

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>  // each command keeps its arguments in a shared_ptr its run() holds
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ CLI::Option* add_noise_option(CLI::App& command, NoiseModel& target, std::string
 
 /// Adds --reference (repeatable) storing the parsed figures into `target`.
 CLI::Option* add_reference_option(CLI::App& command, std::vector<record::Reference>& target);
+
+/// Adds --error-arrows auto|FACTOR (calibrate, demo, render --error-field):
+/// none when not given, 0 for auto, else the factor; a bad value is a usage error.
+CLI::Option* add_error_arrows_option(CLI::App& command, std::optional<double>& target);
 
 /// What `calibrate` and `demo` print after a run: the full report, the files.
 void print_calibration_run(const pipeline::CalibrationRun& run);

@@ -78,6 +78,7 @@ Command add_render_command(CLI::App& app) {
   c->add_option("--result", o.result,
                 "With --error-field: the result.json of a calibration (calibrated.json beside it gives the robot)")
       ->type_name("FILE");
+  add_error_arrows_option(*c, o.error_arrows);
   c->add_flag("--label", o.label,
               "Burn a title, the magnification and a scale bar (a round length at the robot's depth) into the "
               "image, in bands at its top and bottom: for images seen without a caption (CI artifacts)");

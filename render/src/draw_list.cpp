@@ -23,6 +23,10 @@ constexpr double kMarkerFraction = 0.012;
 constexpr double kCubeHalfEdge = 0.75;
 constexpr double kTriadOriginRadius = 0.07;  // of the triad length
 constexpr double kToolRegion = 1.25;         // tool close-up: this many triad lengths around each tool
+// Error arrows, over the marker radius: a thin shaft that hides little of
+// the markers' colours, a head large enough to read the direction.
+constexpr double kArrowShaftRadius = 0.15, kArrowHeadRadius = 0.42, kArrowHeadLength = 1.3;
+constexpr Rgb kArrowColor{0.25, 0.25, 0.25};
 const Eigen::Vector4f kDefaultMeshColor(0.70f, 0.70f, 0.70f, 1.0f);
 const Eigen::Vector4f kPedestalColor(0.58f, 0.59f, 0.61f, 1.0f);
 constexpr double kPedestalGap = 0.02;    // of the scene's diagonal: lower than this, the base stands on the floor
@@ -65,6 +69,30 @@ void add_triad(DrawList& list, MeshCache& meshes, const SE3& pose, double length
     for (const double s : {-kToolRegion, kToolRegion}) list.tool_points.push_back(pose.p + s * length * Vec3::Unit(a));
 }
 
+/// A marker's error arrow, sized by the marker radius so that arrows of any
+/// length look alike. It starts on the marker's surface (the cube's inscribed
+/// sphere), so what shows of it is the magnified error, whole.
+void add_error_arrow(DrawList& list, MeshCache& meshes, const Marker& m, double radius) {
+  const double length = m.arrow->norm();
+  if (length <= 0) return;
+  const Vec3 d = *m.arrow / length;
+  const Vec3 start = arrow_tip(m, radius) - *m.arrow;
+  // any rotation taking +z onto d
+  const Mat3 r = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix();
+  const double head = std::min(kArrowHeadLength * radius, length);  // shorter: the head alone, shortened
+  const double head_radius = kArrowHeadRadius / kArrowHeadLength * head;
+  auto& layer = list.layers.back();
+  const Eigen::Vector4f color = rgba(kArrowColor);
+  if (length > head) {
+    const double shaft = kArrowShaftRadius * radius;
+    layer.push_back({&meshes.shaft(), scaled(SE3{r, start}, Vec3(shaft, shaft, length - head)), color, 1.0f,
+                     m.true_color});
+  }
+  layer.push_back({&meshes.cone(), scaled(SE3{r, start + (length - head) * d}, Vec3(head_radius, head_radius, head)),
+                   color, 1.0f, m.true_color});
+  list.points.push_back(start + *m.arrow);
+}
+
 double diagonal(const std::vector<Vec3>& points) {
   if (points.empty()) return 1;
   Vec3 lo = points.front(), hi = points.front();
@@ -76,6 +104,12 @@ double diagonal(const std::vector<Vec3>& points) {
 }
 
 }  // namespace
+
+Vec3 arrow_tip(const Marker& m, double radius) {
+  if (!m.arrow || m.arrow->norm() <= 0) return m.position;
+  const double surface = (m.shape == MarkerShape::cube ? kCubeHalfEdge : 1.0) * radius;
+  return m.position + surface * m.arrow->normalized() + *m.arrow;
+}
 
 const GpuMesh& MeshCache::file(const std::string& path) {
   auto& slot = files_[path];
@@ -96,6 +130,16 @@ const GpuMesh& MeshCache::arrow() {
 const GpuMesh& MeshCache::sphere() {
   if (!sphere_) sphere_ = std::make_unique<GpuMesh>(sphere_mesh());
   return *sphere_;
+}
+
+const GpuMesh& MeshCache::shaft() {
+  if (!shaft_) shaft_ = std::make_unique<GpuMesh>(shaft_mesh());
+  return *shaft_;
+}
+
+const GpuMesh& MeshCache::cone() {
+  if (!cone_) cone_ = std::make_unique<GpuMesh>(cone_mesh());
+  return *cone_;
 }
 
 const GpuMesh& MeshCache::floor_quad() {
@@ -225,12 +269,14 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
                               : meshes.sphere();
     list.layers.back().push_back({&mesh, model, rgba(m.color), 1.0f, m.true_color});
     add_points(list.points, mesh, model);
+    if (m.arrow) add_error_arrow(list, meshes, m, marker);
     if (m.orientation) add_triad(list, meshes, SE3{*m.orientation, m.position}, 0.8 * triad, rgba(m.color));
     for (int a = 0; a < 3; ++a)
       for (const double s : {-kToolRegion, kToolRegion})
         list.tool_points.push_back(m.position + s * triad * Vec3::Unit(a));
   }
   if (list.layers.back().empty()) list.layers.pop_back();
+  list.points.insert(list.points.end(), scene.framed_points.begin(), scene.framed_points.end());
   return list;
 }
 

@@ -24,13 +24,15 @@ class MeshCache {
   void add(const std::string& path, const TriangleMesh& mesh);
   const GpuMesh& arrow();
   const GpuMesh& sphere();
+  const GpuMesh& shaft();       // of an error arrow (primitives.hpp)
+  const GpuMesh& cone();        // its head
   const GpuMesh& floor_quad();  // [-1, 1]^2 at z = 0, facing up
   /// A URDF primitive (box, cylinder, sphere), tessellated once per shape and size.
   const GpuMesh& primitive(VisualShape shape, const Vec3& size);
 
  private:
   std::map<std::string, std::unique_ptr<GpuMesh>> files_;
-  std::unique_ptr<GpuMesh> arrow_, sphere_, floor_;
+  std::unique_ptr<GpuMesh> arrow_, sphere_, floor_, shaft_, cone_;
   std::map<std::tuple<VisualShape, double, double, double>, std::unique_ptr<GpuMesh>> primitives_;
 };
 

@@ -11,6 +11,14 @@ TriangleMesh arrow_mesh();
 /// The unit sphere.
 TriangleMesh sphere_mesh();
 
+// An error arrow's parts, scaled per arrow: the normals stay right under
+// any scale (the renderer's normal matrix), the tessellation is that of the markers.
+
+/// A closed cylinder of radius 1 along +z from 0 to 1.
+TriangleMesh shaft_mesh();
+/// A cone of base radius 1 at z = 0 (closed by a disc) and tip at (0, 0, 1).
+TriangleMesh cone_mesh();
+
 // URDF's primitives (LinkVisual), centred on their origin, at their size:
 // the normals stay those of the shape, whatever its proportions.
 

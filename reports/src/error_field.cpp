@@ -1,6 +1,7 @@
 // The error field's frame: titles above the panels, below them the colour
 // bar (sampled per pixel column from the map the markers were coloured with)
-// and a legend whose grey shapes stand for the marker shapes.
+// and a legend whose grey shapes stand for the marker shapes, and a dark
+// grey arrow for the error arrows with their factor.
 #include "poecal/reports/error_field.hpp"
 
 #include "canvas.hpp"
@@ -28,6 +29,8 @@ constexpr int kFieldFooterRoom = 104;     // colour bar, its ticks and note, the
 constexpr double kFieldTitleSize = 24, kFieldPanelTitleSize = 20, kFieldLabelSize = 17;
 constexpr double kFieldBarWidthFraction = 0.4, kFieldBarHeight = 20;
 constexpr Color kFieldShape{0.55, 0.55, 0.55};
+constexpr Color kFieldArrow{0.25, 0.25, 0.25};  // the renderer's arrows (render/src/draw_list.cpp)
+constexpr double kFieldLegendRow = 32;          // the arrows' row under the shapes'
 
 Color field_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
 
@@ -79,6 +82,22 @@ void draw_field_legend(Canvas& canvas, Point at, bool verification) {
   canvas.text({x + 24, at.y}, "verification (cubes)", text);
 }
 
+/// A short arrow pointing right, then the note.
+void draw_field_arrow_note(Canvas& canvas, Point at, const std::string& note) {
+  cairo_t* cr = canvas.cr();
+  cairo_set_source_rgb(cr, kFieldArrow.r, kFieldArrow.g, kFieldArrow.b);
+  cairo_set_line_width(cr, 2.5);
+  cairo_move_to(cr, at.x, at.y);
+  cairo_line_to(cr, at.x + 14, at.y);
+  cairo_stroke(cr);
+  cairo_move_to(cr, at.x + 22, at.y);
+  cairo_line_to(cr, at.x + 12, at.y - 5);
+  cairo_line_to(cr, at.x + 12, at.y + 5);
+  cairo_close_path(cr);
+  cairo_fill(cr);
+  canvas.text({at.x + 30, at.y}, note, {.size = kFieldLabelSize, .color = theme::kText, .v = Align::center});
+}
+
 void draw_field(Canvas& canvas, const ErrorFieldPanels& p, const ErrorFieldLayout& l) {
   const TextStyle title{.size = kFieldTitleSize, .bold = true, .color = theme::kText};
   const TextStyle panel{.size = kFieldPanelTitleSize, .bold = true, .color = theme::kText};
@@ -92,6 +111,8 @@ void draw_field(Canvas& canvas, const ErrorFieldPanels& p, const ErrorFieldLayou
   const Rect bar{kFieldMargin + 200.0, footer, bar_width, kFieldBarHeight};
   draw_field_bar(canvas, bar, p);
   draw_field_legend(canvas, {bar.right() + 40, bar.y + bar.h / 2}, p.verification);
+  if (!p.arrows_note.empty())
+    draw_field_arrow_note(canvas, {bar.right() + 40, bar.y + bar.h / 2 + kFieldLegendRow}, p.arrows_note);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // and holds its data, the report's renders page shows it, and `render
 // --result --error-field` redraws the same bytes from the folder alone; a
 // result.json from before the figure is an input error (exit 3) naming the key.
+// With --error-arrows the same, and result.json holds the error vectors.
 #include "cli_support.hpp"
 #include "pdf_text.hpp"
 
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -61,6 +63,71 @@ TEST_F(CliErrorField, AnOlderResultNamesTheMissingKey) {
   EXPECT_EQ(r.exit_code, 3) << describe(r);
   EXPECT_THAT(r.err, HasSubstr("measured_position_m"));
   EXPECT_FALSE(fs::exists(path("E.png")));
+}
+
+TEST_F(CliErrorField, ArrowsAreRedrawnByRenderAndRecordTheVectors) {
+  const ProcessResult demo = run_poecal(dir_, {"demo", "--out", "D", "--no-report", "--error-arrows", "auto"});
+  ASSERT_EQ(demo.exit_code, 0) << describe(demo);
+  const std::string written = read_text(path("D/figures/error_field.png"));
+  EXPECT_NE(written.find("tEXtMagnification"), std::string::npos);
+  const nlohmann::json j = read_json(path("D/result.json"));
+  for (const char* set : {"calibration", "verification"})
+    for (const char* when : {"before", "after"}) {
+      const auto& errors = j[set]["per_pose"][when];
+      ASSERT_EQ(errors["position_vector_m"].size(), errors["position_m"].size()) << set << " " << when;
+      const auto& v = errors["position_vector_m"][0];
+      const double norm = std::sqrt(v[0].get<double>() * v[0].get<double>() + v[1].get<double>() * v[1].get<double>() +
+                                    v[2].get<double>() * v[2].get<double>());
+      EXPECT_NEAR(norm, errors["position_m"][0].get<double>(), 1e-12) << set << " " << when;
+    }
+  for (const auto& r : j["renders"])
+    if (r["file"] == "figures/error_field.png") EXPECT_GT(r["magnification"].get<double>(), 1);
+
+  const ProcessResult r = run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--error-arrows",
+                                            "auto", "--out", "again.png"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_TRUE(read_text(path("again.png")) == written) << "render --result draws other bytes than calibrate";
+  const ProcessResult plain =
+      run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--out", "plain.png"});
+  ASSERT_EQ(plain.exit_code, 0) << describe(plain);
+  EXPECT_FALSE(read_text(path("plain.png")) == written);  // without the option: no arrows
+}
+
+TEST_F(CliErrorField, ArrowsFromAnOlderResultNameTheMissingKey) {
+  const ProcessResult demo = run_poecal(dir_, {"demo", "--out", "D", "--no-report", "--no-render"});
+  ASSERT_EQ(demo.exit_code, 0) << describe(demo);
+  nlohmann::json j = read_json(path("D/result.json"));
+  for (const char* set : {"calibration", "verification"})
+    for (const char* when : {"before", "after"}) j[set]["per_pose"][when].erase("position_vector_m");
+  write_text(path("D/result.json"), j.dump(2));
+  const ProcessResult r = run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--error-arrows",
+                                            "50", "--out", "E.png"});
+  EXPECT_EQ(r.exit_code, 3) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("calibration.per_pose.before.position_vector_m"));
+  EXPECT_THAT(r.err, HasSubstr("calibrate again"));
+  EXPECT_FALSE(fs::exists(path("E.png")));
+  // without arrows the older file still draws
+  const ProcessResult plain =
+      run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--out", "F.png"});
+  EXPECT_EQ(plain.exit_code, 0) << describe(plain);
+}
+
+TEST_F(CliErrorField, ABadArrowFactorIsAUsageError) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"demo", "--out", "D", "--error-arrows", "big"},
+        std::vector<std::string>{"calibrate", "--robot", "ur5", "--calibration", "none.csv", "--error-arrows", "0"},
+        std::vector<std::string>{"render", "--result", "r.json", "--error-field", "--error-arrows", "-5", "--out",
+                                 "E.png"}}) {
+    const ProcessResult r = run_poecal(dir_, args);
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_THAT(r.err, HasSubstr("--error-arrows")) << args.front();
+  }
+  EXPECT_FALSE(fs::exists(path("D")));
+  // and only with --error-field on render
+  const ProcessResult robot =
+      run_poecal(dir_, {"render", "--robot", "ur5", "--error-arrows", "auto", "--out", "R.png"});
+  EXPECT_EQ(robot.exit_code, 2) << describe(robot);
+  EXPECT_THAT(robot.err, HasSubstr("--error-arrows"));
 }
 
 TEST_F(CliErrorField, ErrorFieldAndResultGoTogether) {

@@ -16,6 +16,7 @@ poecal_add_test(estimate_tests
     test_rigid_body.cpp
     test_robust.cpp
     test_simulation.cpp
+    test_statistics.cpp
     test_tiago_points.cpp
   LIBS poecal::pipeline GTest::gmock)
 # The baselines' models and the robust weights are internal to the library;

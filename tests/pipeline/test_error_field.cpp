@@ -4,6 +4,8 @@
 // pinhole model, must show the colour map at its error (viridis's published
 // colours), in the before and the after panel; the figure's data round-trips
 // through result.json's record; a record without the keys is an input error.
+// With arrows, dark grey pixels lie along each error vector magnified, to
+// about its length, and none without; the auto factor follows its rule.
 #include "poecal/core/error.hpp"
 #include "poecal/core/model.hpp"
 #include "poecal/image/colormap.hpp"
@@ -14,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace poecal::pipeline {
@@ -135,6 +138,174 @@ TEST(ErrorField, ARecordWithoutTheKeysNamesThem) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("calibration.representative_pose"));
   }
+}
+
+/// known_data with error vectors: calibration pose 0's along +x and pose 3's
+/// along +z, both kLarge long; the rest small, along +x.
+ErrorFieldData arrow_data() {
+  ErrorFieldData d = known_data();
+  d.calibration.before[3] = kLarge;
+  for (std::size_t i = 0; i < d.calibration.positions.size(); ++i) {
+    d.calibration.before_vector.push_back(i == 3 ? Vec3(0, 0, kLarge) : Vec3(d.calibration.before[i], 0, 0));
+    d.calibration.after_vector.emplace_back(kAfter, 0, 0);
+  }
+  for (std::size_t i = 0; i < d.verification->positions.size(); ++i) {
+    d.verification->before_vector.emplace_back(kSmall, 0, 0);
+    d.verification->after_vector.emplace_back(0, kAfter, 0);
+  }
+  return d;
+}
+
+constexpr double kArrowFactor = 100;  // kLarge: a 0.2 m arrow
+
+ErrorFieldFigure arrow_figure(std::optional<double> arrows) {
+  ErrorFieldOptions o;
+  o.panel_width = kPanelWidth;
+  o.panel_height = kPanelHeight;
+  o.arrows = arrows;
+  return render_error_field(arrow_data(), o);
+}
+
+/// Where a sphere marker's arrow starts: on its surface, along the arrow.
+Vec3 arrow_start(const ErrorFieldFigure& f, const Vec3& position, const Vec3& arrow) {
+  return position + f.marker_radius_m * arrow.normalized();
+}
+
+/// Whether a dark grey pixel (the arrows' colour, not a viridis one) is within
+/// a pixel of `start` + t (tip - start) in a panel.
+bool arrow_at(const ErrorFieldFigure& f, const Vec3& start, const Vec3& tip, double t, bool after) {
+  const Eigen::Vector2d p = project(f.camera, start + t * (tip - start), f.panel_width, f.panel_height);
+  const int x0 = (after ? f.after_x : f.before_x) + static_cast<int>(p.x()), y0 = f.panel_y + static_cast<int>(p.y());
+  for (int y = y0 - 1; y <= y0 + 1; ++y)
+    for (int x = x0 - 1; x <= x0 + 1; ++x) {
+      const image::Rgba8 c = f.figure.image.color(x, y);
+      if (c.r < 120 && std::abs(c.r - c.g) < 20 && std::abs(c.g - c.b) < 20) return true;
+    }
+  return false;
+}
+
+TEST(ErrorField, ArrowsPointAlongTheErrorVectorsMagnified) {
+  const ErrorFieldData d = arrow_data();
+  const ErrorFieldFigure f = arrow_figure(kArrowFactor);
+  EXPECT_DOUBLE_EQ(f.arrow_factor, kArrowFactor);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{3}}) {  // along +x, along +z
+    const Vec3 arrow = kArrowFactor * d.calibration.before_vector[i];
+    const Vec3 p = arrow_start(f, d.calibration.positions[i], arrow), tip = p + arrow;
+    SCOPED_TRACE(i);
+    // the shaft from the marker's surface, the head up to near the tip
+    for (const double t : {0.1, 0.3, 0.5, 0.7, 0.9}) EXPECT_TRUE(arrow_at(f, p, tip, t, false)) << t;
+    // nothing past the tip, nor on the other side of the marker
+    for (const double t : {1.25, -0.4}) EXPECT_FALSE(arrow_at(f, p, tip, t, false)) << t;
+    // after calibration the arrow is kAfter x 100 = 2 mm: none along the one before
+    for (const double t : {0.3, 0.7}) EXPECT_FALSE(arrow_at(f, p, tip, t, true)) << t;
+  }
+  // the markers keep their colours at their centres
+  EXPECT_TRUE(near(marker_pixel(f, d.calibration.positions[0], false), kViridisHigh, 6));
+  EXPECT_THAT(f.figure.caption, HasSubstr("drawn 100 times larger"));
+  EXPECT_NE(f.figure.png.find("tEXtMagnification" + std::string(1, '\0') + "100"), std::string::npos);
+}
+
+TEST(ErrorField, NoArrowsWithoutTheOption) {
+  const ErrorFieldData d = arrow_data();
+  const ErrorFieldFigure f = arrow_figure(std::nullopt);
+  EXPECT_EQ(f.arrow_factor, 0);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{3}}) {
+    const Vec3 arrow = kArrowFactor * d.calibration.before_vector[i];
+    const Vec3 p = arrow_start(f, d.calibration.positions[i], arrow), tip = p + arrow;
+    for (const double t : {0.1, 0.3, 0.5, 0.7, 0.9}) EXPECT_FALSE(arrow_at(f, p, tip, t, false)) << i << " " << t;
+  }
+  EXPECT_EQ(f.figure.png.find("tEXtMagnification"), std::string::npos);
+  EXPECT_THAT(f.figure.caption, ::testing::Not(HasSubstr("arrows")));
+}
+
+TEST(ErrorField, BothPanelsShareTheCameraWithArrows) {
+  // the panels' arrows differ; each frames the other's too
+  ErrorFieldData d = arrow_data();
+  d.calibration.after_vector[0] = Vec3(0, 0, -kLarge);  // an arrow after calibration only, reaching lower
+  ErrorFieldOptions o;
+  o.panel_width = kPanelWidth;
+  o.panel_height = kPanelHeight;
+  o.arrows = 400.0;
+  const ErrorFieldFigure f = render_error_field(d, o);
+  // the after panel's long arrow is in both panels' frame: its tip projects inside the panel
+  const Vec3 arrow = 400.0 * d.calibration.after_vector[0];
+  const Vec3 start = arrow_start(f, d.calibration.positions[0], arrow);
+  const Eigen::Vector2d tip = project(f.camera, start + arrow, kPanelWidth, kPanelHeight);
+  EXPECT_GT(tip.y(), 0);
+  EXPECT_LT(tip.y(), kPanelHeight);
+  EXPECT_TRUE(arrow_at(f, start, start + arrow, 0.5, true));
+  // one camera: without the long arrow after calibration the frame is another
+  d.calibration.after_vector[0] = Vec3(kAfter, 0, 0);
+  EXPECT_NE(render_error_field(d, o).camera.eye, f.camera.eye);
+}
+
+TEST(ErrorField, AutoArrowFactorIsRoundAndATenthOfTheFigure) {
+  ErrorFieldData d = arrow_data();  // q = 0: the link motions are the identity, at the origin
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  for (const auto* set : {&d.calibration, &*d.verification})
+    for (const Vec3& p : set->positions) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  const double tenth = 0.1 * (hi - lo).norm();
+  const double k = error_arrow_factor(d);
+  // 1, 2 or 5 x 10^n
+  const double mantissa = k / std::pow(10.0, std::floor(std::log10(k) + 1e-12));
+  EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9) << k;
+  // the largest such factor whose longest arrow before calibration stays within a tenth
+  EXPECT_LE(k * kLarge, tenth * (1 + 1e-12));
+  const double next = std::abs(mantissa - 2) < 1e-9 ? 2.5 * k : 2 * k;
+  EXPECT_GT(next * kLarge, tenth);
+  EXPECT_DOUBLE_EQ(k, 50);  // 0.1 x 1.89 m / 2 mm = 94.6
+  // the errors after calibration do not enter it
+  d.calibration.after_vector[0] = Vec3(1, 0, 0);
+  EXPECT_DOUBLE_EQ(error_arrow_factor(d), k);
+  // all exact before calibration: 1
+  for (Vec3& v : d.calibration.before_vector) v.setZero();
+  for (Vec3& v : d.verification->before_vector) v.setZero();
+  EXPECT_DOUBLE_EQ(error_arrow_factor(d), 1);
+  // auto draws that factor
+  EXPECT_DOUBLE_EQ(arrow_figure(0.0).arrow_factor, 50);
+}
+
+TEST(ErrorField, ArrowsFromARecordWithoutTheVectorsNameTheKey) {
+  const ErrorFieldData d = known_data();
+  record::ResultRecord r;
+  r.calibration.per_pose_before.position_m = d.calibration.before;
+  r.calibration.per_pose_after.position_m = d.calibration.after;
+  for (const Vec3& p : d.calibration.positions) r.calibration.measured_position_m.push_back({p.x(), p.y(), p.z()});
+  r.calibration.representative_pose = record::RepresentativePose{1, std::vector<double>(6, 0.0)};
+  const ErrorFieldData read = error_field_data(record::parse_result(record::to_json(r)), *builtin_robot("ur5"));
+  ErrorFieldOptions o;
+  o.panel_width = kPanelWidth;
+  o.panel_height = kPanelHeight;
+  EXPECT_NO_THROW(render_error_field(read, o));  // without arrows an older file still draws
+  o.arrows = 0.0;
+  try {
+    render_error_field(read, o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("calibration.per_pose.before.position_vector_m"));
+    EXPECT_THAT(e.what(), HasSubstr("calibrate again"));
+  }
+}
+
+TEST(ErrorField, VectorsRoundTripThroughTheRecord) {
+  const ErrorFieldData d = arrow_data();
+  record::ResultRecord r;
+  r.calibration.per_pose_before.position_m = d.calibration.before;
+  r.calibration.per_pose_after.position_m = d.calibration.after;
+  for (const Vec3& p : d.calibration.positions) r.calibration.measured_position_m.push_back({p.x(), p.y(), p.z()});
+  for (const Vec3& v : d.calibration.before_vector)
+    r.calibration.per_pose_before.position_vector_m.push_back({v.x(), v.y(), v.z()});
+  for (const Vec3& v : d.calibration.after_vector)
+    r.calibration.per_pose_after.position_vector_m.push_back({v.x(), v.y(), v.z()});
+  r.calibration.representative_pose = record::RepresentativePose{1, std::vector<double>(6, 0.0)};
+  const std::string text = record::to_json(r);
+  EXPECT_NE(text.find("\"position_vector_m\""), std::string::npos);
+  const ErrorFieldData read = error_field_data(record::parse_result(text), *builtin_robot("ur5"));
+  EXPECT_EQ(read.calibration.before_vector, d.calibration.before_vector);
+  EXPECT_EQ(read.calibration.after_vector, d.calibration.after_vector);
 }
 
 }  // namespace

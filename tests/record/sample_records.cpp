@@ -35,6 +35,8 @@ SetResult full_set(const std::string& file) {
   SetResult s{file, "points", values.count(), values.stats(), values.stats(), {}, {}, {}, {}, {}, {}};
   s.per_pose_before = {values.list(3), values.list(3)};
   s.per_pose_after = {values.list(3), values.list(3)};
+  for (PoseErrors* e : {&s.per_pose_before, &s.per_pose_after})
+    for (int k = 0; k < 3; ++k) e->position_vector_m.push_back({values.next(), -values.next(), values.next()});
   s.rigidity =
       Rigidity{values.list(3),
                {values.next(), values.next(), values.next(), values.next()},

@@ -342,6 +342,8 @@ def mutants(result, compare):
     yield "result: a required key missing", "$", mutate(r, lambda d: d.pop("identifiability"))
     yield "result: an unknown method", "$.method", mutate(r, lambda d: d.update(method="ML"))
     yield "result: another schema version", "$.schema", mutate(r, lambda d: d.update(schema="poecal.result/2"))
+    yield "result: an error vector of two coordinates", "$.calibration.per_pose.before.position_vector_m[0]", mutate(
+        r, lambda d: d["calibration"]["per_pose"]["before"]["position_vector_m"][0].pop())
     yield "result: an orientation for point data", "$.calibration.before", mutate(
         r, lambda d: d["calibration"].update(kind="point"))
     yield "compare: a failed run with results", "$.trials[0].runs[0]", mutate(

@@ -40,10 +40,12 @@ reports::ReportImage report_image(RenderedFigure& f, const std::vector<record::C
 /// The error field's panels, drawn before the robots' renders so that its
 /// layout and PNG run beside them; no future if drawing failed (warned).
 std::future<ErrorFieldFigure> start_error_field(const CalibrationResult& result, const CalibrationInput& in,
-                                                render::Renderer& renderer, const Log& log) {
+                                                render::Renderer& renderer, std::optional<double> arrows,
+                                                const Log& log) {
   try {
     ErrorFieldOptions field;
     field.renderer = &renderer;
+    field.arrows = arrows;
     ErrorFieldDrawing drawing = draw_error_field(error_field_data(result, in.calibration, in.verification), field);
     return std::async(std::launch::async,
                       [d = std::move(drawing)]() mutable { return finish_error_field(std::move(d)); });
@@ -60,7 +62,7 @@ void write_error_field(OutputDir& dir, std::future<ErrorFieldFigure>& field, std
   try {
     RenderedFigure f = field.get().figure;
     dir.write("figures/error_field.png", f.png);
-    records.push_back({"figures/error_field.png", f.title, f.caption, 1, {}});
+    records.push_back({"figures/error_field.png", f.title, f.caption, f.magnification, {}});
     images.push_back(report_image(f, {}));
   } catch (const std::exception& e) {
     log.warn(fmt::format("no error field: {}", e.what()));
@@ -70,6 +72,7 @@ void write_error_field(OutputDir& dir, std::future<ErrorFieldFigure>& field, std
 /// Renders into `dir` and into `records`; returns them for the report.
 std::vector<reports::ReportImage> write_renders(OutputDir& dir, const CalibrationResult& result,
                                                 const CalibrationInput& in, PreparedRenderer& prepared,
+                                                std::optional<double> arrows,
                                                 std::vector<record::RenderRecord>& records, const Log& log) {
   std::vector<reports::ReportImage> images;
   std::future<ErrorFieldFigure> field;
@@ -77,7 +80,7 @@ std::vector<reports::ReportImage> write_renders(OutputDir& dir, const Calibratio
     const MeasurementSet& shown = in.verification ? *in.verification : in.calibration;
     const SetReport& errors = in.verification ? *result.verification : result.calibration;
     const std::unique_ptr<render::Renderer> renderer = prepared.get();
-    field = start_error_field(result, in, *renderer, log);
+    field = start_error_field(result, in, *renderer, arrows, log);
     for (RenderedFigure& f : render_result_figures(result, shown, errors, in.actual, renderer.get())) {
       const std::string file = "figures/" + f.name + ".png";
       dir.write(file, f.png);
@@ -145,7 +148,7 @@ CalibrationRun calibrate_and_write(const CalibrationInput& in, const Identificat
   OutputDir dir(out, output.force);
   std::vector<reports::ReportImage> images;
   std::vector<record::RenderRecord> renders;
-  if (output.render) images = write_renders(dir, result, in, renderer, renders, log);
+  if (output.render) images = write_renders(dir, result, in, renderer, output.error_arrows, renders, log);
   run.record = result_record(result, renders, output.references);
   add_error_field_data(run.record, in.calibration, in.verification);
   add_cross_validation(run.record, cv);

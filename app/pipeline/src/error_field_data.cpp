@@ -1,6 +1,6 @@
 // The error field's data: written into result.json by calibrate, read back
 // from it by `render --result`. A file older than the keys is an input error
-// that names the missing key.
+// that names the missing key (the error vectors only when arrows are drawn).
 #include "poecal/core/error.hpp"
 #include "poecal/io/model_file.hpp"
 #include "poecal/pipeline/error_field.hpp"
@@ -8,6 +8,8 @@
 #include "poecal/record/result_json.hpp"
 
 #include <fmt/format.h>
+
+#include <tuple>
 
 namespace poecal::pipeline {
 
@@ -28,6 +30,13 @@ ErrorFieldData::Set field_set_data(const record::SetResult& s, std::string_view 
   for (const auto& p : s.measured_position_m) out.positions.emplace_back(p[0], p[1], p[2]);
   out.before = s.per_pose_before.position_m;
   out.after = s.per_pose_after.position_m;
+  for (const auto& [errors, vectors, when] : {std::tuple{&s.per_pose_before, &out.before_vector, "before"},
+                                              std::tuple{&s.per_pose_after, &out.after_vector, "after"}}) {
+    if (!errors->position_vector_m.empty() && errors->position_vector_m.size() != n)
+      throw InputError(fmt::format("result.json: '{}.per_pose.{}' has {} error vectors for {} errors", name, when,
+                                   errors->position_vector_m.size(), n));
+    for (const auto& v : errors->position_vector_m) vectors->emplace_back(v[0], v[1], v[2]);
+  }
   return out;
 }
 

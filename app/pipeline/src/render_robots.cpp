@@ -83,9 +83,11 @@ RenderRun run_error_field_render(const RenderCommandOptions& o) {
   } catch (const record::RecordFormatError& e) {
     throw InputError(e.what());  // a bad result.json is bad input (exit code 3)
   }
-  const ErrorFieldFigure figure = render_error_field(error_field_data(record, calibrated_model(calibrated)));
+  ErrorFieldOptions options;
+  options.arrows = o.error_arrows;
+  const ErrorFieldFigure figure = render_error_field(error_field_data(record, calibrated_model(calibrated)), options);
   write_file_atomically(o.out, figure.figure.png);
-  return {1, figure.figure.caption};
+  return {figure.figure.magnification, figure.figure.caption};
 }
 
 }  // namespace
@@ -94,6 +96,8 @@ RenderRun run_render(const RenderCommandOptions& o, const Log& log) {
   if (o.error_field != !o.result.empty())
     throw UsageError(o.error_field ? "--error-field draws from a result: give --result DIR/result.json"
                                    : "--result is for --error-field: give both");
+  if (o.error_arrows && !o.error_field)
+    throw UsageError("--error-arrows is for --error-field (and calibrate and demo): the robot renders have none");
   if (o.error_field && o.label)
     throw UsageError("--label is for robot renders: the error field carries its own titles");
   if (o.error_field) return run_error_field_render(o);

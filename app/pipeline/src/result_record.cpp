@@ -17,7 +17,11 @@ record::SetStatistics statistics_record(const SetStatistics& s) {
   return r;
 }
 
-record::PoseErrors pose_errors_record(const PoseErrors& e) { return {e.position, e.orientation}; }
+record::PoseErrors pose_errors_record(const PoseErrors& e) {
+  record::PoseErrors r{e.position, e.orientation};
+  for (const Vec3& v : e.position_vector) r.position_vector_m.push_back({v.x(), v.y(), v.z()});
+  return r;
+}
 
 /// The per-pose rigidity residuals and the bad poses of rigid_body.hpp's rule.
 record::Rigidity rigidity_record(const SetReport& r) {

@@ -9,10 +9,12 @@ namespace poecal {
 PoseErrors pose_errors(const Model& model, const MeasurementSet& data) {
   PoseErrors e;
   e.position.reserve(data.size());
+  e.position_vector.reserve(data.size());
   if (data.has_orientation()) e.orientation.reserve(data.size());
   for (std::size_t k = 0; k < data.size(); ++k) {
     const SE3 f = forward_kinematics(model, data.joints.col(static_cast<Eigen::Index>(k)));
-    e.position.push_back((data.poses[k].p - f.p).norm());
+    e.position_vector.push_back(data.poses[k].p - f.p);
+    e.position.push_back(e.position_vector.back().norm());
     if (data.has_orientation()) e.orientation.push_back(rotation_angle_between(f.R, data.poses[k].R));
   }
   return e;

@@ -20,6 +20,7 @@ template <class Io>
 void describe(Io& io, PoseErrors& e) {
   io.field("position_m", e.position_m);
   io.unless_empty("orientation_rad", e.orientation_rad);
+  io.unless_empty(kPositionVectorKey, e.position_vector_m);
 }
 
 template <class Io>

@@ -40,7 +40,16 @@ struct Marker {
   /// Lit so that a surface facing the viewer shows `color` itself, no
   /// highlight: data colours then read against their colour bar.
   bool true_color = false;
+  /// An arrow `*arrow` long (metres, magnified as the figure wants) from the
+  /// marker's surface along it (its radius from `position`; a cube's
+  /// half-edge): a shaft and a cone head, dark grey, lit like the marker.
+  /// Shorter than its head it is the head alone, shortened to its length.
+  std::optional<Vec3> arrow = std::nullopt;
 };
+
+/// Where a marker's arrow ends when markers are `radius` large (framing
+/// scenes that must share a camera: Scene::framed_points); its position without one.
+Vec3 arrow_tip(const Marker& marker, double radius);
 
 struct Scene {
   std::vector<RobotInstance> robots;
@@ -53,6 +62,9 @@ struct Scene {
   /// Built-in robots drawn with their real robot's meshes where installed
   /// (assets.hpp, real_look); false: the generated ones.
   bool real_looks = true;
+  /// Points the automatic framing keeps in view besides what is drawn: scenes
+  /// that must share a camera (the error field's panels) list each other's arrows.
+  std::vector<Vec3> framed_points = {};
 };
 
 }  // namespace poecal::render

@@ -12,6 +12,7 @@
 #include "poecal/record/result_record.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct OutputOptions {
   bool force = false;                           // write into a folder poecal did not write
   std::vector<record::Reference> references{};  // into result.json and the summary
   CrossValidationRequest cross_validation{};    // --cross-validate: into result.json and the summary
+  std::optional<double> error_arrows{};         // --error-arrows: none, 0 (auto) or the factor
 };
 
 struct CalibrateOptions {

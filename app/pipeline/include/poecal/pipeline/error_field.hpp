@@ -1,7 +1,8 @@
 // The error-field figure (figures/error_field.png): the calibrated robot,
 // faint, at the representative pose, and every measured tool position of both
 // sets coloured by its position error, before and after calibration side by
-// side with one camera and one colour scale. Drawn from result.json's record
+// side with one camera and one colour scale, and optionally each pose's error
+// vector as an arrow, magnified. Drawn from result.json's record
 // and the calibrated model alone, so that `poecal render --result` redraws
 // the bytes `poecal calibrate` wrote.
 #pragma once
@@ -29,6 +30,9 @@ struct ErrorFieldData {
   struct Set {
     std::vector<Vec3> positions;        // measured tool positions
     std::vector<double> before, after;  // position errors, one per position
+    /// Error vectors (measured minus model position), one per position; empty
+    /// when the record lacks them (files older than the arrows).
+    std::vector<Vec3> before_vector = {}, after_vector = {};
   };
   Model robot;  // the calibrated model, drawn with its own visuals
   Eigen::VectorXd q;
@@ -60,6 +64,7 @@ struct ErrorFieldFigure {
   int before_x = 0, after_x = 0, panel_y = 0;  // the panels' top left corners in the figure
   double scale_max_m = 0;                      // the colour map's top
   double marker_radius_m = 0;
+  double arrow_factor = 0;  // the arrows' magnification; 0: no arrows
 };
 
 /// Each panel is panel_width x panel_height pixels; the figure adds titles,
@@ -67,10 +72,20 @@ struct ErrorFieldFigure {
 struct ErrorFieldOptions {
   int panel_width = 800, panel_height = 600;
   render::Renderer* renderer = nullptr;  // null: a new one
+  /// Error arrows: none, 0 (auto: error_arrow_factor) or the factor. Data
+  /// without error vectors is then an InputError naming the key.
+  std::optional<double> arrows = std::nullopt;
 };
 
 /// The colour scale's top: the largest error before calibration of either set.
 double error_field_scale(const ErrorFieldData& data);
+
+/// `--error-arrows auto`: the largest factor 1, 2 or 5 x 10^n that keeps the
+/// longest arrow before calibration within a tenth of the figure's size (the
+/// diagonal of the box around the robot's joints and the markers, which the
+/// marker radius is a fraction of); 1 when no error before calibration is
+/// above zero.
+double error_arrow_factor(const ErrorFieldData& data);
 
 ErrorFieldFigure render_error_field(const ErrorFieldData& data, const ErrorFieldOptions& options = {});
 

@@ -24,6 +24,7 @@ struct RenderCommandOptions {
   /// with calibrated.json beside it for the robot; no --robot then.
   std::string result;
   bool error_field = false;
+  std::optional<double> error_arrows;  // --error-arrows with --error-field: none, 0 (auto) or the factor
   /// Burns a title, the magnification and a scale bar into the image (label.hpp).
   bool label = false;
 };

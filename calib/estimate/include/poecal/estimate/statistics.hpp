@@ -10,10 +10,12 @@
 namespace poecal {
 
 /// Per pose: |p_meas - p_model| (m) and the angle of R_model^T R_meas (rad);
-/// `orientation` is empty for point data.
+/// `orientation` is empty for point data. `position_vector` is p_meas -
+/// p_model itself, in the measurement frame (the error field's arrows).
 struct PoseErrors {
   std::vector<double> position;
   std::vector<double> orientation;
+  std::vector<Vec3> position_vector = {};
 };
 
 struct ErrorSummary {

@@ -20,6 +20,8 @@ inline constexpr std::string_view kResultSchema = "poecal.result/1";
 /// also for messages about files that lack them.
 inline constexpr std::string_view kMeasuredPositionKey = "measured_position_m";  // in "per_pose"
 inline constexpr std::string_view kRepresentativePoseKey = "representative_pose";
+/// Newer still: in "per_pose.before" and "per_pose.after", the error vectors.
+inline constexpr std::string_view kPositionVectorKey = "position_vector_m";
 
 std::string to_json(const ResultRecord& result);
 

@@ -19,6 +19,9 @@ namespace poecal::record {
 struct PoseErrors {
   std::vector<double> position_m;
   std::vector<double> orientation_rad;  // empty for point data (the key is then absent)
+  /// "position_vector_m": each pose's measured minus model position in the
+  /// measurement frame (the error field's arrows); empty when absent (older files).
+  std::vector<std::array<double, 3>> position_vector_m = {};
   friend bool operator==(const PoseErrors&, const PoseErrors&) = default;
 };
 
