@@ -68,9 +68,10 @@ int run(CalibrateArgs& a) {
 
 CLI::Option* add_error_arrows_option(CLI::App& command, std::optional<double>& target) {
   return add_parsed_option(command, "--error-arrows", target, pipeline::parse_magnify,
-                           "Draw each pose's position error vector in the error field (figures/error_field.png) as "
-                           "an arrow from its measured position, magnified by FACTOR in both panels; 'auto' makes "
-                           "the longest before calibration about a tenth of the figure (1, 2 or 5 x 10^n)")
+                           "Draw each pose's position error vector (measured minus model position) in the error "
+                           "field (figures/error_field.png; render: with --error-field) as an arrow from its marker, "
+                           "FACTOR times as long, in both panels; 'auto': the largest 1, 2 or 5 x 10^n that keeps the "
+                           "longest before calibration within a tenth of the figure")
       ->type_name("auto|FACTOR");
 }
 

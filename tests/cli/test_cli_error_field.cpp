@@ -81,7 +81,9 @@ TEST_F(CliErrorField, ArrowsAreRedrawnByRenderAndRecordTheVectors) {
       EXPECT_NEAR(norm, errors["position_m"][0].get<double>(), 1e-12) << set << " " << when;
     }
   for (const auto& r : j["renders"])
-    if (r["file"] == "figures/error_field.png") EXPECT_GT(r["magnification"].get<double>(), 1);
+    if (r["file"] == "figures/error_field.png") {
+      EXPECT_GT(r["magnification"].get<double>(), 1);
+    }
 
   const ProcessResult r = run_poecal(dir_, {"render", "--result", "D/result.json", "--error-field", "--error-arrows",
                                             "auto", "--out", "again.png"});
