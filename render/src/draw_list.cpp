@@ -69,6 +69,11 @@ void add_triad(DrawList& list, MeshCache& meshes, const SE3& pose, double length
     for (const double s : {-kToolRegion, kToolRegion}) list.tool_points.push_back(pose.p + s * length * Vec3::Unit(a));
 }
 
+const GpuMesh& marker_mesh(MeshCache& meshes, MarkerShape shape) {
+  return shape == MarkerShape::cube ? meshes.primitive(VisualShape::box, Vec3::Constant(2 * kCubeHalfEdge))
+                                    : meshes.sphere();
+}
+
 /// A marker's error arrow, sized by the marker radius so that arrows of any
 /// length look alike. It starts on the marker's surface (the cube's inscribed
 /// sphere), so what shows of it is the magnified error, whole.
@@ -264,9 +269,7 @@ DrawList build_draw_list(const Scene& scene, MeshCache& meshes) {
     if (robot.tool) add_triad(list, meshes, *robot.tool, triad, robot.color ? rgba(*robot.color) : kDefaultMeshColor);
   for (const Marker& m : scene.markers) {
     const Eigen::Matrix4d model = scaled(SE3{Mat3::Identity(), m.position}, Vec3::Constant(marker));
-    const GpuMesh& mesh = m.shape == MarkerShape::cube
-                              ? meshes.primitive(VisualShape::box, Vec3::Constant(2 * kCubeHalfEdge))
-                              : meshes.sphere();
+    const GpuMesh& mesh = marker_mesh(meshes, m.shape);
     list.layers.back().push_back({&mesh, model, rgba(m.color), 1.0f, m.true_color});
     add_points(list.points, mesh, model);
     if (m.arrow) add_error_arrow(list, meshes, m, marker);
