@@ -11,6 +11,7 @@ add_library(poecal_render
   src/dependency_versions.cpp
   src/draw_list.cpp
   src/floor.cpp
+  src/floor_pass.cpp
   src/gl_functions.cpp
   src/gpu_mesh.cpp
   src/mesh_loader.cpp

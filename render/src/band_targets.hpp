@@ -60,10 +60,15 @@ struct Targets {
   /// Resolves the layer in `rectangles` (band rows), then reads colour and
   /// depth back there.
   void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles, int frame_width) {
+    draw_resolved(rectangles);
+    read_into(layer, rectangles, frame_width);
+  }
+
+  /// Reads colour and depth of the single-sampled target back in `rectangles`.
+  void read_into(LayerPixels& layer, const std::vector<Rect>& rectangles, int frame_width) {
     const auto pixels = static_cast<std::size_t>(frame_width) * static_cast<std::size_t>(height);
     layer.rgba.reserve(4 * pixels);
     layer.depth.reserve(pixels);
-    draw_resolved(rectangles);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, frame_width);

@@ -12,6 +12,7 @@
 #include "band_targets.hpp"
 #include "composite.hpp"
 #include "draw_list.hpp"
+#include "floor_pass.hpp"
 #include "gl_objects.hpp"
 #include "osmesa_context.hpp"
 #include "outline.hpp"
@@ -59,8 +60,7 @@ std::uint32_t outline_argb(const Rgb& c) {
 struct Renderer::Impl {
   OsMesaContext context;
   GlProgram mesh_program = make_mesh_program();
-  GlProgram floor_program;  // made with the first floor
-  GlTexture shadow;         // the contact shadow of the frame being drawn
+  FloorPass floor_pass;
   MeshCache meshes;
   Targets targets;
   std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
@@ -97,8 +97,12 @@ struct Renderer::Impl {
   /// The meshes of `items` whose rectangle reaches frame rows [y0, y1).
   void draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
                   const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
-  void draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection);
-  void upload_shadow(const DrawList& list);
+  /// Each layer's tiles and rectangles; layer_pixels[0] is the floor's.
+  /// The floor's rows [y0, y1) of `rectangles` (its tiles') into layer_pixels[0].
+  void draw_floor_band(const DrawList& list, const Eigen::Matrix4d& view_projection,
+                       const std::vector<Rect>& rectangles, int y0, int y1, int width, int height);
+  void mark_layers(const DrawList& list, const Eigen::Matrix4d& view_projection, int width, int height,
+                   std::vector<std::vector<Rect>>& rectangles, std::vector<std::vector<Rect>>& item_rectangles);
   void draw_layer_band(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
                        const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, const Rect& r, int band_pixels);
 };
@@ -140,43 +144,6 @@ void Renderer::Impl::draw_layer(const std::vector<DrawItem>& items, const std::v
   }
 }
 
-void Renderer::Impl::upload_shadow(const DrawList& list) {
-  std::vector<const GpuMesh*> meshes;
-  std::vector<Eigen::Matrix4d> models;
-  for (std::size_t l = 1; l < list.layers.size(); ++l)
-    for (const DrawItem& item : list.layers[l])
-      if (l < list.outlines.size()) {  // robots only, not triads and markers
-        meshes.push_back(item.mesh);
-        models.push_back(item.model);
-      }
-  const std::vector<float> shade = contact_shadow(*list.floor, meshes, models, kShadowTexels);
-  if (!shadow.get()) shadow = GlTexture::make();
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadow.get());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, kShadowTexels, kShadowTexels, 0, GL_RED, GL_FLOAT, shade.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
-void Renderer::Impl::draw_floor(const DrawItem& floor, const DrawList& list, const Eigen::Matrix4d& view_projection) {
-  if (!floor_program.get()) floor_program = make_floor_program();
-  glUseProgram(floor_program.get());
-  const Eigen::Matrix4f m = floor.model.cast<float>(), vp = view_projection.cast<float>();
-  glUniformMatrix4fv(floor_program.uniform("model"), 1, GL_FALSE, m.data());
-  glUniformMatrix4fv(floor_program.uniform("view_projection"), 1, GL_FALSE, vp.data());
-  glUniform1f(floor_program.uniform("grid"), static_cast<float>(list.floor->grid));
-  glUniform1i(floor_program.uniform("shadow"), 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadow.get());
-  glDisable(GL_CULL_FACE);
-  floor.mesh->draw();
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
 namespace {
 
 /// The rectangles that fall in rows [y0, y1), moved down by y0.
@@ -188,6 +155,39 @@ std::vector<Rect> band_rectangles(const std::vector<Rect>& frame, int y0, int y1
 }
 
 }  // namespace
+
+// layer_pixels[0] is the floor's, behind every layer and first among them (a
+// surface on the floor coincides with it and must win); list layer l is
+// layer_pixels[l + 1].
+void Renderer::Impl::mark_layers(const DrawList& list, const Eigen::Matrix4d& view_projection, int width, int height,
+                                 std::vector<std::vector<Rect>>& rectangles,
+                                 std::vector<std::vector<Rect>>& item_rectangles) {
+  const std::size_t layers = list.layers.size();
+  layer_pixels.resize(layers + 1);
+  rectangles.resize(layers);
+  item_rectangles.resize(layers);
+  for (std::size_t l = 0; l < layers; ++l) {
+    mark_tiles(list.layers[l], view_projection, width, height, layer_pixels[l + 1].tiles, item_rectangles[l]);
+    rectangles[l] = layer_pixels[l + 1].tiles.rectangles();
+  }
+  TileMask& floor_tiles = layer_pixels[0].tiles;
+  floor_tiles.reset(width, height);
+  if (!list.floor) return;
+  const DrawItem& floor = list.layers[0].front();
+  mark_box_tiles(floor.mesh->lo, floor.mesh->hi, view_projection * floor.model, floor_tiles, width, height);
+}
+
+void Renderer::Impl::draw_floor_band(const DrawList& list, const Eigen::Matrix4d& view_projection,
+                                     const std::vector<Rect>& rectangles, int y0, int y1, int width, int height) {
+  LayerPixels& pixels = layer_pixels[0];
+  pixels.row0 = y0;
+  const std::vector<Rect> in_band = band_rectangles(rectangles, y0, y1);
+  if (in_band.empty()) return;
+  glViewport(0, -y0, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved_fbo.get());
+  floor_pass.draw_band(list, view_projection, bounding(in_band));
+  targets.read_into(pixels, in_band, width);
+}
 
 Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, int width, int height,
                                    const RenderOptions& options, const std::vector<bool>& shared, bool keep) {
@@ -206,13 +206,10 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glEnable(GL_MULTISAMPLE);
-  if (list.floor) upload_shadow(list);
-  layer_pixels.resize(layers);
-  std::vector<std::vector<Rect>> rectangles(layers), item_rectangles(layers);
-  for (std::size_t l = 0; l < layers; ++l) {
-    mark_tiles(list.layers[l], projection * view, width, height, layer_pixels[l].tiles, item_rectangles[l]);
-    rectangles[l] = layer_pixels[l].tiles.rectangles();
-  }
+  if (list.floor) floor_pass.upload_shadow(list);
+  std::vector<std::vector<Rect>> rectangles, item_rectangles;
+  mark_layers(list, projection * view, width, height, rectangles, item_rectangles);
+  const std::vector<Rect> floor_rectangles = layer_pixels[0].tiles.rectangles();
   std::vector<std::pair<std::size_t, std::uint32_t>> outlined;  // layer, colour
   for (std::size_t l = 0; l < list.outlines.size(); ++l)
     if (list.outlines[l]) outlined.emplace_back(l, outline_argb(*list.outlines[l]));
@@ -221,8 +218,9 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   Image image = this->background(width, height, background);
   for (int y0 = 0; y0 < height; y0 += band) {
     const int y1 = std::min(height, y0 + band);
+    if (list.floor) draw_floor_band(list, projection * view, floor_rectangles, y0, y1, width, height);
     for (std::size_t l = 0; l < layers; ++l) {
-      LayerPixels& pixels = layer_pixels[l];
+      LayerPixels& pixels = layer_pixels[l + 1];
       pixels.row0 = y0;
       const std::vector<Rect> in_band = band_rectangles(rectangles[l], y0, y1);
       if (in_band.empty()) continue;
@@ -235,16 +233,16 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       }
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
-      if (list.floor && l == 0) draw_floor(list.layers[0].front(), list, projection * view);
       targets.resolve_into(pixels, in_band, width);
       if (is_shared) copy_pixels(pixels, 0, kept[l], first, count);
     }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
     for (std::size_t o = 0; o < outlined.size(); ++o)
-      outlines[o].record_rows(layer_pixels, outlined[o].first, y0, y1, range);
+      outlines[o].record_rows(layer_pixels, outlined[o].first + 1, y0, y1, range);
   }
   for (std::size_t o = 0; o < outlined.size(); ++o)
-    outlines[o].draw(layer_pixels[outlined[o].first].tiles, outline_radius(width, height), outlined[o].second, image);
+    outlines[o].draw(layer_pixels[outlined[o].first + 1].tiles, outline_radius(width, height), outlined[o].second,
+                     image);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
   return image;

@@ -18,6 +18,12 @@ namespace poecal::render {
 Rect box_rectangle(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Matrix4d& model_view_projection,
                    int width, int height);
 
+/// Marks the tiles the box [lo, hi] can reach: those of its outline (the
+/// convex hull of its projection), which for a slanted link holds far fewer
+/// tiles than its rectangle.
+void mark_box_tiles(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Matrix4d& model_view_projection,
+                    TileMask& tiles, int width, int height);
+
 /// The tiles a layer can touch, and each of its meshes' rectangle (to skip
 /// the meshes outside a band: the UR5's real meshes are 96 000 triangles).
 void mark_tiles(const std::vector<DrawItem>& items, const Eigen::Matrix4d& view_projection, int width, int height,

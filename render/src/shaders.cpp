@@ -10,6 +10,13 @@ namespace poecal::render {
 
 namespace {
 
+// Lights are in view space: the key from the upper left behind the viewer,
+// a weaker fill from the right, a rim light from above behind the robot that
+// lifts its outline off the background, and a sky-to-ground ambient term so
+// that surfaces facing away from all of them still show their shape. They
+// are worked out per vertex, for both sides of the surface: llvmpipe spent a
+// quarter of a frame lighting fragments, and the meshes are fine enough
+// (a few pixels a triangle) that per-vertex light looks the same.
 constexpr const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -17,47 +24,44 @@ layout(location = 2) in vec4 color;
 uniform mat4 model_view;
 uniform mat3 normal_matrix;
 uniform mat4 projection;
-uniform vec4 tint;  // alpha < 0: the vertex colours
-out vec3 v_position;
-out vec3 v_normal;
-out vec4 v_albedo;  // linear
+uniform vec4 tint;        // alpha < 0: the vertex colours
+uniform bool true_color;  // a surface facing the viewer shows the albedo, no highlight
+out vec3 v_front;         // linear colour, lit, of the side the normal points out of
+out vec3 v_back;
+out float v_alpha;
+const vec3 kKey = vec3(-0.4319, 0.5939, 0.6788);   // normalize(-0.40, 0.55, 0.73)
+const vec3 kFill = vec3(0.7497, -0.0500, 0.6597);  // normalize(0.75, -0.05, 0.66)
+const vec3 kRim = vec3(0.2873, 0.5747, -0.7663);   // normalize(0.30, 0.60, -0.80)
+float diffuse(vec3 n) {
+  return 0.20 + 0.08 * n.y + 0.75 * max(dot(n, kKey), 0.0) + 0.28 * max(dot(n, kFill), 0.0) +
+         0.30 * max(dot(n, kRim), 0.0);
+}
+vec3 lit(vec3 albedo, vec3 n, vec3 v) {
+  if (true_color) return albedo * diffuse(n) / diffuse(v);  // over what a surface turned to the eye would get
+  return albedo * diffuse(n) + vec3(0.18 * pow(max(dot(n, normalize(kKey + v)), 0.0), 48.0));
+}
 void main() {
   vec4 p = model_view * vec4(position, 1.0);
-  v_position = p.xyz;
-  v_normal = normal_matrix * normal;
+  vec3 n = normalize(normal_matrix * normal);
+  vec3 v = normalize(-p.xyz);
   vec4 base = tint.a >= 0.0 ? tint : color;
-  v_albedo = vec4(base.rgb * base.rgb, base.a);  // sRGB to linear, gamma 2
+  vec3 albedo = base.rgb * base.rgb;  // sRGB to linear, gamma 2
+  v_front = lit(albedo, n, v);
+  v_back = lit(albedo, -n, v);
+  v_alpha = base.a;
   gl_Position = projection * p;
 }
 )";
 
-// Lights are in view space: the key from the upper left behind the viewer,
-// a weaker fill from the right, a rim light from above behind the robot that
-// lifts its outline off the background, and a sky-to-ground ambient term so
-// that surfaces facing away from all of them still show their shape.
 constexpr const char* kMeshFragment = R"(#version 330 core
-in vec3 v_position;
-in vec3 v_normal;
-in vec4 v_albedo;
+in vec3 v_front;
+in vec3 v_back;
+in float v_alpha;
 uniform float opacity;
-uniform bool true_color;  // a surface facing the viewer shows the albedo, no highlight
 out vec4 out_color;
-const vec3 kKey = vec3(-0.4319, 0.5939, 0.6788);   // normalize(-0.40, 0.55, 0.73)
-const vec3 kFill = vec3(0.7497, -0.0500, 0.6597);  // normalize(0.75, -0.05, 0.66)
-const vec3 kRim = vec3(0.2873, 0.5747, -0.7663);   // normalize(0.30, 0.60, -0.80)
 void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 v = normalize(-v_position);
-  float ambient = 0.20 + 0.08 * n.y;
-  float diffuse = 0.75 * max(dot(n, kKey), 0.0) + 0.28 * max(dot(n, kFill), 0.0) + 0.30 * max(dot(n, kRim), 0.0);
-  float specular = true_color ? 0.0 : 0.18 * pow(max(dot(n, normalize(kKey + v)), 0.0), 48.0);
-  // true colour: over the light a surface turned to the eye here would get
-  float facing = 0.20 + 0.08 * v.y + 0.75 * max(dot(v, kKey), 0.0) + 0.28 * max(dot(v, kFill), 0.0) +
-                 0.30 * max(dot(v, kRim), 0.0);
-  float light = true_color ? (ambient + diffuse) / facing : ambient + diffuse;
-  vec3 c = sqrt(clamp(v_albedo.rgb * light + vec3(specular), 0.0, 1.0));  // to sRGB
-  float a = opacity * v_albedo.a;
+  vec3 c = sqrt(clamp(gl_FrontFacing ? v_front : v_back, 0.0, 1.0));  // to sRGB
+  float a = opacity * v_alpha;
   out_color = vec4(a * c, a);  // premultiplied, so that resolving keeps edge coverage
 }
 )";

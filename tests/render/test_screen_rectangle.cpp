@@ -56,5 +56,51 @@ TEST(ScreenRectangle, ABoxReachingBehindTheCameraIsClippedAtTheNearPlane) {
   EXPECT_GE(r.x1, kFrameWidth);  // it runs out of the frame on the right, towards the camera
 }
 
+/// A thin bar 2 m ahead, turned 45 degrees about the view axis.
+struct SlantedBar {
+  Eigen::Vector3d lo{-0.6, -0.02, -0.02}, hi{0.6, 0.02, 0.02};
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  SlantedBar() {
+    model.topLeftCorner<3, 3>() = Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()).toRotationMatrix();
+    model(2, 3) = -2;
+  }
+};
+
+int marked_tiles(const TileMask& t) {
+  int n = 0;
+  for (int ty = 0; ty < t.tiles_y(); ++ty)
+    for (int tx = 0; tx < t.tiles_x(); ++tx) n += t.marked(tx, ty) ? 1 : 0;
+  return n;
+}
+
+// Every point of the box lands in a marked tile, checked on a grid of points
+// over its faces projected by hand; a slanted bar marks about its own tiles,
+// far fewer than its rectangle holds.
+TEST(ScreenRectangle, TilesOfABoxHoldItsProjectionAndLittleElse) {
+  const SlantedBar bar;
+  const Eigen::Matrix4d mvp = camera_projection() * bar.model;
+  TileMask tiles;
+  tiles.reset(kFrameWidth, kFrameHeight);
+  mark_box_tiles(bar.lo, bar.hi, mvp, tiles, kFrameWidth, kFrameHeight);
+  constexpr int kSteps = 40;
+  for (int i = 0; i <= kSteps; ++i)
+    for (int j = 0; j <= kSteps; ++j)
+      for (int k : {0, kSteps}) {  // two opposite faces of each pair, for each axis
+        for (int axis = 0; axis < 3; ++axis) {
+          Eigen::Vector3d t(i, j, k);
+          std::swap(t[axis], t[2]);
+          const Eigen::Vector3d p = bar.lo + (bar.hi - bar.lo).cwiseProduct(t / kSteps);
+          const Eigen::Vector4d c = mvp * p.homogeneous();
+          const int x = static_cast<int>(std::floor((c.x() / c.w() + 1) * 0.5 * kFrameWidth));
+          const int y = static_cast<int>(std::floor((c.y() / c.w() + 1) * 0.5 * kFrameHeight));
+          ASSERT_TRUE(tiles.marked(x / TileMask::kTile, y / TileMask::kTile)) << p.transpose();
+        }
+      }
+  TileMask whole;
+  whole.reset(kFrameWidth, kFrameHeight);
+  whole.mark(box_rectangle(bar.lo, bar.hi, mvp, kFrameWidth, kFrameHeight));
+  EXPECT_LT(marked_tiles(tiles), marked_tiles(whole) / 2);
+}
+
 }  // namespace
 }  // namespace poecal::render
