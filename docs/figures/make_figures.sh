@@ -18,6 +18,8 @@ mkdir "$work/demo"
 cd "$work/demo"
 poecal demo --out demo > /dev/null
 pdftoppm -png -singlefile -f 1 -l 1 -scale-to-x 800 -scale-to-y -1 demo/report.pdf page1
+# docs/renders-and-reports.md: the same error field with its arrows.
+poecal render --result demo/result.json --error-field --error-arrows auto --out arrows.png > /dev/null
 
 # docs/workflow.md: plan, measure, calibrate, as the page runs them.
 mkdir "$work/workflow"
@@ -36,6 +38,7 @@ copy() {
 }
 copy "$work/demo/demo/figures/robot_overlay_iso.png" robot_overlay_iso.png
 copy "$work/demo/demo/figures/error_field.png" demo_error_field.png
+copy "$work/demo/arrows.png" demo_error_field_arrows.png
 copy "$work/demo/page1.png" demo_report_summary.png
 copy "$work/workflow/result/figures/per_pose_verification.png" workflow_per_pose_verification.png
 copy "$work/workflow/result/figures/robot_overlay_tool.png" workflow_overlay_tool.png
