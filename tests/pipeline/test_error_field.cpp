@@ -79,6 +79,16 @@ ErrorFieldFigure known_figure() {
   return render_error_field(known_data(), o);
 }
 
+/// The record calibrate writes of `d`'s calibration set, without error vectors.
+record::ResultRecord record_of(const ErrorFieldData& d, record::RepresentativePose pose) {
+  record::ResultRecord r;
+  r.calibration.per_pose_before.position_m = d.calibration.before;
+  r.calibration.per_pose_after.position_m = d.calibration.after;
+  for (const Vec3& p : d.calibration.positions) r.calibration.measured_position_m.push_back({p.x(), p.y(), p.z()});
+  r.calibration.representative_pose = std::move(pose);
+  return r;
+}
+
 TEST(ErrorField, MarkersShowTheColourMapAtTheirErrors) {
   const ErrorFieldData d = known_data();
   const ErrorFieldFigure f = known_figure();
@@ -107,11 +117,7 @@ TEST(ErrorField, IsAPngWithItsCaptionInATextChunk) {
 
 TEST(ErrorField, DataRoundTripsThroughTheRecord) {
   const ErrorFieldData d = known_data();
-  record::ResultRecord r;
-  r.calibration.per_pose_before.position_m = d.calibration.before;
-  r.calibration.per_pose_after.position_m = d.calibration.after;
-  for (const Vec3& p : d.calibration.positions) r.calibration.measured_position_m.push_back({p.x(), p.y(), p.z()});
-  r.calibration.representative_pose = record::RepresentativePose{3, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}};
+  const record::ResultRecord r = record_of(d, {3, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}});
   const record::ResultRecord back = record::parse_result(record::to_json(r));
   EXPECT_EQ(back.calibration.measured_position_m, r.calibration.measured_position_m);
   const ErrorFieldData read = error_field_data(back, *builtin_robot("ur5"));
@@ -270,11 +276,7 @@ TEST(ErrorField, AutoArrowFactorIsRoundAndATenthOfTheFigure) {
 
 TEST(ErrorField, ArrowsFromARecordWithoutTheVectorsNameTheKey) {
   const ErrorFieldData d = known_data();
-  record::ResultRecord r;
-  r.calibration.per_pose_before.position_m = d.calibration.before;
-  r.calibration.per_pose_after.position_m = d.calibration.after;
-  for (const Vec3& p : d.calibration.positions) r.calibration.measured_position_m.push_back({p.x(), p.y(), p.z()});
-  r.calibration.representative_pose = record::RepresentativePose{1, std::vector<double>(6, 0.0)};
+  const record::ResultRecord r = record_of(d, {1, std::vector<double>(6, 0.0)});
   const ErrorFieldData read = error_field_data(record::parse_result(record::to_json(r)), *builtin_robot("ur5"));
   ErrorFieldOptions o;
   o.panel_width = kPanelWidth;
@@ -292,15 +294,11 @@ TEST(ErrorField, ArrowsFromARecordWithoutTheVectorsNameTheKey) {
 
 TEST(ErrorField, VectorsRoundTripThroughTheRecord) {
   const ErrorFieldData d = arrow_data();
-  record::ResultRecord r;
-  r.calibration.per_pose_before.position_m = d.calibration.before;
-  r.calibration.per_pose_after.position_m = d.calibration.after;
-  for (const Vec3& p : d.calibration.positions) r.calibration.measured_position_m.push_back({p.x(), p.y(), p.z()});
+  record::ResultRecord r = record_of(d, {1, std::vector<double>(6, 0.0)});
   for (const Vec3& v : d.calibration.before_vector)
     r.calibration.per_pose_before.position_vector_m.push_back({v.x(), v.y(), v.z()});
   for (const Vec3& v : d.calibration.after_vector)
     r.calibration.per_pose_after.position_vector_m.push_back({v.x(), v.y(), v.z()});
-  r.calibration.representative_pose = record::RepresentativePose{1, std::vector<double>(6, 0.0)};
   const std::string text = record::to_json(r);
   EXPECT_NE(text.find("\"position_vector_m\""), std::string::npos);
   const ErrorFieldData read = error_field_data(record::parse_result(text), *builtin_robot("ur5"));
