@@ -97,10 +97,10 @@ struct Renderer::Impl {
   /// The meshes of `items` whose rectangle reaches frame rows [y0, y1).
   void draw_layer(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
                   const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection);
-  /// Each layer's tiles and rectangles; layer_pixels[0] is the floor's.
   /// The floor's rows [y0, y1) of `rectangles` (its tiles') into layer_pixels[0].
   void draw_floor_band(const DrawList& list, const Eigen::Matrix4d& view_projection,
                        const std::vector<Rect>& rectangles, int y0, int y1, int width, int height);
+  /// Each layer's tiles and rectangles; layer_pixels[0] is the floor's.
   void mark_layers(const DrawList& list, const Eigen::Matrix4d& view_projection, int width, int height,
                    std::vector<std::vector<Rect>>& rectangles, std::vector<std::vector<Rect>>& item_rectangles);
   void draw_layer_band(const std::vector<DrawItem>& items, const std::vector<Rect>& rectangles, int y0, int y1,
