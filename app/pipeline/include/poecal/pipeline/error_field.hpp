@@ -32,7 +32,7 @@ struct ErrorFieldData {
     std::vector<double> before, after;  // position errors, one per position
     /// Error vectors (measured minus model position), one per position; empty
     /// when the record lacks them (files older than the arrows).
-    std::vector<Vec3> before_vector = {}, after_vector = {};
+    std::vector<Vec3> before_vector, after_vector;
   };
   Model robot;  // the calibrated model, drawn with its own visuals
   Eigen::VectorXd q;
