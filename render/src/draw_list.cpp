@@ -127,25 +127,19 @@ void MeshCache::add(const std::string& path, const TriangleMesh& mesh) {
   if (!slot) slot = std::make_unique<GpuMesh>(mesh);
 }
 
-const GpuMesh& MeshCache::arrow() {
-  if (!arrow_) arrow_ = std::make_unique<GpuMesh>(arrow_mesh());
-  return *arrow_;
+namespace {
+
+const GpuMesh& made_once(std::unique_ptr<GpuMesh>& slot, TriangleMesh (*make)()) {
+  if (!slot) slot = std::make_unique<GpuMesh>(make());
+  return *slot;
 }
 
-const GpuMesh& MeshCache::sphere() {
-  if (!sphere_) sphere_ = std::make_unique<GpuMesh>(sphere_mesh());
-  return *sphere_;
-}
+}  // namespace
 
-const GpuMesh& MeshCache::shaft() {
-  if (!shaft_) shaft_ = std::make_unique<GpuMesh>(shaft_mesh());
-  return *shaft_;
-}
-
-const GpuMesh& MeshCache::cone() {
-  if (!cone_) cone_ = std::make_unique<GpuMesh>(cone_mesh());
-  return *cone_;
-}
+const GpuMesh& MeshCache::arrow() { return made_once(arrow_, arrow_mesh); }
+const GpuMesh& MeshCache::sphere() { return made_once(sphere_, sphere_mesh); }
+const GpuMesh& MeshCache::shaft() { return made_once(shaft_, shaft_mesh); }
+const GpuMesh& MeshCache::cone() { return made_once(cone_, cone_mesh); }
 
 const GpuMesh& MeshCache::floor_quad() {
   if (floor_) return *floor_;

@@ -94,17 +94,7 @@ TriangleMesh shaft_mesh() {
 TriangleMesh cone_mesh() {
   TriangleMesh m;
   add_disc(m, 0, 1);
-  // one tip vertex per facet, with that facet's normal: no zero-area triangles
-  for (int k = 0; k < kSegments; ++k) {
-    const float a0 = 2 * static_cast<float>(M_PI) * static_cast<float>(k) / kSegments;
-    const float a1 = 2 * static_cast<float>(M_PI) * static_cast<float>(k + 1) / kSegments;
-    const float am = 0.5f * (a0 + a1);
-    const Eigen::Vector3f e0(std::cos(a0), std::sin(a0), 0), e1(std::cos(a1), std::sin(a1), 0);
-    const Eigen::Vector3f em(std::cos(am), std::sin(am), 0), up(0, 0, 1);
-    const auto v0 = add_vertex(m, e0, e0 + up), v1 = add_vertex(m, e1, e1 + up);
-    const auto tip = add_vertex(m, up, em + up);
-    m.indices.insert(m.indices.end(), {v0, v1, tip});
-  }
+  add_band(m, 0, 1, 1, 0);
   return m;
 }
 
