@@ -57,14 +57,8 @@ struct Targets {
     glUniform1i(resolve.uniform("samples"), samples);
   }
 
-  /// Resolves the layer in `rectangles` (band rows), then reads colour and
-  /// depth back there.
-  void resolve_into(LayerPixels& layer, const std::vector<Rect>& rectangles, int frame_width) {
-    draw_resolved(rectangles);
-    read_into(layer, rectangles, frame_width);
-  }
-
-  /// Reads colour and depth of the single-sampled target back in `rectangles`.
+  /// Reads colour and depth of the single-sampled target back in `rectangles`
+  /// (band rows), waiting for llvmpipe to draw them.
   void read_into(LayerPixels& layer, const std::vector<Rect>& rectangles, int frame_width) {
     const auto pixels = static_cast<std::size_t>(frame_width) * static_cast<std::size_t>(height);
     layer.rgba.reserve(4 * pixels);
@@ -81,7 +75,8 @@ struct Targets {
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   }
 
- private:
+  /// Resolves the multisampled target into the single-sampled one in
+  /// `rectangles` (band rows): queued, like every draw, until a read.
   void draw_resolved(const std::vector<Rect>& rectangles) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.get());
     glViewport(0, 0, width, height);
@@ -106,6 +101,7 @@ struct Targets {
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
   }
 
+ private:
   GlTexture make_samples(GLenum format) const {
     GlTexture t = GlTexture::make();
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.get());

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
-#include <future>
 #include <new>
 
 namespace poecal::render {
@@ -112,9 +111,19 @@ std::uint32_t to_argb(const std::array<float, 4>& c) {
   return (channel(c[3]) << 24) | (channel(c[0]) << 16) | (channel(c[1]) << 8) | channel(c[2]);
 }
 
-/// One tile's pixels, blending the given layers.
+/// One premultiplied colour over a white or a black background, exactly as
+/// the blend of composite_tile rounds it (8-bit premultiplied: c <= alpha).
+std::uint32_t over_background(const std::uint8_t* c, bool white) {
+  if (!white) return (std::uint32_t{c[3]} << 24) | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+  const std::uint32_t rest = 255u - c[3];
+  const auto channel = [rest](std::uint8_t v) { return std::min(255u, v + rest); };
+  return 0xff000000u | (channel(c[0]) << 16) | (channel(c[1]) << 8) | channel(c[2]);
+}
+
+/// The pixels of `tile` (one tile, or a row of it), blending the given layers.
 void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile, const Linearize& distance, float bg,
                     Image& image) {
+  const bool white = bg > 0.5f;
   const int width = image.width, height = image.height;
   std::array<Fragment, kMaxLayers> fragments{};
   for (int y = tile.y0; y < tile.y1; ++y) {
@@ -132,9 +141,9 @@ void composite_tile(std::span<const LayerPixels* const> layers, const Rect& tile
         fragments[n++].rgba = rgba;
       }
       if (n == 0) continue;
-      if (const std::uint8_t* c = fragments[0].rgba; n == 1 && c[3] == 0xff) {
-        // one opaque surface: its own colour, which the blend below rounds back to
-        row[x] = 0xff000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+      if (const std::uint8_t* c = fragments[0].rgba; n == 1) {
+        // one surface (the floor alone, mostly): what the blend below rounds to
+        row[x] = over_background(c, white);
         continue;
       }
       // nearest first (insertion, in place): coincident surfaces keep the layers' order
@@ -175,28 +184,35 @@ void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRa
   const Linearize distance(range);
   const float bg = background == Background::white ? 1.0f : 0.0f;
   const TileMask& grid = layers.front().tiles;
-  std::array<const LayerPixels*, kMaxLayers> present{};
-  for (int ty = y0 / TileMask::kTile; ty < std::min(grid.tiles_y(), (y1 + TileMask::kTile - 1) / TileMask::kTile); ++ty)
+  // Row by row through a row of tiles, not tile by tile: the layers are read
+  // in the order they lie in memory, which halved the time spent waiting.
+  struct Present {
+    std::array<const LayerPixels*, kMaxLayers> layers{};
+    std::size_t n = 0;
+  };
+  std::vector<Present> row_of_tiles(static_cast<std::size_t>(grid.tiles_x()));
+  for (int ty = y0 / TileMask::kTile; ty < std::min(grid.tiles_y(), (y1 + TileMask::kTile - 1) / TileMask::kTile);
+       ++ty) {
     for (int tx = 0; tx < grid.tiles_x(); ++tx) {
-      std::size_t n = 0;
+      Present& p = row_of_tiles[static_cast<std::size_t>(tx)];
+      p.n = 0;
       for (const LayerPixels& layer : layers)
-        if (n < present.size() && layer.tiles.marked(tx, ty)) present[n++] = &layer;
-      if (n == 0) continue;
-      const Rect tile{tx * TileMask::kTile, ty * TileMask::kTile, std::min((tx + 1) * TileMask::kTile, image.width),
-                      std::min((ty + 1) * TileMask::kTile, std::min(y1, image.height))};
-      composite_tile({present.data(), n}, tile, distance, bg, image);
+        if (p.n < p.layers.size() && layer.tiles.marked(tx, ty)) p.layers[p.n++] = &layer;
     }
+    const int row_end = std::min((ty + 1) * TileMask::kTile, std::min(y1, image.height));
+    for (int y = ty * TileMask::kTile; y < row_end; ++y)
+      for (int tx = 0; tx < grid.tiles_x(); ++tx) {
+        const Present& p = row_of_tiles[static_cast<std::size_t>(tx)];
+        if (p.n == 0) continue;
+        const Rect span{tx * TileMask::kTile, y, std::min((tx + 1) * TileMask::kTile, image.width), y + 1};
+        composite_tile({p.layers.data(), p.n}, span, distance, bg, image);
+      }
+  }
 }
 
 void composite_rows_in_two(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
                            Image& image) {
-  const int tile_rows = (y1 - y0 + TileMask::kTile - 1) / TileMask::kTile;
-  if (tile_rows < 2) return composite_rows(layers, y0, y1, range, background, image);
-  const int middle = y0 + tile_rows / 2 * TileMask::kTile;
-  std::future<void> upper =
-      std::async(std::launch::async, [&] { composite_rows(layers, middle, y1, range, background, image); });
-  composite_rows(layers, y0, middle, range, background, image);
-  upper.get();
+  in_two_halves(y0, y1, [&](int lo, int hi) { composite_rows(layers, lo, hi, range, background, image); });
 }
 
 Image composite_layers(std::span<const LayerPixels> layers, int width, int height, DepthRange range,

@@ -8,6 +8,7 @@
 #include "poecal/render/renderer.hpp"
 
 #include <cstdint>
+#include <future>
 #include <span>
 #include <utility>
 #include <vector>
@@ -109,6 +110,18 @@ void fill_background(Image& image, Background background);
 /// (a background_image). The layers hold those rows.
 void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range, Background background,
                     Image& image);
+
+/// `rows(lo, hi)` for the lower and the upper half of the tile rows of
+/// [y0, y1), on two threads: for passes that write only their own rows.
+template <class Rows>
+void in_two_halves(int y0, int y1, const Rows& rows) {
+  const int tile_rows = (y1 - y0 + TileMask::kTile - 1) / TileMask::kTile;
+  if (tile_rows < 2) return rows(y0, y1);
+  const int middle = y0 + tile_rows / 2 * TileMask::kTile;
+  std::future<void> upper = std::async(std::launch::async, [&] { rows(middle, y1); });
+  rows(y0, middle);
+  upper.get();
+}
 
 /// composite_rows, the lower and the upper half of the tile rows on two
 /// threads (they write different rows of `image`).

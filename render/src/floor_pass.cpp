@@ -8,7 +8,7 @@
 
 namespace poecal::render {
 
-void FloorPass::upload_shadow(const DrawList& list) {
+std::vector<float> FloorPass::shadow_of(const DrawList& list) {
   std::vector<const GpuMesh*> meshes;
   std::vector<Eigen::Matrix4d> models;
   for (std::size_t l = 1; l < list.layers.size(); ++l)
@@ -17,7 +17,10 @@ void FloorPass::upload_shadow(const DrawList& list) {
         meshes.push_back(item.mesh);
         models.push_back(item.model);
       }
-  const std::vector<float> shade = contact_shadow(*list.floor, meshes, models, kShadowTexels);
+  return contact_shadow(*list.floor, meshes, models, kShadowTexels);
+}
+
+void FloorPass::upload_shadow(const std::vector<float>& shade) {
   if (!shadow_.get()) shadow_ = GlTexture::make();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_.get());
@@ -33,10 +36,11 @@ void FloorPass::upload_shadow(const DrawList& list) {
 void FloorPass::draw_band(const DrawList& list, const Eigen::Matrix4d& view_projection, const Rect& r) {
   const GLfloat clear_color[] = {0, 0, 0, 0};
   const GLfloat clear_depth = 1;
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(r.x0, r.y0, r.width(), r.height());
+  glDisable(GL_SCISSOR_TEST);
   glClearBufferfv(GL_COLOR, 0, clear_color);
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(r.x0, r.y0, r.width(), r.height());
   if (!program_.get()) program_ = make_floor_program();
   glUseProgram(program_.get());
   const DrawItem& floor = list.layers[0].front();

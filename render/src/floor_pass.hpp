@@ -11,13 +11,19 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace poecal::render {
 
 class FloorPass {
  public:
-  /// The contact shadow of the list's robots, for the frame's bands.
-  void upload_shadow(const DrawList& list);
-  /// Clears `r` of the bound framebuffer and draws the floor there.
+  /// The contact shadow of the list's robots: CPU work alone, which a frame
+  /// runs on another thread while llvmpipe draws the robots.
+  static std::vector<float> shadow_of(const DrawList& list);
+  /// Uploads it for the frame's bands.
+  void upload_shadow(const std::vector<float>& shade);
+  /// Clears the bound framebuffer, all of it (llvmpipe clears a whole target
+  /// tile by tile, a part of it pixel by pixel), and draws the floor in `r`.
   void draw_band(const DrawList& list, const Eigen::Matrix4d& view_projection, const Rect& r);
 
  private:

@@ -52,12 +52,13 @@ void OutlineBuffer::record_rows(std::span<const LayerPixels> layers, std::size_t
   }
 }
 
-void OutlineBuffer::draw(const TileMask& tiles, int radius, std::uint32_t argb, Image& image) const {
+void OutlineBuffer::draw_rows(const TileMask& tiles, int radius, std::uint32_t argb, int y0, int y1,
+                              Image& image) const {
   const auto w = static_cast<std::size_t>(width_);
   const auto far_from = [&](std::size_t k, float d) {
     return distance_[k] > d * static_cast<float>(1 + kOutlineDepthStep);
   };
-  for (int y = 0; y < height_; ++y) {
+  for (int y = std::max(y0, 0); y < std::min(y1, height_); ++y) {
     for (int x = 0; x < width_; ++x) {
       if (!tiles.marked(x / TileMask::kTile, y / TileMask::kTile)) continue;
       const std::size_t k = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
@@ -73,6 +74,40 @@ void OutlineBuffer::draw(const TileMask& tiles, int radius, std::uint32_t argb, 
       if (edge) image.pixels[static_cast<std::size_t>(height_ - 1 - y) * w + static_cast<std::size_t>(x)] = argb;
     }
   }
+}
+
+namespace {
+
+std::uint32_t opaque_argb(const Rgb& c) {
+  const auto channel = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  return 0xff000000u | (channel(c.r) << 16) | (channel(c.g) << 8) | channel(c.b);
+}
+
+}  // namespace
+
+void FrameOutlines::reset(const std::vector<std::optional<Rgb>>& outlines, int width, int height) {
+  width_ = width;
+  height_ = height;
+  outlined_.clear();
+  for (std::size_t l = 0; l < outlines.size(); ++l)
+    if (outlines[l]) outlined_.push_back({l + 1, opaque_argb(*outlines[l])});
+  if (buffers_.size() < outlined_.size()) buffers_.resize(outlined_.size());
+  for (std::size_t o = 0; o < outlined_.size(); ++o) buffers_[o].reset(width, height);
+}
+
+void FrameOutlines::record_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range) {
+  in_two_halves(y0, y1, [&](int lo, int hi) {
+    for (std::size_t o = 0; o < outlined_.size(); ++o)
+      buffers_[o].record_rows(layers, outlined_[o].layer, lo, hi, range);
+  });
+}
+
+void FrameOutlines::draw(std::span<const LayerPixels> layers, Image& image) const {
+  const int radius = outline_radius(width_, height_);
+  in_two_halves(0, height_, [&](int lo, int hi) {
+    for (std::size_t o = 0; o < outlined_.size(); ++o)
+      buffers_[o].draw_rows(layers[outlined_[o].layer].tiles, radius, outlined_[o].argb, lo, hi, image);
+  });
 }
 
 int outline_radius(int width, int height) {

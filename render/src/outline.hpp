@@ -6,8 +6,10 @@
 #pragma once
 
 #include "composite.hpp"
+#include "poecal/render/colors.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,14 +23,36 @@ class OutlineBuffer {
   void reset(int width, int height);
   /// Rows [y0, y1) (y up) of layer `outlined` among `layers`.
   void record_rows(std::span<const LayerPixels> layers, std::size_t outlined, int y0, int y1, DepthRange range);
-  /// Paints the silhouette pixels that are in front, `radius` pixels wide,
-  /// in `argb` (opaque) over `image`, within the outlined layer's tiles.
-  void draw(const TileMask& tiles, int radius, std::uint32_t argb, Image& image) const;
+  /// Paints the silhouette pixels of rows [y0, y1) (y up) that are in front,
+  /// `radius` pixels wide, in `argb` (opaque) over `image`, within the
+  /// outlined layer's tiles; every row must be recorded.
+  void draw_rows(const TileMask& tiles, int radius, std::uint32_t argb, int y0, int y1, Image& image) const;
 
  private:
   int width_ = 0, height_ = 0;
   std::vector<float> distance_;
   std::vector<std::uint8_t> front_;
+};
+
+/// The outlines of one frame: a buffer for each outlined robot layer of a
+/// draw list (layer l of the list is layers[l + 1] of the frame: the floor's
+/// is first), recorded and drawn a half of the rows on each of two threads.
+class FrameOutlines {
+ public:
+  /// outlines[l]: the colour of list layer l's outline, if it has one.
+  void reset(const std::vector<std::optional<Rgb>>& outlines, int width, int height);
+  void record_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRange range);
+  /// Paints every recorded outline over `image`.
+  void draw(std::span<const LayerPixels> layers, Image& image) const;
+
+ private:
+  struct Outlined {
+    std::size_t layer;  // of the frame
+    std::uint32_t argb;
+  };
+  std::vector<Outlined> outlined_;
+  std::vector<OutlineBuffer> buffers_;  // kept: their memory is reused
+  int width_ = 0, height_ = 0;
 };
 
 /// Neighbours this fraction of a pixel's distance farther count as another

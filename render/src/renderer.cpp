@@ -4,9 +4,8 @@
 // and blended front to back (composite.hpp). Robots are thus see-through
 // against each other in the right depth order, yet never show their own
 // hidden faces, and the result does not depend on the drawing order. Bands
-// keep the targets at a quarter of a frame: llvmpipe zeroes every target it
-// allocates, and at 4 samples a whole 1280x960 frame's took a fifth of the
-// first frame's time.
+// bound the targets' memory for large frames; a 1280x960 frame is one band,
+// since every band draws the meshes that reach it again.
 #include "poecal/render/renderer.hpp"
 
 #include "band_targets.hpp"
@@ -33,11 +32,20 @@ namespace poecal::render {
 namespace {
 
 constexpr int kWantedSamples = 4;
-/// Rows per band: whole tiles, so that a band's tiles are the frame's.
-constexpr int kDefaultBandRows = 8 * TileMask::kTile;
+/// Pixels of a band by default: a 1280x960 frame is one band (42 MB of
+/// targets at 4 samples), each mesh drawn once; in 256-row bands a frame
+/// took 15% longer. But llvmpipe's targets are first touched a 4 KiB page
+/// fault at a time, 0.1 s for those 42 MB, as much as 8 frames gain: a
+/// renderer's first 8 frames (all the figures of calibrate and demo) are
+/// drawn in 256-row bands.
+constexpr int kBandPixels = 1280 * 1024;
+constexpr int kFirstFrames = 8;
+constexpr int kFirstFramesBandRows = 8 * TileMask::kTile;
 
-int band_rows(int wanted) {
-  if (wanted <= 0) return kDefaultBandRows;
+/// Rows per band: whole tiles, so that a band's tiles are the frame's.
+int band_rows(int wanted, int width, int frames_drawn) {
+  if (wanted <= 0)
+    wanted = frames_drawn < kFirstFrames ? kFirstFramesBandRows : std::max(1, kBandPixels / std::max(1, width));
   return (wanted + TileMask::kTile - 1) / TileMask::kTile * TileMask::kTile;
 }
 
@@ -50,11 +58,6 @@ void copy_pixels(const LayerPixels& from, std::size_t from_first, LayerPixels& t
   std::copy_n(from.depth.data() + from_first, count, to.depth.data() + to_first);
 }
 
-std::uint32_t outline_argb(const Rgb& c) {
-  const auto channel = [](double v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
-  return 0xff000000u | (channel(c.r) << 16) | (channel(c.g) << 8) | channel(c.b);
-}
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -64,10 +67,11 @@ struct Renderer::Impl {
   MeshCache meshes;
   Targets targets;
   std::vector<LayerPixels> layer_pixels;  // kept: their memory is reused
-  std::vector<OutlineBuffer> outlines;    // per outlined layer, kept likewise
-  std::vector<Image> blank_images;        // allocated by prepare(), taken by frames of their size
+  FrameOutlines outlines;
+  std::vector<Image> blank_images;  // allocated by prepare(), taken by frames of their size
   int samples = 1;
   int max_size = 0;
+  int frames_drawn = 0;  // panels, which choose the bands (band_rows)
 
   // GL names are per context: the members' deletions must reach this one,
   // not whichever context another Renderer made current last.
@@ -194,7 +198,7 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   const std::size_t layers = list.layers.size();
   if (layers > static_cast<std::size_t>(kMaxLayers))
     throw InputError(fmt::format("a render shows at most {} robots, not {}", kMaxLayers - 1, layers - 1));
-  const int band = std::min(height, band_rows(options.band_rows));
+  const int band = std::min(height, band_rows(options.band_rows, width, frames_drawn++));
   const Background background = options.background;
   targets.ensure(width, band, samples);
   const Eigen::Matrix4d view = view_matrix(camera);
@@ -206,19 +210,14 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
   glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glEnable(GL_MULTISAMPLE);
-  if (list.floor) floor_pass.upload_shadow(list);
+  std::vector<float> shadow;  // of the floor, which is drawn after the robots
   std::vector<std::vector<Rect>> rectangles, item_rectangles;
   mark_layers(list, projection * view, width, height, rectangles, item_rectangles);
   const std::vector<Rect> floor_rectangles = layer_pixels[0].tiles.rectangles();
-  std::vector<std::pair<std::size_t, std::uint32_t>> outlined;  // layer, colour
-  for (std::size_t l = 0; l < list.outlines.size(); ++l)
-    if (list.outlines[l]) outlined.emplace_back(l, outline_argb(*list.outlines[l]));
-  if (outlines.size() < outlined.size()) outlines.resize(outlined.size());
-  for (std::size_t o = 0; o < outlined.size(); ++o) outlines[o].reset(width, height);
+  outlines.reset(list.outlines, width, height);
   Image image = this->background(width, height, background);
   for (int y0 = 0; y0 < height; y0 += band) {
     const int y1 = std::min(height, y0 + band);
-    if (list.floor) draw_floor_band(list, projection * view, floor_rectangles, y0, y1, width, height);
     for (std::size_t l = 0; l < layers; ++l) {
       LayerPixels& pixels = layer_pixels[l + 1];
       pixels.row0 = y0;
@@ -233,16 +232,21 @@ Image Renderer::Impl::render_panel(const DrawList& list, const Camera& camera, i
       }
       glViewport(0, -y0, width, height);  // the band's target holds frame rows y0 .. y1
       draw_layer_band(list.layers[l], item_rectangles[l], y0, y1, view, projection, bounding(in_band), width * band);
-      targets.resolve_into(pixels, in_band, width);
+      targets.draw_resolved(in_band);
+      // while llvmpipe draws the first robot: GL queues the draws until a read
+      if (list.floor && shadow.empty()) shadow = FloorPass::shadow_of(list);
+      targets.read_into(pixels, in_band, width);
       if (is_shared) copy_pixels(pixels, 0, kept[l], first, count);
     }
+    if (list.floor) {
+      if (shadow.empty()) shadow = FloorPass::shadow_of(list);
+      if (y0 == 0) floor_pass.upload_shadow(shadow);
+      draw_floor_band(list, projection * view, floor_rectangles, y0, y1, width, height);
+    }
     composite_rows_in_two(layer_pixels, y0, y1, range, background, image);
-    for (std::size_t o = 0; o < outlined.size(); ++o)
-      outlines[o].record_rows(layer_pixels, outlined[o].first + 1, y0, y1, range);
+    outlines.record_rows(layer_pixels, y0, y1, range);
   }
-  for (std::size_t o = 0; o < outlined.size(); ++o)
-    outlines[o].draw(layer_pixels[outlined[o].first + 1].tiles, outline_radius(width, height), outlined[o].second,
-                     image);
+  outlines.draw(layer_pixels, image);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw RenderError(fmt::format("OpenGL error 0x{:04x} while rendering a {}x{} frame", error, width, height));
   return image;
@@ -320,7 +324,7 @@ void Renderer::prepare(const Scene& scene, const RenderOptions& options, int fra
   // same shaders (llvmpipe's code for them is most of a first frame) and
   // allocates the band's targets.
   RenderOptions band = options;
-  band.height = std::min(options.height, band_rows(options.band_rows));
+  band.height = std::min(options.height, band_rows(options.band_rows, options.width, impl.frames_drawn));
   render(with_boxes_for_meshes(scene), band);
   Loaded l = loaded.get();
   for (const auto& [path, mesh] : l.meshes) impl.meshes.add(path, mesh);

@@ -31,6 +31,10 @@ int main(int argc, char** argv) {
   render::Renderer renderer;
   renderer.render(scene, options);  // loads the meshes, allocates the layers
   const auto t1 = std::chrono::steady_clock::now();
+  // a renderer's first 8 frames are drawn in smaller bands (band_rows): the
+  // steady state is measured after them
+  for (int i = 0; frames > 0 && i < 8; ++i) renderer.render(scene, options);
+  const auto t_steady = std::chrono::steady_clock::now();
   for (int i = 0; i < frames; ++i) renderer.render(scene, options);
   const auto t2 = std::chrono::steady_clock::now();
   std::string png;
@@ -45,6 +49,6 @@ int main(int argc, char** argv) {
   }
   fmt::print("{}\nLP_NUM_THREADS={}: first frame (context, shaders, meshes) {:.0f} ms; {:.1f} ms per 1280x960 frame; "
              "{:.1f} ms per frame with PNG encoding ({} KB)\n",
-             renderer.description(), threads ? threads : "(default)", ms(t1 - t0), ms(t2 - t1) / frames,
+             renderer.description(), threads ? threads : "(default)", ms(t1 - t0), ms(t2 - t_steady) / frames,
              ms(t3 - t2) / frames, png.size() / 1024);
 }

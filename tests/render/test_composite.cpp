@@ -99,6 +99,29 @@ TEST(Composite, ALoneOpaqueSurfaceKeepsItsColour) {
   EXPECT_EQ(image.at(5, kHeight - 1 - 3), (255u << 24) | (white << 16) | (white << 8) | (100 + white));
 }
 
+// A lone surface takes a shortcut past the blend; it must round as the blend
+// does: c + (1 - alpha) * 255 over white, c and alpha over nothing.
+TEST(Composite, ALoneSurfaceOfAnyCoverageRoundsAsTheBlend) {
+  for (const Background background : {Background::white, Background::transparent}) {
+    std::vector<LayerPixels> layers = layers_marked({{0, 0, kWidth, kHeight}});
+    std::vector<std::array<int, 3>> placed;  // x, y, alpha; colour alpha / 3 in every channel
+    for (int alpha = 1, i = 0; alpha <= 255; ++alpha, ++i) {
+      const int x = i % kWidth, y = i / kWidth;
+      const auto c = static_cast<std::uint8_t>(alpha / 3);
+      put(layers[0], x, y, {c, c, c, static_cast<std::uint8_t>(alpha)}, window_depth(2.0));
+      placed.push_back({x, y, alpha});
+    }
+    const Image image = composite_layers(layers, kWidth, kHeight, kRange, background);
+    for (const auto& [x, y, alpha] : placed) {
+      const double c = alpha / 3 / 255.0, a = alpha / 255.0;
+      const bool white = background == Background::white;
+      const auto v = static_cast<std::uint32_t>((white ? c + (1 - a) : c) * 255 + 0.5);
+      const auto out_alpha = white ? 255u : static_cast<std::uint32_t>(alpha);
+      EXPECT_EQ(image.at(x, kHeight - 1 - y), (out_alpha << 24) | (v << 16) | (v << 8) | v) << "alpha " << alpha;
+    }
+  }
+}
+
 TEST(Composite, PixelsOutsideALayersMarkedTilesAreIgnored) {
   std::vector<LayerPixels> layers = layers_marked({{40, 0, 70, 32}});
   put(layers[0], 1, 1, {0, 0, 255, 255}, window_depth(1.0));

@@ -26,8 +26,10 @@ struct RenderOptions {
   View view = View::iso;
   Background background = Background::white;
   Layout layout = Layout::overlay;
-  /// Frame rows drawn per pass, rounded up to whole 32-pixel tiles; 0: 256.
-  /// Fewer rows, less memory, more passes; the image is the same.
+  /// Frame rows drawn per pass, rounded up to whole 32-pixel tiles; 0: as
+  /// many as make 1280 x 1024 pixels, but 256 in a renderer's first 8
+  /// frames (first touching larger targets costs more than they save). Fewer rows, less memory (32 bytes a pixel), more
+  /// passes; the image is the same but for a few edge pixels.
   int band_rows = 0;
 };
 
