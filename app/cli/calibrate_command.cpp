@@ -143,7 +143,7 @@ Command add_calibrate_command(CLI::App& app) {
               "Register the measurement frame and the tool frame before calibrating (automatic when the nominal "
               "model is more than 10 mm or 10 mrad RMS from the data)");
   c->add_flag("--no-register", a.no_register, "Never register the measurement and tool frames")->excludes("--register");
-  add_error_arrows_option(*c, o.output.error_arrows);
+  add_error_arrows_option(*c, o.output.error_arrows)->excludes("--no-render");  // nothing to draw them in
   add_reference_option(*c, o.output.references);
   add_cross_validation_options(*c, o.output.cross_validation);
   return {c, [args] { return run(*args); }};

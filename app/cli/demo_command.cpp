@@ -36,12 +36,13 @@ Command add_demo_command(CLI::App& app) {
   add_robot_options(*c, a.robot,
                     "Built-in robot, model file (JSON) or URDF: calibrate simulated data of it (seeds 1 and 2, actual "
                     "seed 7, smr3, laser-tracker noise smr:2.5e-5) instead of the bundled UR5 data");
-  add_error_arrows_option(*c, a.options.output.error_arrows);
+  CLI::Option* arrows = add_error_arrows_option(*c, a.options.output.error_arrows);
   c->add_option("--out", a.options.out, "Output folder")->capture_default_str();
   c->add_flag("--force", a.options.output.force, std::string(kForceHelp));
   c->add_flag("--no-report", a.no_report, "Do not write report.pdf and figures/*.png");
-  c->add_flag("--no-render", a.no_render,
-              "Do not render the robots and the error field (figures/robot_*.png, figures/error_field.png)");
+  arrows->excludes(c->add_flag("--no-render", a.no_render,
+                               "Do not render the robots and the error field (figures/robot_*.png, "
+                               "figures/error_field.png)"));
   return {c, [args] { return run(*args); }};
 }
 

@@ -132,6 +132,21 @@ TEST_F(CliErrorField, ABadArrowFactorIsAUsageError) {
   EXPECT_THAT(robot.err, HasSubstr("--error-arrows"));
 }
 
+// --no-render draws no error field to put arrows in: asking for both is a
+// mistake to name, not a silence.
+TEST_F(CliErrorField, ArrowsWithoutRendersAreAUsageError) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"demo", "--out", "D", "--no-render", "--error-arrows", "auto"},
+        std::vector<std::string>{"calibrate", "--robot", "ur5", "--calibration", "none.csv", "--error-arrows", "5",
+                                 "--no-render"}}) {
+    const ProcessResult r = run_poecal(dir_, args);
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_THAT(r.err, HasSubstr("--error-arrows")) << args.front();
+    EXPECT_THAT(r.err, HasSubstr("--no-render")) << args.front();
+  }
+  EXPECT_FALSE(fs::exists(path("D")));
+}
+
 TEST_F(CliErrorField, ErrorFieldAndResultGoTogether) {
   const ProcessResult r = run_poecal(dir_, {"render", "--error-field", "--out", "E.png"});
   EXPECT_EQ(r.exit_code, 2) << describe(r);
