@@ -184,8 +184,8 @@ void composite_rows(std::span<const LayerPixels> layers, int y0, int y1, DepthRa
   const Linearize distance(range);
   const float bg = background == Background::white ? 1.0f : 0.0f;
   const TileMask& grid = layers.front().tiles;
-  // Row by row through a row of tiles, not tile by tile: the layers are read
-  // in the order they lie in memory, which halved the time spent waiting.
+  // Row by row through a row of tiles, not tile by tile, so that the layers
+  // are read in the order they lie in memory.
   struct Present {
     std::array<const LayerPixels*, kMaxLayers> layers{};
     std::size_t n = 0;
