@@ -4,8 +4,9 @@
 // and blended front to back (composite.hpp). Robots are thus see-through
 // against each other in the right depth order, yet never show their own
 // hidden faces, and the result does not depend on the drawing order. Bands
-// bound the targets' memory for large frames; a 1280x960 frame is one band,
-// since every band draws the meshes that reach it again.
+// bound the targets' memory for large frames; past a renderer's first frames
+// a 1280x960 frame is one band, since every band draws again the meshes that
+// reach it.
 #include "poecal/render/renderer.hpp"
 
 #include "band_targets.hpp"
@@ -35,9 +36,9 @@ constexpr int kWantedSamples = 4;
 /// Pixels of a band by default: a 1280x960 frame is one band (42 MB of
 /// targets at 4 samples), each mesh drawn once; in 256-row bands a frame
 /// took 15% longer. But llvmpipe's targets are first touched a 4 KiB page
-/// fault at a time, 0.1 s for those 42 MB, as much as 8 frames gain: a
-/// renderer's first 8 frames (all the figures of calibrate and demo) are
-/// drawn in 256-row bands.
+/// fault at a time, 0.1 s for those 42 MB, more than the demo's five frames
+/// gain: a renderer's first 8 frames (all the figures of calibrate and demo)
+/// are drawn in 256-row bands.
 constexpr int kBandPixels = 1280 * 1024;
 constexpr int kFirstFrames = 8;
 constexpr int kFirstFramesBandRows = 8 * TileMask::kTile;
