@@ -6,6 +6,7 @@ add_library(poecal_image
   src/colormap.cpp
   src/image.cpp
   src/image_compare.cpp
+  src/large_allocation.cpp
   src/png_data.cpp
   src/png_decode.cpp
   src/png_encode.cpp

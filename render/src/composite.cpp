@@ -1,40 +1,29 @@
 #include "composite.hpp"
 
-#include <sys/mman.h>
+#include "poecal/image/large_allocation.hpp"
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
-#include <new>
 
 namespace poecal::render {
 
-namespace {
-
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
-
-}  // namespace
-
 LargeBuffer& LargeBuffer::operator=(LargeBuffer&& o) noexcept {
   if (this != &o) {
-    std::free(data_);
+    image::free_large(data_);
     data_ = std::exchange(o.data_, nullptr);
     bytes_ = std::exchange(o.bytes_, 0);
   }
   return *this;
 }
 
-LargeBuffer::~LargeBuffer() { std::free(data_); }
+LargeBuffer::~LargeBuffer() { image::free_large(data_); }
 
 void LargeBuffer::reserve(std::size_t bytes) {
   if (bytes <= bytes_) return;
-  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, rounded);
-  if (!p) throw std::bad_alloc();
-  madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without huge pages, 4 KiB ones
-  std::free(data_);
+  void* p = image::allocate_large(bytes);
+  image::free_large(data_);
   data_ = p;
-  bytes_ = rounded;
+  bytes_ = bytes;
 }
 
 void TileMask::reset(int width, int height) {

@@ -49,10 +49,9 @@ class TileMask {
   std::vector<std::uint8_t> marked_;
 };
 
-/// Frame-sized storage that is not zeroed and sits in huge pages where the
-/// kernel has them: a layer is written and read only in its marked tiles, and
-/// zeroing all of it, then taking a page fault per 4 KiB, cost more than
-/// drawing on these virtual machines.
+/// Frame-sized storage that is not zeroed, in huge pages where the kernel has
+/// them (image/large_allocation.hpp): a layer is written and read only in its
+/// marked tiles.
 class LargeBuffer {
  public:
   LargeBuffer() = default;

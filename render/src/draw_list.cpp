@@ -43,7 +43,7 @@ Eigen::Matrix4d scaled(const SE3& pose, const Vec3& scale) {
   return m;
 }
 
-void add_points(std::vector<Vec3>& points, const GpuMesh& mesh, const Eigen::Matrix4d& model) {
+void add_points(Points& points, const GpuMesh& mesh, const Eigen::Matrix4d& model) {
   for (const Eigen::Vector3f& p : mesh.positions)
     points.push_back(model.topLeftCorner<3, 3>() * p.cast<double>() + model.topRightCorner<3, 1>());
 }
@@ -98,7 +98,7 @@ void add_error_arrow(DrawList& list, MeshCache& meshes, const Marker& m, double 
   list.points.push_back(start + *m.arrow);
 }
 
-double diagonal(const std::vector<Vec3>& points) {
+double diagonal(const Points& points) {
   if (points.empty()) return 1;
   Vec3 lo = points.front(), hi = points.front();
   for (const Vec3& p : points) {

@@ -4,6 +4,7 @@
 
 #include "floor.hpp"
 #include "gpu_mesh.hpp"
+#include "poecal/image/large_allocation.hpp"
 #include "poecal/render/camera.hpp"
 #include "poecal/render/scene.hpp"
 
@@ -45,11 +46,14 @@ struct DrawItem {
   bool floor = false;       // the floor quad, drawn by the floor program
 };
 
+/// Every vertex of a scene, for the camera: frame-sized (large_allocation.hpp).
+using Points = std::vector<Vec3, image::LargeAllocator<Vec3>>;
+
 struct DrawList {
   std::vector<std::vector<DrawItem>> layers;   // one per robot, then one for triads and markers
   std::vector<std::optional<Rgb>> outlines;    // per robot layer: RobotInstance::outline
-  std::vector<Vec3> points;                    // everything drawn
-  std::vector<Vec3> tool_points;               // the region of the tool close-up
+  Points points;                               // everything drawn
+  Points tool_points;                          // the region of the tool close-up
   double triad_length = 0, marker_radius = 0;  // as drawn
   std::optional<FloorPlacement> floor;         // then layers[0] is the floor
 };

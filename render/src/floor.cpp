@@ -43,7 +43,7 @@ double grid_spacing(double size) {
   return 10 * decade;
 }
 
-FloorPlacement place_floor(const std::vector<Vec3>& points) {
+FloorPlacement place_floor(std::span<const Vec3> points) {
   FloorPlacement f;
   if (points.empty()) return f;
   Vec3 lo = points.front(), hi = lo;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <span>
 #include <vector>
 
 namespace poecal::render {
@@ -22,7 +23,7 @@ struct FloorPlacement {
 };
 
 /// Below `points` (the robots' mesh vertices), reaching well beyond them.
-FloorPlacement place_floor(const std::vector<Vec3>& points);
+FloorPlacement place_floor(std::span<const Vec3> points);
 
 /// The grid spacing for a scene of this size: about a twelfth of it, rounded
 /// to 1, 2 or 5 x 10^n metres.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "composite.hpp"
+#include "poecal/image/large_allocation.hpp"
 #include "poecal/render/colors.hpp"
 
 #include <cstdint>
@@ -30,8 +31,8 @@ class OutlineBuffer {
 
  private:
   int width_ = 0, height_ = 0;
-  std::vector<float> distance_;
-  std::vector<std::uint8_t> front_;
+  std::vector<float, image::LargeAllocator<float>> distance_;
+  std::vector<std::uint8_t, image::LargeAllocator<std::uint8_t>> front_;
 };
 
 /// The outlines of one frame: a buffer for each outlined robot layer of a

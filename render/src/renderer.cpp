@@ -387,8 +387,7 @@ Camera Renderer::camera(const Scene& given, const RenderOptions& options) {
   Scene copy;
   const Scene& scene = without_floor_in_tool_view(given, options, copy);
   const DrawList all = build_draw_list(scene, impl.meshes);
-  const std::vector<Vec3>& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points
-                                                                                           : all.points;
+  const Points& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
   return reaching_the_floor(frame_points(framed, options.view, static_cast<double>(options.width) / options.height),
                             all);
 }
@@ -404,8 +403,7 @@ Image Renderer::render(const Scene& given, const RenderOptions& options) {
                                  impl.max_size));
   const DrawList all = build_draw_list(scene, impl.meshes);
   if (all.points.empty()) throw InputError("nothing to render: the scene has no meshes, triads or markers");
-  const std::vector<Vec3>& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points
-                                                                                           : all.points;
+  const Points& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
 
   if (options.layout == Layout::overlay || scene.robots.size() < 2) {
     const Camera camera =

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 namespace poecal::reports {
@@ -34,22 +33,11 @@ constexpr double kFieldLegendRow = 32;          // the arrows' row under the sha
 
 Color field_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
 
-/// A copy of `image` as a cairo surface (cairo wants writable data).
-cairo_surface_t* panel_surface(const image::Image& image) {
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
-  cairo_surface_flush(s);
-  unsigned char* data = cairo_image_surface_get_data(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  for (int y = 0; y < image.height; ++y)
-    std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride,
-                image.pixels.data() + static_cast<std::ptrdiff_t>(y) * image.width,
-                static_cast<std::size_t>(image.width) * 4);
-  cairo_surface_mark_dirty(s);
-  return s;
-}
-
 void paint_panel(cairo_t* cr, const image::Image& image, double x, double y) {
-  cairo_surface_t* s = panel_surface(image);
+  // a source only: cairo reads its data
+  auto* data = reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.pixels.data()));
+  cairo_surface_t* s =
+      cairo_image_surface_create_for_data(data, CAIRO_FORMAT_ARGB32, image.width, image.height, 4 * image.width);
   cairo_set_source_surface(cr, s, x, y);
   cairo_paint(cr);
   cairo_surface_destroy(s);
@@ -131,12 +119,11 @@ image::Image compose_error_field(const ErrorFieldPanels& p) {
   if (p.before.width != p.after.width || p.before.height != p.after.height)
     throw std::invalid_argument("compose_error_field: the panels differ in size");
   const ErrorFieldLayout l = error_field_layout(p.before.width, p.before.height);
-  return draw_pixels(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height), "error field",
-                     [&](Canvas& canvas) {
-                       cairo_set_source_rgb(canvas.cr(), 1, 1, 1);
-                       cairo_paint(canvas.cr());
-                       draw_field(canvas, p, l);
-                     });
+  return draw_pixels(image::Image(l.width, l.height), "error field", [&](Canvas& canvas) {
+    cairo_set_source_rgb(canvas.cr(), 1, 1, 1);
+    cairo_paint(canvas.cr());
+    draw_field(canvas, p, l);
+  });
 }
 
 }  // namespace poecal::reports

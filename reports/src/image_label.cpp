@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 namespace poecal::reports {
@@ -38,16 +37,8 @@ ScaleBarPlacement scale_bar_placement(int width, int height, double length_px) {
 
 image::Image burn_label(const image::Image& image, const ImageLabel& label) {
   const int w = image.width, h = image.height;
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_surface_flush(surface);
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int y = 0; y < h; ++y)
-    std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride,
-                image.pixels.data() + static_cast<std::ptrdiff_t>(y) * w, static_cast<std::size_t>(w) * 4);
-  cairo_surface_mark_dirty(surface);
   const LabelBands bands = label_bands(w, h);
-  return draw_pixels(surface, "label", [&](Canvas& canvas) {
+  return draw_pixels(image, "label", [&](Canvas& canvas) {
     cairo_t* cr = canvas.cr();
     const auto band = [&](int y0, int rows) {
       cairo_rectangle(cr, 0, y0, w, rows);

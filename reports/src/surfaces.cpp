@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 namespace poecal::reports {
@@ -124,7 +123,11 @@ std::string PdfDocument::finish() {
   return std::move(bytes_);
 }
 
-image::Image draw_pixels(cairo_surface_t* surface, std::string_view what, const std::function<void(Canvas&)>& draw) {
+image::Image draw_pixels(image::Image image, std::string_view what, const DrawFunction& draw) {
+  // the image's own memory (cairo's ARGB32 layout): no surface to allocate and copy out
+  cairo_surface_t* surface = cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image.pixels.data()),
+                                                                 CAIRO_FORMAT_ARGB32, image.width, image.height,
+                                                                 4 * image.width);
   cairo_t* cr = cairo_create(surface);
   try {
     Canvas canvas(cr);
@@ -136,17 +139,10 @@ image::Image draw_pixels(cairo_surface_t* surface, std::string_view what, const 
   }
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  const int w = cairo_image_surface_get_width(surface), h = cairo_image_surface_get_height(surface);
-  image::Image out(w, h);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int y = 0; y < h; ++y)
-    std::memcpy(out.pixels.data() + static_cast<std::ptrdiff_t>(y) * w, data + static_cast<std::ptrdiff_t>(y) * stride,
-                static_cast<std::size_t>(w) * 4);
+  cairo_surface_finish(surface);
   cairo_surface_destroy(surface);
   check(status, fmt::format("drawing the {}", what));
-  return out;
+  return image;
 }
 
 }  // namespace poecal::reports

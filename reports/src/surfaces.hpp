@@ -19,9 +19,8 @@ int pixels(double points, int dpi);
 
 std::string render_png(Size size, int dpi, const DrawFunction& draw);
 
-/// Draws onto an ARGB32 image surface and returns its pixels, taking the
-/// surface; `what` names the drawing in the error.
-image::Image draw_pixels(cairo_surface_t* surface, std::string_view what, const std::function<void(Canvas&)>& draw);
+/// Draws onto `image` and returns it; `what` names the drawing in the error.
+image::Image draw_pixels(image::Image image, std::string_view what, const DrawFunction& draw);
 std::string render_svg(Size size, const DrawFunction& draw);
 
 /// A multi-page PDF in memory, its creation date fixed so that the same

@@ -2,6 +2,7 @@
 // page that has data (figures/NAME.png, and .svg on request).
 #pragma once
 
+#include "poecal/image/image.hpp"
 #include "poecal/record/result_record.hpp"
 
 #include <cstdint>
@@ -20,7 +21,7 @@ struct ReportImage {
   /// The pixels, when the caller has them (cairo's ARGB32: premultiplied
   /// 0xAARRGGBB, top row first): an opaque image is then drawn from them,
   /// to the same result as from `png`, without decoding it.
-  std::vector<std::uint32_t> argb;
+  image::Pixels argb;
   int width = 0, height = 0;
 };
 

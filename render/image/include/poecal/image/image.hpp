@@ -3,6 +3,8 @@
 // (png.hpp) pass between them without conversion.
 #pragma once
 
+#include "poecal/image/large_allocation.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -14,11 +16,14 @@ struct Rgba8 {
   friend bool operator==(const Rgba8&, const Rgba8&) = default;
 };
 
+/// An image's pixels: frame-sized, so in huge pages (large_allocation.hpp).
+using Pixels = std::vector<std::uint32_t, LargeAllocator<std::uint32_t>>;
+
 /// Pixels in cairo's ARGB32 layout (premultiplied alpha, one uint32 a pixel,
 /// 0xAARRGGBB), top row first.
 struct Image {
   int width = 0, height = 0;
-  std::vector<std::uint32_t> pixels;
+  Pixels pixels;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0) {}
