@@ -9,19 +9,19 @@ namespace poecal::render {
 
 LargeBuffer& LargeBuffer::operator=(LargeBuffer&& o) noexcept {
   if (this != &o) {
-    image::free_large(data_);
+    image::free_large(data_, bytes_);
     data_ = std::exchange(o.data_, nullptr);
     bytes_ = std::exchange(o.bytes_, 0);
   }
   return *this;
 }
 
-LargeBuffer::~LargeBuffer() { image::free_large(data_); }
+LargeBuffer::~LargeBuffer() { image::free_large(data_, bytes_); }
 
 void LargeBuffer::reserve(std::size_t bytes) {
   if (bytes <= bytes_) return;
   void* p = image::allocate_large(bytes);
-  image::free_large(data_);
+  image::free_large(data_, bytes_);
   data_ = p;
   bytes_ = bytes;
 }

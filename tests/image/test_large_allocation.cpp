@@ -1,5 +1,5 @@
-// Frame-sized buffers: whole huge pages, aligned to one, freed as they were
-// allocated; small ones stay ordinary allocations.
+// Frame-sized buffers: whole huge pages, aligned to one, kept when freed for
+// the next of their size; small ones stay ordinary allocations.
 #include "poecal/image/image.hpp"
 #include "poecal/image/large_allocation.hpp"
 
@@ -20,9 +20,22 @@ TEST(LargeAllocation, IsAlignedToAHugePageAndWritableToItsLastByte) {
     EXPECT_TRUE(huge_page_aligned(p)) << bytes;
     p[0] = 1;
     p[bytes - 1] = 2;
-    free_large(p);
+    free_large(p, bytes);
   }
-  free_large(nullptr);
+  free_large(nullptr, 0);
+}
+
+TEST(LargeAllocation, AFreedBlockIsTheNextOfItsSize) {
+  // a size no other test allocates, so that no block of it is kept already
+  const std::size_t bytes = 7 * kHugePage + 3;
+  void* first = allocate_large(bytes);
+  free_large(first, bytes);
+  void* again = allocate_large(bytes - 2);  // the same whole huge pages
+  EXPECT_EQ(again, first);
+  void* other = allocate_large(bytes);  // the kept one is taken: a new block
+  EXPECT_NE(other, again);
+  free_large(other, bytes);
+  free_large(again, bytes);
 }
 
 TEST(LargeAllocation, AFrameSizedImageIsLargeAndASmallOneIsNot) {

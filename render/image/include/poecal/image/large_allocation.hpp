@@ -17,8 +17,9 @@ inline constexpr std::size_t kLargeAllocation = kHugePage / 2;
 /// `bytes` rounded up to whole huge pages, aligned to one and advised into
 /// them (a hint: without huge pages, 4 KiB ones); throws std::bad_alloc.
 void* allocate_large(std::size_t bytes);
-/// What allocate_large gave; null does nothing.
-void free_large(void* p) noexcept;
+/// What allocate_large(bytes) gave, kept for the next allocation of its size
+/// (up to 64 MB of them); null does nothing.
+void free_large(void* p, std::size_t bytes) noexcept;
 
 /// A std::allocator whose allocations from kLargeAllocation bytes on are large ones.
 template <class T>
@@ -35,7 +36,7 @@ struct LargeAllocator {
   }
   void deallocate(T* p, std::size_t n) noexcept {
     if (n * sizeof(T) < kLargeAllocation) ::operator delete(p);
-    else free_large(p);
+    else free_large(p, n * sizeof(T));
   }
   template <class U>
   friend bool operator==(const LargeAllocator&, const LargeAllocator<U>&) noexcept {
