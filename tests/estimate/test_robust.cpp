@@ -41,6 +41,15 @@ TEST(RobustWeights, ChiSquareMediansHalveTheDistribution) {
   EXPECT_NEAR(detail::chi_square_median(1), std::pow(0.6744897501960817, 2), 1e-15);  // MAD's 0.6745
 }
 
+TEST(RobustWeights, MediansOfOddAndEvenCountsAreTheSortedMiddle) {
+  std::vector<double> odd{5, 1, 4, 2, 3};
+  EXPECT_EQ(detail::median_in_place(odd), 3);
+  std::vector<double> even{8, 1, 6, 2};  // sorted 1 2 6 8
+  EXPECT_EQ(detail::median_in_place(even), 4);
+  std::vector<double> one{7};
+  EXPECT_EQ(detail::median_in_place(one), 7);
+}
+
 /// The asymptotic efficiency at the normal distribution of the location
 /// estimate with radial Huber weights min(1, c/r) on d-dimensional blocks,
 /// r ~ chi_d: (E[psi'])^2 / E[psi^2] per dimension, by Simpson's rule.

@@ -14,11 +14,7 @@ namespace {
 double robust_scale(std::vector<double> e) {
   if (e.empty()) return kOutlierScaleFloor;
   for (double& v : e) v *= v;
-  const auto mid = e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2);
-  std::nth_element(e.begin(), mid, e.end());
-  double median = *mid;
-  if (e.size() % 2 == 0) median = 0.5 * (median + *std::max_element(e.begin(), mid));
-  return std::max(kOutlierScaleFloor, std::sqrt(median / detail::chi_square_median(3)));
+  return std::max(kOutlierScaleFloor, std::sqrt(detail::median_in_place(e) / detail::chi_square_median(3)));
 }
 
 }  // namespace

@@ -35,16 +35,19 @@ std::array<int, 2> block_rows(Rows rows) {
   }
 }
 
+double median_in_place(std::vector<double>& values) {
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  const double upper = *mid;
+  return values.size() % 2 == 0 ? 0.5 * (upper + *std::max_element(values.begin(), mid)) : upper;
+}
+
 double robust_scale(const PerBlock& squares, int group, int d, double redundancy, double floor,
                     std::vector<double>& scratch) {
   scratch.resize(squares.size());
   for (std::size_t k = 0; k < squares.size(); ++k) scratch[k] = squares[k][static_cast<std::size_t>(group)];
   if (scratch.empty()) return floor;
-  const auto mid = scratch.begin() + static_cast<std::ptrdiff_t>(scratch.size() / 2);
-  std::nth_element(scratch.begin(), mid, scratch.end());
-  double median = *mid;
-  if (scratch.size() % 2 == 0) median = 0.5 * (median + *std::max_element(scratch.begin(), mid));
-  return std::max(floor, redundancy * std::sqrt(median / chi_square_median(d)));
+  return std::max(floor, redundancy * std::sqrt(median_in_place(scratch) / chi_square_median(d)));
 }
 
 void huber_weights(const PerBlock& squares, const std::array<int, 2>& d, const std::array<double, 2>& scale,

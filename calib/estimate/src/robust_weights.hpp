@@ -20,6 +20,10 @@ double huber_threshold(int d);
 /// min(1, k / u).
 double huber_weight(double u, double k);
 
+/// The median of `values`, which it reorders (the mean of the middle two for
+/// an even count); `values` must not be empty.
+double median_in_place(std::vector<double>& values);
+
 /// The median of the chi-square distribution with d degrees of freedom; d is
 /// a block's row count (1, 3 or 9).
 double chi_square_median(int d);
