@@ -1,7 +1,7 @@
 // Memory for frame-sized buffers (images, a render's layers and outlines):
-// from 1 MiB on, aligned to and advised into 2 MiB huge pages. A first touch costs
-// a page fault per 4 KiB page otherwise, which on these virtual machines took
-// longer than drawing into the memory (docs/performance.md).
+// from 1 MiB on, aligned to and advised into 2 MiB huge pages. Otherwise a
+// first touch costs a page fault per 4 KiB page, which on these virtual
+// machines took longer than drawing into the memory (docs/performance.md).
 #pragma once
 
 #include <cstddef>
@@ -10,8 +10,8 @@
 namespace poecal::image {
 
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
-/// From this size on, LargeAllocator's allocations are large ones: an 800x600
-/// image (1.9 MB) is, its last page half used at worst.
+/// From this size on, LargeAllocator's allocations are large ones (an 800x600
+/// image, 1.9 MB, is): their last huge page is at least half used.
 inline constexpr std::size_t kLargeAllocation = kHugePage / 2;
 
 /// `bytes` rounded up to whole huge pages, aligned to one and advised into
