@@ -1,6 +1,7 @@
 #include "draw_list.hpp"
 
 #include "poecal/core/error.hpp"
+#include "poecal/image/colormap.hpp"
 #include "poecal/render/assets.hpp"
 #include "primitives.hpp"
 
@@ -26,7 +27,7 @@ constexpr double kToolRegion = 1.25;         // tool close-up: this many triad l
 // Error arrows, over the marker radius: a thin shaft that hides little of
 // the markers' colours, a head large enough to read the direction.
 constexpr double kArrowShaftRadius = 0.15, kArrowHeadRadius = 0.42, kArrowHeadLength = 1.3;
-constexpr Rgb kArrowColor{0.25, 0.25, 0.25};
+constexpr Rgb kArrowColor{image::kErrorArrowGrey, image::kErrorArrowGrey, image::kErrorArrowGrey};
 const Eigen::Vector4f kDefaultMeshColor(0.70f, 0.70f, 0.70f, 1.0f);
 const Eigen::Vector4f kPedestalColor(0.58f, 0.59f, 0.61f, 1.0f);
 constexpr double kPedestalGap = 0.02;    // of the scene's diagonal: lower than this, the base stands on the floor

@@ -28,8 +28,8 @@ constexpr int kFieldFooterRoom = 104;     // colour bar, its ticks and note, the
 constexpr double kFieldTitleSize = 24, kFieldPanelTitleSize = 20, kFieldLabelSize = 17;
 constexpr double kFieldBarWidthFraction = 0.4, kFieldBarHeight = 20;
 constexpr Color kFieldShape{0.55, 0.55, 0.55};
-constexpr Color kFieldArrow{0.25, 0.25, 0.25};  // the renderer's arrows (render/src/draw_list.cpp)
-constexpr double kFieldLegendRow = 32;          // the arrows' row under the shapes'
+constexpr Color kFieldArrow{image::kErrorArrowGrey, image::kErrorArrowGrey, image::kErrorArrowGrey};
+constexpr double kFieldLegendRow = 32;  // the arrows' row under the shapes'
 
 Color field_color(image::Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0}; }
 
