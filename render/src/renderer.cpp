@@ -343,6 +343,13 @@ const Scene& without_floor_in_tool_view(const Scene& scene, const RenderOptions&
   return copy;
 }
 
+/// The camera that frames what `all` draws (the tools alone in the tool
+/// view), for an image of this aspect.
+Camera framing(const DrawList& all, View view, double aspect) {
+  const Points& framed = view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
+  return reaching_the_floor(frame_points(framed, view, aspect), all);
+}
+
 }  // namespace
 
 std::string Renderer::description() const { return impl().context.description(); }
@@ -364,7 +371,7 @@ std::vector<Image> Renderer::render_each(const std::vector<Scene>& scenes, const
     if (s.floor) return one_by_one();  // the floor's shadow is of every robot
     lists.push_back(build_draw_list(s, impl.meshes));
     if (lists.back().points.empty()) return one_by_one();
-    cameras.push_back(frame_points(lists.back().points, options.view, static_cast<double>(width) / height));
+    cameras.push_back(framing(lists.back(), options.view, static_cast<double>(width) / height));
   }
   const std::vector<bool> shared = shared_robot_layers(lists, cameras);
   const std::size_t robots = shared.size();
@@ -386,10 +393,8 @@ Camera Renderer::camera(const Scene& given, const RenderOptions& options) {
   impl.context.make_current();
   Scene copy;
   const Scene& scene = without_floor_in_tool_view(given, options, copy);
-  const DrawList all = build_draw_list(scene, impl.meshes);
-  const Points& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
-  return reaching_the_floor(frame_points(framed, options.view, static_cast<double>(options.width) / options.height),
-                            all);
+  return framing(build_draw_list(scene, impl.meshes), options.view,
+                 static_cast<double>(options.width) / options.height);
 }
 
 Image Renderer::render(const Scene& given, const RenderOptions& options) {
@@ -403,20 +408,16 @@ Image Renderer::render(const Scene& given, const RenderOptions& options) {
                                  impl.max_size));
   const DrawList all = build_draw_list(scene, impl.meshes);
   if (all.points.empty()) throw InputError("nothing to render: the scene has no meshes, triads or markers");
-  const Points& framed = options.view == View::tool && !all.tool_points.empty() ? all.tool_points : all.points;
 
-  if (options.layout == Layout::overlay || scene.robots.size() < 2) {
-    const Camera camera =
-        reaching_the_floor(frame_points(framed, options.view, static_cast<double>(width) / height), all);
-    return impl.render_panel(all, camera, width, height, options);
-  }
+  if (options.layout == Layout::overlay || scene.robots.size() < 2)
+    return impl.render_panel(all, framing(all, options.view, static_cast<double>(width) / height), width, height,
+                             options);
 
   // Side by side: one opaque robot per panel, every panel with the same camera.
   const int panels = static_cast<int>(scene.robots.size());
   const int panel_width = width / panels;
   if (panel_width < 1) throw InputError(fmt::format("{} pixels are too narrow for {} panels", width, panels));
-  const Camera camera =
-      reaching_the_floor(frame_points(framed, options.view, static_cast<double>(panel_width) / height), all);
+  const Camera camera = framing(all, options.view, static_cast<double>(panel_width) / height);
   Image image(width, height);
   for (int i = 0; i < panels; ++i) {
     Scene one;
